@@ -1,0 +1,68 @@
+"""Cost per sample of the inverse-dynamics paths, measured side by side in one run.
+
+Prints: Robot.inverse_dynamics (constrained, batched), raw pin.rnea on the open
+tree (the floor of any Pinocchio path), the per-sample general path
+(method="newton"), Robot.inverse_dynamics called once per sample, and the
+vectorized closed form; then their ratios.
+Run: python benchmarks/bench_inverse_dynamics.py [N]
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+import pinocchio as pin
+
+from rr4rr_pin import Robot, torques
+
+
+def best_of(fn, repeat=5):
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def main(n: int = 20000) -> None:
+    robot = Robot()
+    rng = np.random.default_rng(0)
+    lo, hi = np.array(robot.params.joint_ranges).T
+    q, qd, qdd = rng.uniform(lo, hi, (n, 4)), rng.normal(size=(n, 4)), rng.normal(size=(n, 4))
+    tq, tv, ta = robot.tree_state(q, qd, qdd)
+    model, data = robot.model, robot.data
+
+    def raw():
+        for i in range(n):
+            pin.rnea(model, data, tq[i], tv[i], ta[i])
+
+    m = max(n // 50, 50)
+    t_constrained = best_of(lambda: robot.inverse_dynamics(q, qd, qdd)) / n
+    t_raw = best_of(raw) / n
+    t_newton = best_of(lambda: robot.inverse_dynamics(q[:m], qd[:m], qdd[:m], method="newton"), 2) / m
+    t_closed = best_of(lambda: torques(robot.params, q, qd, qdd)) / n
+
+    def per_sample():
+        for i in range(m):
+            robot.inverse_dynamics(q[i], qd[i], qdd[i])
+
+    t_single = best_of(per_sample, 3) / m
+
+    print(f"samples: {n}")
+    print(f"{'path':44s} {'us/sample':>10s}")
+    print(f"{'Robot.inverse_dynamics (batched, constrained)':44s} {t_constrained * 1e6:10.3f}")
+    print(f"{'raw pin.rnea on the open tree':44s} {t_raw * 1e6:10.3f}")
+    print(f"{'Robot.inverse_dynamics(method=newton)':44s} {t_newton * 1e6:10.3f}")
+    print(f"{'Robot.inverse_dynamics called per sample':44s} {t_single * 1e6:10.3f}")
+    print(f"{'closed form (vectorized numpy)':44s} {t_closed * 1e6:10.3f}")
+    print(f"constrained / raw rnea           : {t_constrained / t_raw:6.2f}x  (aim <= 2)")
+    print(f"per-sample Pinocchio / closed form: {t_single / t_closed:6.1f}x  (aim >= 50)")
+    print(f"batched Pinocchio / closed form   : {t_constrained / t_closed:6.1f}x")
+    print(f"newton (general) / constrained   : {t_newton / t_constrained:6.1f}x")
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 20000)

@@ -1,0 +1,32 @@
+"""Helpers for arrays of samples: a single sample (k,) or N samples (N, k)."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .errors import ShapeError
+
+
+def as_samples(value: ArrayLike, name: str, width: int = 4) -> tuple[np.ndarray, bool]:
+    """Return ``value`` as a float array of shape (N, width) and whether it was one sample.
+
+    Raises:
+        ShapeError: if the shape is neither (width,) nor (N, width), or a value is not finite.
+
+    """
+    arr = np.asarray(value, dtype=float)
+    single = arr.ndim == 1
+    if single:
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[1] != width:
+        raise ShapeError(f"{name} must have shape ({width},) or (N, {width}), got {np.shape(value)}")
+    if not np.all(np.isfinite(arr)):
+        bad = int(np.argwhere(~np.isfinite(arr))[0, 0])
+        raise ShapeError(f"{name} must be finite; sample {bad} is {arr[bad].tolist()}")
+    return arr, single
+
+
+def unbatch(arr: np.ndarray, single: bool) -> np.ndarray:
+    """Undo :func:`as_samples`: drop the sample axis if the input was one sample."""
+    return arr[0] if single else arr

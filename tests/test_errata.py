@@ -1,0 +1,19 @@
+import re
+from pathlib import Path
+
+from rr4rr_pin.errata import ERRATA, markdown
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_docs_errata_is_generated_from_the_package():
+    assert (ROOT / "docs" / "errata.md").read_text() == markdown(), (
+        "stale: run python -m rr4rr_pin.errata > docs/errata.md"
+    )
+
+
+def test_every_erratum_names_an_existing_test():
+    for e in ERRATA:
+        path, name = e.test.split("::")
+        source = (ROOT / path).read_text()
+        assert re.search(rf"^def {re.escape(name)}\(", source, re.M), e.test
