@@ -166,3 +166,106 @@ class LoopClosure:
         jc = self.jacobian(model, data, q)
         gamma = self.drift(model, data, q, v)
         return -np.linalg.pinv(jc[:, passive], rcond=RCOND) @ (jc[:, actuated] @ a[actuated] + gamma)
+
+
+def force_vector(forces: np.ndarray) -> pin.StdVec_Force:
+    """Pinocchio's force vector from an array (njoints, 6) of ``[f, tau]`` in local joint frames."""
+    vec = pin.StdVec_Force()
+    for f in forces:
+        vec.append(pin.Force(f))
+    return vec
+
+
+def affine_passive_map(
+    model: pin.Model,
+    data: pin.Data,
+    loop: LoopClosure,
+    actuated: np.ndarray,
+    passive: np.ndarray,
+    thetas: np.ndarray,
+    tol: float = 1e-11,
+    seed: int = 0,
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """Check on sample configurations whether ``q_p = c + G theta``; return ``(c, G)`` or ``None``.
+
+    Each sample is closed by Newton (:meth:`LoopClosure.solve_passive`); the map
+    is accepted when the velocity maps ``G`` agree at all samples, the offsets
+    ``q_p - G theta`` agree, and the drift ``gamma`` vanishes at random
+    loop-consistent velocities, all within ``tol``. Then positions, velocities
+    and accelerations of the passive joints are exactly affine in the
+    actuated ones (a parallelogram passes; a general four-bar does not).
+
+    Args:
+        model: Pinocchio model.
+        data: its data (overwritten).
+        loop: the loop closure.
+        actuated: indices of the actuated coordinates.
+        passive: indices of the passive coordinates.
+        thetas: sample actuated configurations, (n, na).
+        tol: tolerance of every comparison [rad, rad/rad, m/s^2].
+        seed: seed of the random velocities.
+    """
+    rng = np.random.default_rng(seed)
+    qs, maps = [], []
+    for theta in thetas:
+        q = np.zeros(model.nq)
+        q[actuated] = theta
+        q, residual = loop.solve_passive(model, data, q, passive)
+        if residual > 1e-12:
+            return None
+        qs.append(q)
+        maps.append(loop.selection_matrix(model, data, q, actuated, passive)[passive])
+    g = maps[0]
+    if max(np.abs(m - g).max() for m in maps) > tol:
+        return None
+    offsets = np.array([q[passive] for q in qs]) - thetas @ g.T
+    c = offsets.mean(axis=0)
+    if np.abs(offsets - c).max() > tol:
+        return None
+    for q in qs:
+        v = np.zeros(model.nv)
+        v[actuated] = rng.normal(size=len(actuated))
+        v[passive] = g @ v[actuated]
+        if np.abs(loop.drift(model, data, q, v)).max() > tol:
+            return None
+    return c, g
+
+
+#: Proximal settings of the constrained ABA: the point closure of a planar loop
+#: is rank-deficient, and a proximal regularisation mu > 0 converges to the exact
+#: accelerations (two iterations reach round-off here; five are allowed).
+PROX_ACCURACY, PROX_MU, PROX_MAX_ITER = 1e-12, 1e-8, 5
+
+
+class ConstrainedDynamics:
+    """Pinocchio's constrained forward dynamics (``constraintDynamics``) of a closed loop.
+
+    Args:
+        model: Pinocchio model of the open chain.
+        loop: its loop closure.
+    """
+
+    def __init__(self, model: pin.Model, loop: LoopClosure) -> None:
+        self.model = model
+        self.loop = loop
+        self.data = model.createData()
+        self.constraint_datas = loop.create_datas()
+        pin.initConstraintDynamics(model, self.data, loop.constraint_models, self.constraint_datas)
+        self.settings = pin.ProximalSettings(PROX_ACCURACY, PROX_MU, PROX_MAX_ITER)
+
+    def acceleration(
+        self, q: np.ndarray, v: np.ndarray, tau: np.ndarray, fext: pin.StdVec_Force | None = None
+    ) -> np.ndarray:
+        """Tree accelerations [rad/s^2] of the closed loop under joint torques ``tau``.
+
+        External spatial forces ``fext`` (local joint frames) enter as their
+        generalized force ``J^T f = rnea(q, v, 0) - rnea(q, v, 0, fext)``,
+        since ``constraintDynamics`` takes none.
+        """
+        model, data = self.model, self.data
+        if fext is not None:
+            zero = np.zeros(model.nv)
+            tau = tau + pin.rnea(model, data, q, v, zero) - pin.rnea(model, data, q, v, zero, fext)
+        return pin.constraintDynamics(
+            model, data, q, v, tau, self.loop.constraint_models, self.constraint_datas, self.settings
+        )

@@ -36,9 +36,10 @@ from numpy.typing import ArrayLike
 
 from . import kinematics
 from .errors import Rr4rrError, ShapeError
-from .loop import LoopClosure
+from .loop import ConstrainedDynamics, LoopClosure, affine_passive_map, force_vector
 from .params import RobotParams
 from .samples import as_samples, unbatch
+from .springs import Balancing
 from .urdf import urdf_text
 
 ACTUATED_JOINTS = ("J1", "J2", "J3", "J4")
@@ -79,6 +80,7 @@ class Robot:
         self.passive = np.array([self.model.idx_qs[self.model.getJointId(n)] for n in PASSIVE_JOINTS])
         self.ee_frame = self.model.getFrameId(EE_FRAME)
         self.affine_map = self._check_affine_map()
+        self._fd: ConstrainedDynamics | None = None
 
     # ------------------------------------------------------------------ coordinates
     def closed_configuration(self, theta: ArrayLike, guess: ArrayLike | None = None) -> np.ndarray:
@@ -257,6 +259,53 @@ class Robot:
             tau = np.array([t @ self.selection_matrix(qi) for t, qi in zip(tau_tree, tq, strict=True)])
         return unbatch(tau, single)
 
+    def balancing_forces(self, balancing: Balancing, theta: ArrayLike) -> np.ndarray:
+        """Body forces of a balancing device at actuated angles, (N, njoints, 6), for ``fext``."""
+        q = self.tree_state(np.atleast_2d(theta))[0]
+        return balancing.body_forces(self.model, self.data, self.params, q)
+
+    def forward_dynamics(
+        self,
+        q: ArrayLike,
+        qd: ArrayLike,
+        tau: ArrayLike,
+        balancing: Balancing | None = None,
+    ) -> np.ndarray:
+        """Actuated accelerations from actuator torques, by Pinocchio's constrained ABA.
+
+        The tree state of the closed loop is built from ``(q, qd)``; the
+        actuator torques act on J1..J4 (the passive joints are free); the
+        balancing device enters as external body forces. Pinocchio's
+        ``constraintDynamics`` (proximal, see :mod:`rr4rr_pin.loop`) returns the
+        tree accelerations, of which the actuated ones are returned.
+
+        Args:
+            q: actuated positions [rad], shape (4,) or (N, 4).
+            qd: actuated velocities [rad/s], same shape.
+            tau: actuator torques [N m], same shape.
+            balancing: balancing device; ``None`` is none (WB).
+
+        Returns:
+            Actuated accelerations [rad/s^2], same shape as ``q``.
+        """
+        qs, single = as_samples(q, "q")
+        qds, taus = self._same_shape(qd, "qd", qs), self._same_shape(tau, "tau", qs)
+        tq, tv, _ = self.tree_state(qs, qds)
+        if self._fd is None:
+            self._fd = ConstrainedDynamics(self.model, self.loop)
+        forces = (
+            None
+            if balancing is None
+            else self._external_forces(balancing.body_forces(self.model, self.data, self.params, tq), len(tq))
+        )
+        out = np.empty_like(qs)
+        for i in range(len(tq)):
+            tau_tree = np.zeros(self.model.nv)
+            tau_tree[self.actuated] = taus[i]
+            acc = self._fd.acceleration(tq[i], tv[i], tau_tree, None if forces is None else forces[i])
+            out[i] = acc[self.actuated]
+        return unbatch(out, single)
+
     # ------------------------------------------------------------------ internals
     def _external_forces(
         self, fext: Sequence[pin.Force] | np.ndarray | None, n: int
@@ -268,13 +317,7 @@ class Robot:
             arr = fext.reshape(1, *fext.shape) if fext.ndim == 2 else fext
             if arr.shape != (n, nj, 6):
                 raise ShapeError(f"fext must have shape ({n}, {nj}, 6), got {fext.shape}")
-            out = []
-            for sample in arr:
-                vec = pin.StdVec_Force()
-                for f in sample:
-                    vec.append(pin.Force(f))
-                out.append(vec)
-            return out
+            return [force_vector(sample) for sample in arr]
         if len(fext) != nj:
             raise ShapeError(f"fext must hold one pin.Force per joint ({nj}), got {len(fext)}")
         vec = pin.StdVec_Force()
@@ -291,23 +334,8 @@ class Robot:
 
     def _check_affine_map(self, n_samples: int = 6, seed: int = 0) -> tuple[np.ndarray, np.ndarray] | None:
         """Verify on sampled configurations that ``q_p = c + G theta`` holds; return ``(c, G)``."""
-        rng = np.random.default_rng(seed)
         lo, hi = np.array(self.params.joint_ranges).T
-        thetas = rng.uniform(lo, hi, size=(n_samples, 4))
-        q = self.closed_configuration(thetas)
-        maps = [self.selection_matrix(qi)[self.passive] for qi in q]
-        g = maps[0]
-        if max(np.abs(m - g).max() for m in maps) > AFFINE_TOL:
-            return None
-        offsets = q[:, self.passive] - thetas @ g.T
-        c = offsets.mean(axis=0)
-        if np.abs(offsets - c).max() > AFFINE_TOL:
-            return None
-        for qi in q:
-            v = np.zeros(self.model.nv)
-            v[self.actuated] = rng.normal(size=4)
-            v[self.passive] = g @ v[self.actuated]
-            gamma = self.loop.drift(self.model, self.data, qi, v)
-            if np.abs(gamma).max() > AFFINE_TOL:
-                return None
-        return c, g
+        thetas = np.random.default_rng(seed).uniform(lo, hi, size=(n_samples, 4))
+        return affine_passive_map(
+            self.model, self.data, self.loop, self.actuated, self.passive, thetas, AFFINE_TOL, seed
+        )

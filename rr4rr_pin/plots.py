@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
+from .natural_motion import FreeResponse  # noqa: E402
 from .workspace import Workspace  # noqa: E402
 
 COLORS = {"WB": "0.4", "EB": "tab:green", "TS": "tab:red", "LS": "tab:blue", "lin": "k"}
@@ -54,5 +55,60 @@ def validation_residuals(residuals: Mapping[str, np.ndarray]) -> Figure:
         xlabel="|tau closed form - tau Pinocchio| [N m]", ylabel="samples", title="Closed form vs Pinocchio"
     )
     ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def fig5_free_vibration(responses: Mapping[float, Mapping[str, FreeResponse]]) -> Figure:
+    """Fig. 5: free responses theta3(t) [deg] of TS, LS and the linear model, one panel per release angle.
+
+    Args:
+        responses: ``{theta3_0_deg: {"TS": FreeResponse, "LS": ..., "lin": ...}}``.
+    """
+    fig, axes = plt.subplots(1, len(responses), figsize=(4.2 * len(responses), 3.6))
+    for ax, (angle, runs) in zip(np.atleast_1d(axes), responses.items(), strict=True):
+        for name, style in (("TS", "-"), ("LS", "--"), ("lin", ":")):
+            r = runs[name]
+            ax.plot(
+                r.t, np.degrees(r.theta3), style, color=COLORS[name], label=f"$\\theta_{{3,{name.lower()}}}$"
+            )
+        ax.set(xlabel="t [s]", ylabel="$\\theta_3$ [deg]", title=f"$\\theta_{{3,0}}$ = {angle:g} deg")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def fig6_period_vs_payload(payload: np.ndarray, period: np.ndarray, reference: float) -> Figure:
+    """Fig. 6: natural period T_n [s] versus payload mass m_p [kg]."""
+    fig, ax = plt.subplots(figsize=(5.5, 3.6))
+    ax.plot(payload, period, color="k")
+    ax.axvline(reference, color="0.6", ls=":", label=f"tuning payload {reference:g} kg")
+    ax.set(xlabel="$m_p$ [kg]", ylabel="$T_n$ [s]", title="Natural period vs payload (Eq. 41)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def fig12_elastic_moments(
+    theta3: np.ndarray, gravity: np.ndarray, moments: Mapping[float, Mapping[str, np.ndarray]]
+) -> Figure:
+    """Fig. 12: elastic moments of TS and LS and the gravity moment [N m] versus theta3 [deg].
+
+    Args:
+        theta3: crank angles [rad].
+        gravity: gravity moment ``tau_3g`` [N m].
+        moments: ``{Tn: {"TS": tau_3el_ts, "LS": tau_3el_ls}}``.
+    """
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    deg = np.degrees(theta3)
+    ax.plot(deg, gravity, color="k", lw=2, label="$\\tau_{3g}$")
+    for (tn, m), ls in zip(moments.items(), ("--", "-", "-."), strict=False):
+        ax.plot(deg, m["TS"], ls, color=COLORS["TS"], label=f"$\\tau_{{3el,ts}}$, $T_n$ = {tn:g} s")
+        ax.plot(deg, m["LS"], ls, color=COLORS["LS"], label=f"$\\tau_{{3el,ls}}$, $T_n$ = {tn:g} s")
+    ax.set(xlabel="$\\theta_3$ [deg]", ylabel="moment [N m]", title="Elastic and gravity moments on J3")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
     return fig

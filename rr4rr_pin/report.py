@@ -19,8 +19,8 @@ import matplotlib.pyplot as plt
 from tqdm.auto import tqdm
 
 from . import __version__
-from .errata import ERRATA
 from .model import Robot
+from .paper_errata import ERRATA
 from .results import Entry, StudyResult
 from .studies import STUDIES
 

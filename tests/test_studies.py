@@ -38,3 +38,60 @@ def test_entry_ids_of_printed_values_are_known(kinematics):
     for e in kinematics.values():
         if e.paper is not None:
             assert e.id in PAPER and e.paper == PAPER[e.id].value
+
+
+@pytest.fixture(scope="module")
+def natural(robot):
+    from rr4rr_pin.studies import natural_motion_study
+
+    return {e.id: e for e in natural_motion_study(robot).entries}
+
+
+def printed_digits(key):
+    """Half a unit in the last printed digit of a paper value."""
+    text = repr(PAPER[key].value)
+    decimals = len(text.split(".")[1]) if "." in text else 0
+    return 0.5 * 10.0**-decimals
+
+
+def test_section5_tuning(natural):
+    for key in ("sec5.k_ls", "sec5.theta3n_deg"):
+        assert natural[key].computed == pytest.approx(paper_value(key), abs=printed_digits(key))
+    # erratum: k_ts printed truncated (54.1657), T_n 0.011 % below print
+    assert natural["sec5.k_ts"].computed == pytest.approx(paper_value("sec5.k_ts"), abs=0.01)
+    assert natural["sec5.Tn"].computed == pytest.approx(paper_value("sec5.Tn"), abs=2e-4)
+
+
+def test_table1(natural):
+    for spring in ("ts", "ls"):
+        for angle in ("5", "20"):
+            key = f"table1.{spring}.peak_deg.{angle}"
+            assert natural[key].computed == pytest.approx(paper_value(key), abs=printed_digits(key)), key
+            key = f"table1.{spring}.peak_pct.{angle}"
+            assert natural[key].computed == pytest.approx(paper_value(key), abs=0.01), key
+            key = f"table1.{spring}.period_pct.{angle}"
+            assert natural[key].computed == pytest.approx(paper_value(key), abs=0.02), key
+        for angle in ("1", "5", "20"):
+            key = f"table1.{spring}.period_s.{angle}"  # the T_n offset of the erratum
+            assert natural[key].computed == pytest.approx(paper_value(key), abs=2.5e-4), key
+    assert natural["table1.ts.peak_deg.1"].computed == pytest.approx(
+        paper_value("table1.ts.peak_deg.1"), abs=5e-5
+    )
+    # erratum: the 1 deg row (TS percentage and the LS peak)
+    assert natural["table1.ts.peak_pct.1"].computed == pytest.approx(0.42, abs=0.005)
+    assert natural["table1.ls.peak_deg.1"].computed == pytest.approx(0.9953, abs=5e-5)
+    assert natural["table1.ls.peak_pct.1"].computed == pytest.approx(-0.47, abs=0.005)
+
+
+def test_fig6_payload_range(natural):
+    assert natural["fig6.Tn_min_pct"].computed == pytest.approx(paper_value("fig6.Tn_min_pct"), abs=0.05)
+    assert natural["fig6.Tn_max_pct"].computed == pytest.approx(9.75, abs=0.005)  # erratum: at 2 kg
+    assert natural["fig6.payload_for_27pct"].computed == pytest.approx(4.99, abs=0.01)
+
+
+def test_section10_tuning(robot):
+    from rr4rr_pin.studies import payload_tuning_study
+
+    entries = {e.id: e for e in payload_tuning_study(robot).entries}
+    for key in ("sec10.k_ts", "sec10.theta3n", "sec10.k_ls", "sec10.l_und", "sec10.Tn0"):
+        assert entries[key].computed == pytest.approx(paper_value(key), abs=printed_digits(key)), key

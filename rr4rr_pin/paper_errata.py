@@ -1,0 +1,158 @@
+"""Errata of the paper: printed equations and values that the Pinocchio model corrects.
+
+This list is the single source of ``docs/errata.md`` (regenerate it with
+``python -m rr4rr_pin.paper_errata > docs/errata.md``; a test fails when it is
+stale) and of the errata section of ``report.html``. Each entry names the test
+that proves the correction.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """One correction.
+
+    Attributes:
+        where: equation, table or section of the paper.
+        printed: what the paper prints.
+        corrected: what the code uses instead.
+        evidence: how the correction was found and checked.
+        test: the test that fails if the correction is undone.
+    """
+
+    where: str
+    printed: str
+    corrected: str
+    evidence: str
+    test: str
+
+
+ERRATA: list[Erratum] = [
+    Erratum(
+        where="Eq. (29), tau1",
+        printed="... - (c2 s3 dth2 + s2 c3 dth3) dth3 - s2 s3 dth3^2 )",
+        corrected="... - (c2 s3 dth2 + s2 c3 dth3) dth3 ) - (kT7/2) s2 s3 ddth3",
+        evidence=(
+            "Lagrange's equation (4) applied to the kinetic energy (13) gives the inertial coupling "
+            "-(kT7/2) s2 s3 on the acceleration of theta3 (the same coefficient as the -(kT7/2) s2 s3 ddth1 "
+            "term of Eq. 24, by symmetry of the mass matrix); the printed velocity-squared term does not "
+            "exist. Pinocchio's RNEA projected on the closed loop agrees with the corrected form to "
+            "3e-14 N m and differs from the printed one by exactly (kT7/2) s2 s3 (ddth3 - dth3^2)."
+        ),
+        test="tests/test_closed_form.py::test_printed_eq29_disagrees_with_pinocchio_by_the_erratum_term",
+    ),
+    Erratum(
+        where="Eq. (28), tau3 with the linear spring",
+        printed="k_ls (sqrt(A + B c3 + C s3) - l_und) / (2 sqrt(A + B c3 + C s3)) (C c3 - B s3 theta3)",
+        corrected="k_ls (sqrt(A + B c3 + C s3) - l_und) / (2 sqrt(A + B c3 + C s3)) (C c3 - B s3)",
+        evidence=(
+            "d/dtheta3 (A + B c3 + C s3) = C c3 - B s3; the stray factor theta3 is absent from the "
+            "simplified Eq. (37). The corrected moment equals the derivative of the potential (25) and the "
+            "Pinocchio torque with the spring applied as a two-point force between S2 and S4."
+        ),
+        test="tests/test_springs.py::test_linear_spring_torque_is_the_derivative_of_its_potential",
+    ),
+    Erratum(
+        where="Eq. (38), static balance of the linear spring",
+        printed="l_o - l_und = 2 m_eq g l3 / (C k_ls)",
+        corrected="l_o - l_und = 2 m_eq g l3 l_o / (C k_ls)",
+        evidence=(
+            "Setting theta3 = 0 in Eq. (37) gives k_ls (l_o - l_und) C / (2 l_o) = m_eq g l3: the factor "
+            "l_o is missing in print (the printed form is not even dimensionally consistent). With "
+            "l_und / l_o = 0.6 the corrected form gives k_ls = 799.74 N/m, the paper's own 799.7 N/m; the "
+            "printed form would give 1904.4 N/m. Eq. (47) is consistent with the corrected form."
+        ),
+        test="tests/test_springs.py::test_printed_eq38_does_not_give_the_papers_stiffness",
+    ),
+    Erratum(
+        where="Eq. (44), natural period of the linear spring",
+        printed="T_n = 2 pi / sqrt(k_ls / (2 l_eq) (...))",
+        corrected="T_n = 2 pi / sqrt(k_ls / (2 I_eq) (...)) = 2 pi sqrt(I_eq / k_ls,eq) with Eq. (45)",
+        evidence="l_eq is the equivalent inertia I_eq (a typesetting slip); Eqs. (41), (45) give the same.",
+        test="tests/test_natural_motion.py::test_linear_period_is_eq41_with_the_eq45_stiffness",
+    ),
+    Erratum(
+        where="Section 5.3, k_ts and T_n",
+        printed="k_ts = 54.16 N m/rad, T_n = 1.1561 s",
+        corrected="k_ts = 54.166 N m/rad (Eq. 45), T_n = 1.15597 s (Eq. 41 with I_eq = 1.8334 kg m^2)",
+        evidence=(
+            "k_ls = 799.74 N/m and theta3n = -41.508 deg agree with print to its digits; k_ts = 54.1657 "
+            "is printed truncated. T_n from Eq. (41) with the printed parameters is 1.15597 s, 0.011 % "
+            "below the printed 1.1561 s; the printed value needs I_eq / k larger by 0.022 %, more than "
+            "rounding k_ts explains. The same offset appears in every period of Table 1 (ours are 0.003 "
+            "to 0.02 % below print), so the printed periods are trusted to 2e-4 s."
+        ),
+        test="tests/test_studies.py::test_section5_tuning",
+    ),
+    Erratum(
+        where="Table 1, theta3,0 = 1 deg",
+        printed="|min theta3,ts| = 1.0042 (+0.33 %), |min theta3,ls| = 1.0038 (+0.38 %)",
+        corrected="|min theta3,ts| = 1.0042 (+0.42 %), |min theta3,ls| = 0.9953 (-0.47 %)",
+        evidence=(
+            "1.0042 is +0.42 % of 1 deg, not +0.33 %. For LS, the Pinocchio model (locked J1, J2, J4, "
+            "spring as body forces) and the closed-form Eq. (39) agree to 1e-12 deg on 0.9953 deg, and "
+            "every other LS entry of the table is reproduced to its printed digits (4.884, 18.249). The "
+            "LS peak shift is nearly linear in the amplitude (-0.47, -2.31, -8.76 % at 1, 5, 20 deg), so "
+            "the printed +0.38 % (a peak above the linear one) contradicts the softening LS spring."
+        ),
+        test="tests/test_studies.py::test_table1",
+    ),
+    Erratum(
+        where="Section 5.3 and Fig. 6, payload range",
+        printed="T_n variations of -3.5 % to +27.0 % for m_p from 0 kg to 2 kg",
+        corrected="-3.47 % at m_p = 0 kg and +9.75 % at 2 kg; +27.0 % is reached at m_p = 4.99 kg",
+        evidence=(
+            "Eq. (41) with I_eq = k_T4 of Eq. (17) and the spring tuned at m_p = 0.5 kg: I_eq grows by "
+            "l3^2 = 0.25 kg m^2 per kg of payload, so T_n(2 kg) / T_n(0.5 kg) = sqrt(2.2084 / 1.8334) = "
+            "1.0975. The quoted +27.0 % needs m_p = 4.99 kg: the figure most likely spans 0-5 kg."
+        ),
+        test="tests/test_studies.py::test_fig6_payload_range",
+    ),
+    Erratum(
+        where="Section 6, joint angles of the square centre C",
+        printed="theta1C = -45 deg, theta2C = 90 deg, theta3C = 11.537 deg for C = (0.707, 0, 0.300) m",
+        corrected=(
+            "at z_C = 0.300 m: theta1C = -43.851 deg, theta2C = 88.848 deg (theta3C = 11.537 deg as printed)"
+        ),
+        evidence=(
+            "Eq. (2) at z = 0.300 m gives theta3 = asin(0.2) = 11.537 deg and a shorter horizontal forearm "
+            "l3 cos(theta3) = 0.490 m, hence theta2 = 88.85 deg. The printed -45 / 90 deg are the angles "
+            "(-45.009, 90.017 deg) of C at the mid-stroke height z = l0 - l5 = 0.4 m (theta3 = 0), "
+            "around which the trajectory oscillates."
+        ),
+        test="tests/test_studies.py::test_square_centre_angles",
+    ),
+]
+
+
+def markdown() -> str:
+    """The errata as the Markdown of ``docs/errata.md``."""
+    lines = [
+        "# Errata of the paper",
+        "",
+        "Bruzzone, Verotti, Fanghella, *Dynamic model and performance assessment of the natural motion "
+        "of a SCARA-like manipulator in pick-and-place tasks*.",
+        "",
+        "Pinocchio is the referee: where a printed equation or value disagrees with the Pinocchio model "
+        "of the robot, the corrected form below is what `rr4rr_pin` uses. Generated from "
+        "`rr4rr_pin.paper_errata.py` (`python -m rr4rr_pin.paper_errata > docs/errata.md`).",
+        "",
+    ]
+    for i, e in enumerate(ERRATA, 1):
+        lines += [
+            f"## {i}. {e.where}",
+            "",
+            f"- **Printed:** `{e.printed}`",
+            f"- **Corrected:** `{e.corrected}`",
+            f"- **Evidence:** {e.evidence}",
+            f"- **Test:** `{e.test}`",
+            "",
+        ]
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    print(markdown(), end="")

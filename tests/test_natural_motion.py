@@ -1,0 +1,80 @@
+import math
+
+import numpy as np
+import pytest
+
+from rr4rr_pin import ParameterError, RobotParams
+from rr4rr_pin.natural_motion import (
+    LockedFourBar,
+    free_vibration,
+    natural_period,
+    period_vs_payload,
+    static_equilibrium,
+)
+from rr4rr_pin.springs import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
+
+P = RobotParams()
+LS = LinearSpring.from_length_ratio(P, 0.6)
+TS = TorsionalSpring(LS.equivalent_stiffness(), -0.72)
+
+
+def test_linear_period_is_eq41_with_the_eq45_stiffness():
+    k = LS.equivalent_stiffness()
+    i_eq = 1.8334  # Eq. (17) with the Section 6 values
+    assert natural_period(P, LS) == pytest.approx(2 * math.pi * math.sqrt(i_eq / k), rel=1e-12)
+
+
+@pytest.mark.parametrize("spring", [TS, LS], ids=["TS", "LS"])
+@pytest.mark.parametrize("angle", [1.0, 20.0])
+def test_three_models_agree(robot, spring, angle):
+    theta0 = math.radians(angle)
+    pin_run = free_vibration(P, spring, theta0, robot=robot)
+    ode_run = free_vibration(P, spring, theta0, model="nonlinear")
+    lin_run = free_vibration(P, spring, theta0, model="linear")
+    assert np.abs(pin_run.theta3 - ode_run.theta3).max() < 1e-9  # two integrations at rtol 1e-10
+    assert pin_run.period == pytest.approx(ode_run.period, abs=1e-9)
+    # the linear model: the same within the nonlinearity, O(amplitude^2) in the period
+    assert lin_run.period == pytest.approx(natural_period(P, spring), abs=1e-12)
+    assert abs(pin_run.period / lin_run.period - 1) < (1e-4 if angle == 1.0 else 0.02)
+
+
+def test_pinocchio_free_vibration_conserves_energy_and_keeps_the_loop_closed(robot):
+    run = free_vibration(P, LS, math.radians(20), periods=10, robot=robot)
+    assert run.energy_drift < 1e-8
+    assert run.closure_residual < 1e-9
+    assert len(run.turning_times) >= 19
+
+
+def test_locked_four_bar_holds_j1_j2_j4(robot):
+    bar = LockedFourBar(robot, LS, held=(0.3, -0.5, 1.0))
+    assert bar.model.nq == 3  # J3 and the two passive pivots
+    # with J1, J2 held the crank sees I_eq and the simplified Eq. (39)
+    from rr4rr_pin import constants
+
+    theta, rate = 0.2, 0.7
+    expected = (constants(P).m_eq * P.g * P.l3 * math.cos(theta) - LS.torque(P, theta)) / constants(P).I_eq
+    assert bar.acceleration(theta, rate) == pytest.approx(expected, abs=1e-10)
+
+
+def test_static_equilibrium():
+    assert static_equilibrium(P, LinearSpring.tuned(P, 1.0)) == pytest.approx(0.0, abs=1e-14)
+    heavier = P.with_payload(1.5)
+    theta_e = static_equilibrium(heavier, TorsionalSpring.tuned(P, 1.0))
+    assert theta_e > 0  # a heavier payload sinks the arm
+    with pytest.raises(ParameterError, match="exact balancing"):
+        static_equilibrium(P, ExactBalancing())
+    with pytest.raises(ParameterError, match="WB has no static equilibrium in the J3 range"):
+        natural_period(P, WithoutBalancing())
+
+
+def test_period_grows_with_payload():
+    periods = period_vs_payload(P, LS, [0.0, 0.5, 1.0, 2.0])
+    assert np.all(np.diff(periods) > 0)
+    assert periods[1] == pytest.approx(natural_period(P, LS), rel=1e-12)
+
+
+def test_bad_release_angle():
+    with pytest.raises(ParameterError, match=r"theta3_0 = 40 deg is outside the J3 range \[-35, 35\] deg"):
+        free_vibration(P, LS, math.radians(40), model="nonlinear")
+    with pytest.raises(ParameterError, match="model must be 'pinocchio', 'nonlinear' or 'linear'"):
+        free_vibration(P, LS, 0.1, model="euler")
