@@ -9,9 +9,29 @@ from importlib.metadata import PackageNotFoundError, version
 
 from .closed_form import DynamicConstants, constants, gravity_torque, tau3_simplified, torques
 from .errors import JointLimitError, ParameterError, Rr4rrError, ShapeError, UnreachableError
-from .kinematics import NearSingularWarning, check_joint_limits, fk, ik, jacobian, vertical_range
+from .indexes import change_pct, ice, ice_per_actuator, mechanical_power, percent_of, tau3_max
+from .kinematics import (
+    NearSingularWarning,
+    check_joint_limits,
+    fk,
+    ik,
+    jacobian,
+    jacobian_derivative,
+    vertical_range,
+)
 from .model import Robot
+from .natural_motion import (
+    FreeResponse,
+    LockedFourBar,
+    free_vibration,
+    natural_period,
+    period_vs_payload,
+    static_equilibrium,
+)
 from .params import RobotParams
+from .springs import Balancing, ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
+from .tasks import TaskResult, simplified_tau3, simulate
+from .trajectories import Move, Trajectory, radial_task, sample, square_task, waypoint_task
 from .urdf import urdf_text, write_urdf
 from .workspace import Workspace, rr4rr_workspace, scara_workspace, vertical_section, workspace_volume
 
@@ -21,7 +41,34 @@ except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0+unknown"
 
 __all__ = [
+    "Balancing",
     "DynamicConstants",
+    "ExactBalancing",
+    "FreeResponse",
+    "LinearSpring",
+    "LockedFourBar",
+    "Move",
+    "TaskResult",
+    "TorsionalSpring",
+    "Trajectory",
+    "WithoutBalancing",
+    "change_pct",
+    "free_vibration",
+    "ice",
+    "ice_per_actuator",
+    "jacobian_derivative",
+    "mechanical_power",
+    "natural_period",
+    "percent_of",
+    "period_vs_payload",
+    "radial_task",
+    "sample",
+    "simplified_tau3",
+    "simulate",
+    "square_task",
+    "static_equilibrium",
+    "tau3_max",
+    "waypoint_task",
     "JointLimitError",
     "NearSingularWarning",
     "ParameterError",

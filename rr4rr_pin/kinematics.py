@@ -90,6 +90,38 @@ def jacobian(params: RobotParams, theta: ArrayLike) -> np.ndarray:
     return unbatch(jac, single)
 
 
+def jacobian_derivative(params: RobotParams, theta: ArrayLike, theta_d: ArrayLike) -> np.ndarray:
+    """Time derivative of the Jacobian of Eq. (3) along a motion, for ``xdd = J qdd + Jd qd``.
+
+    Args:
+        params: robot parameters.
+        theta: joint angles [rad], shape (4,) or (N, 4).
+        theta_d: joint velocities [rad/s], same shape.
+
+    Returns:
+        ``dJ/dt`` [m/(rad s) for the first three rows, 0 for the last], (4, 4) or (N, 4, 4).
+    """
+    q, single = as_samples(theta, "theta")
+    qd, _ = as_samples(theta_d, "theta_d")
+    t1, t2, t3, _ = q.T
+    d1, d2, d3, _ = qd.T
+    d12 = d1 + d2
+    l1, l3 = params.l1, params.l3
+    s1, c1, s12, c12 = np.sin(t1), np.cos(t1), np.sin(t1 + t2), np.cos(t1 + t2)
+    s3, c3 = np.sin(t3), np.cos(t3)
+    jd = np.zeros((q.shape[0], 4, 4))
+    common_x = -l3 * (-s3 * d3 * s12 + c3 * c12 * d12)
+    common_y = l3 * (-s3 * d3 * c12 - c3 * s12 * d12)
+    jd[:, 0, 0] = -l1 * c1 * d1 + common_x
+    jd[:, 0, 1] = common_x
+    jd[:, 0, 2] = -l3 * (c3 * d3 * c12 - s3 * s12 * d12)
+    jd[:, 1, 0] = -l1 * s1 * d1 + common_y
+    jd[:, 1, 1] = common_y
+    jd[:, 1, 2] = -l3 * (c3 * d3 * s12 + s3 * c12 * d12)
+    jd[:, 2, 2] = l3 * s3 * d3
+    return unbatch(jd, single)
+
+
 def check_joint_limits(params: RobotParams, theta: ArrayLike, tol: float = 1e-12) -> None:
     """Raise :class:`JointLimitError` if a joint angle leaves its range.
 

@@ -81,6 +81,13 @@ class Robot:
         self.ee_frame = self.model.getFrameId(EE_FRAME)
         self.affine_map = self._check_affine_map()
         self._fd: ConstrainedDynamics | None = None
+        self._payload_variants: dict[float, Robot] = {self.params.m_p: self}
+
+    def with_payload(self, m_p: float) -> Robot:
+        """The same robot carrying payload ``m_p`` [kg] (built once, then cached)."""
+        if m_p not in self._payload_variants:
+            self._payload_variants[m_p] = Robot(self.params.with_payload(m_p))
+        return self._payload_variants[m_p]
 
     # ------------------------------------------------------------------ coordinates
     def closed_configuration(self, theta: ArrayLike, guess: ArrayLike | None = None) -> np.ndarray:

@@ -17,6 +17,8 @@ import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from .natural_motion import FreeResponse  # noqa: E402
+from .tasks import TaskResult  # noqa: E402
+from .trajectories import Trajectory  # noqa: E402
 from .workspace import Workspace  # noqa: E402
 
 COLORS = {"WB": "0.4", "EB": "tab:green", "TS": "tab:red", "LS": "tab:blue", "lin": "k"}
@@ -110,5 +112,69 @@ def fig12_elastic_moments(
     ax.set(xlabel="$\\theta_3$ [deg]", ylabel="moment [N m]", title="Elastic and gravity moments on J3")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    return fig
+
+
+def trajectory_figure(tr: Trajectory, title: str) -> Figure:
+    """Figs. 7 and 13: the path in 3-D and plan view, external and internal coordinates versus time."""
+    fig = plt.figure(figsize=(13, 3.8))
+    ax3 = fig.add_subplot(1, 4, 1, projection="3d")
+    ax3.plot(tr.x[:, 0], tr.x[:, 1], tr.x[:, 2], color="k")
+    ax3.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title="path")
+    ax2 = fig.add_subplot(1, 4, 2)
+    ax2.plot(tr.x[:, 0], tr.x[:, 1], color="k")
+    ax2.set(xlabel="x [m]", ylabel="y [m]", title="plan view", aspect="equal")
+    axx = fig.add_subplot(1, 4, 3)
+    for j, name in enumerate(("x [m]", "y [m]", "z [m]")):
+        axx.plot(tr.t, tr.x[:, j], label=name)
+    axx.set(xlabel="t [s]", ylabel="external coordinates [m]", title="external coordinates")
+    axx.legend(fontsize=8)
+    axq = fig.add_subplot(1, 4, 4)
+    for j in range(4):
+        axq.plot(tr.t, np.degrees(tr.q[:, j]), label=f"$\\theta_{j + 1}$")
+    axq.set(xlabel="t [s]", ylabel="joint angles [deg]", title="internal coordinates")
+    axq.legend(fontsize=8)
+    for ax in (ax2, axx, axq):
+        ax.grid(alpha=0.3)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def fig8_torques(results: Mapping[str, TaskResult], title: str) -> Figure:
+    """Fig. 8: tau1..tau4 [N m] over the cycle; tau3 for every balancing case."""
+    fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex=True)
+    any_result = next(iter(results.values()))
+    t = any_result.trajectory.t
+    for j, ax in enumerate(axes.flat):
+        if j == 2:
+            for label, r in results.items():
+                ax.plot(t, r.tau[:, 2], color=COLORS[label], label=label)
+            ax.legend(fontsize=8)
+        else:
+            ax.plot(t, any_result.tau[:, j], color="k")
+        ax.set(ylabel=f"$\\tau_{j + 1}$ [N m]")
+        ax.grid(alpha=0.3)
+    for ax in axes[1]:
+        ax.set(xlabel="t [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def tau3_comparison(curves: Mapping[str, tuple[np.ndarray, np.ndarray, str, str]], title: str) -> Figure:
+    """Figs. 9, 10, 11, 20: tau3 [N m] versus time, one curve per entry.
+
+    Args:
+        curves: ``{legend: (t, tau3, color, linestyle)}``.
+        title: the figure title.
+    """
+    fig, ax = plt.subplots(figsize=(9, 4))
+    for legend, (t, tau3, color, style) in curves.items():
+        ax.plot(t, tau3, style, color=color, label=legend, lw=1.3)
+    ax.set(xlabel="t [s]", ylabel="$\\tau_3$ [N m]", title=title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=3)
     fig.tight_layout()
     return fig

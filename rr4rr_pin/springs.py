@@ -369,15 +369,20 @@ class LinearSpring(Balancing):
         p2_local = model.frames[s2].placement.translation
         p4_local = model.frames[s4].placement.translation
         out = np.zeros((q.shape[0], model.njoints, 6))
+        rot2, rot4 = np.empty((len(q), 3, 3)), np.empty((len(q), 3, 3))
+        pos2, pos4 = np.empty((len(q), 3)), np.empty((len(q), 3))
         for i, qi in enumerate(q):
-            pin.framesForwardKinematics(model, data, qi)
-            p2, p4 = data.oMf[s2].translation, data.oMf[s4].translation
-            d = float(np.linalg.norm(p2 - p4))
-            force = self.k_ls * (d - self.l_und) * (p2 - p4) / d  # on L4 at S4 [N], world axes
-            f4 = data.oMi[j4].rotation.T @ force
-            f2 = -(data.oMi[j2].rotation.T @ force)
-            out[i, j4, :3], out[i, j4, 3:] = f4, np.cross(p4_local, f4)
-            out[i, j2, :3], out[i, j2, 3:] = f2, np.cross(p2_local, f2)
+            pin.forwardKinematics(model, data, qi)
+            m2, m4 = data.oMi[j2], data.oMi[j4]
+            rot2[i], rot4[i], pos2[i], pos4[i] = m2.rotation, m4.rotation, m2.translation, m4.translation
+        p2 = pos2 + rot2 @ p2_local  # world positions of S2 and S4 [m]
+        p4 = pos4 + rot4 @ p4_local
+        d = np.linalg.norm(p2 - p4, axis=1, keepdims=True)
+        force = self.k_ls * (d - self.l_und) * (p2 - p4) / d  # on L4 at S4 [N], world axes
+        f4 = np.einsum("nji,nj->ni", rot4, force)
+        f2 = -np.einsum("nji,nj->ni", rot2, force)
+        out[:, j4, :3], out[:, j4, 3:] = f4, np.cross(p4_local, f4)
+        out[:, j2, :3], out[:, j2, 3:] = f2, np.cross(p2_local, f2)
         return out
 
 

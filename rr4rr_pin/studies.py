@@ -15,11 +15,22 @@ from scipy.optimize import brentq
 
 from . import plots
 from .closed_form import torques
+from .indexes import change_pct
 from .model import Robot
 from .natural_motion import FreeResponse, free_vibration, natural_period, period_vs_payload
 from .params import RobotParams
+from .plots import COLORS
 from .results import Entry, StudyResult, compared
-from .springs import LinearSpring, TorsionalSpring, gravity_moment
+from .springs import (
+    Balancing,
+    ExactBalancing,
+    LinearSpring,
+    TorsionalSpring,
+    WithoutBalancing,
+    gravity_moment,
+)
+from .tasks import simplified_tau3, simulate
+from .trajectories import radial_task, sample, square_task
 from .workspace import rr4rr_workspace, scara_workspace, vertical_section, workspace_volume
 
 #: Number of random states of the closed-form vs Pinocchio validation.
@@ -164,19 +175,121 @@ def _payload_for_change(params: RobotParams, spring: LinearSpring, ref: float, c
     return float(brentq(lambda m: period_vs_payload(params, spring, [m])[0] / ref - 1 - change, 0.0, 50.0))
 
 
-def payload_tuning_study(robot: Robot) -> StudyResult:
-    """Section 10: springs tuned for Tn = 1 s with a 1 kg payload, and Tn without payload."""
-    loaded = robot.params.with_payload(1.0)
-    ts, ls = TorsionalSpring.tuned(loaded, 1.0), LinearSpring.tuned(loaded, 1.0)
+def tasks_study(robot: Robot) -> StudyResult:
+    """Sections 6-8: trajectories S and R (Figs. 7, 13) and the torques of Figs. 8-11."""
+    p = robot.params
+    out = StudyResult()
+    square = sample(p, square_task(1.0), label="S")
+    radial = sample(p, radial_task(1.0), label="R")
+    out.figures["fig07_trajectory_S"] = plots.trajectory_figure(square, "Trajectory S, T_vert = 1 s")
+    out.figures["fig13_trajectory_R"] = plots.trajectory_figure(radial, "Trajectory R, T_vert = 1 s")
+    worst = 0.0
+    devices: list[Balancing] = [WithoutBalancing(), ExactBalancing(), *_springs(p, 1.0).values()]
+    for tr in (square, radial):
+        for device in devices:
+            a, b = simulate(robot, tr, device), simulate(robot, tr, device, "closed_form")
+            worst = max(worst, float(np.abs(a.tau - b.tau).max()))
+    out.validation["task_pinocchio_vs_closed_form_max_Nm"] = worst
+
+    base: dict[str, Balancing] = {"WB": WithoutBalancing(), "EB": ExactBalancing()}
+    fig8 = {k: simulate(robot, square, b) for k, b in base.items()}
+    fig8 |= {k: simulate(robot, square, b) for k, b in _springs(p, 0.7).items()}
+    out.figures["fig08_torques"] = plots.fig8_torques(fig8, "Trajectory S, T_vert = 1 s, T_n = 0.7 s")
+    for k in ("WB", "EB", "TS", "LS"):
+        out.entries.append(
+            Entry(
+                f"fig8.tau3max.{k}", f"tau3,max, S, T_vert = 1 s, T_n = 0.7 s, {k}", "N m", fig8[k].tau3_max
+            )
+        )
+
+    for name, stop in (("fig09", 0.0), ("fig11", 0.2)):
+        tr = square if stop == 0.0 else sample(p, square_task(1.0, stop), label="S")
+        eb = simulate(robot, tr, ExactBalancing())
+        curves = {"EB": (tr.t, eb.tau[:, 2], COLORS["EB"], "-")}
+        for tn, style in zip(FIG12_PERIODS, ("--", "-", "-."), strict=True):
+            for k, device in _springs(p, tn).items():
+                r = simulate(robot, tr, device)
+                curves[f"{k}, T_n = {tn:g} s"] = (tr.t, r.tau[:, 2], COLORS[k], style)
+                out.entries.append(
+                    Entry(
+                        f"{name[:3]}{name[4:]}.tau3max.{k}.{tn:g}",
+                        f"tau3,max, S, T_stop = {stop:g} s, T_n = {tn:g} s, {k}",
+                        "N m",
+                        r.tau3_max,
+                    )
+                )
+        out.entries.append(
+            Entry(
+                f"{name[:3]}{name[4:]}.tau3max.EB",
+                f"tau3,max, S, T_stop = {stop:g} s, EB",
+                "N m",
+                eb.tau3_max,
+            )
+        )
+        title = f"tau3, trajectory S, T_vert = 1 s, T_stop = {stop:g} s"
+        out.figures[f"{name}_tau3_T_stop_{stop:g}"] = plots.tau3_comparison(curves, title)
+
+    curves = {}
+    for k, spring in _springs(p, 0.7).items():
+        full = simulate(robot, square, spring).tau[:, 2]
+        simple = simplified_tau3(robot, square, spring)
+        curves[f"{k} complete (Eqs. 24/28)"] = (square.t, full, COLORS[k], "-")
+        curves[f"{k} simplified (Eqs. 33/37)"] = (square.t, simple, COLORS[k], "--")
+        out.entries.append(
+            Entry(
+                f"fig10.max_diff.{k}",
+                f"max |complete - simplified tau3|, {k}, T_n = 0.7 s",
+                "N m",
+                float(np.abs(full - simple).max()),
+            )
+        )
+    out.figures["fig10_complete_vs_simplified"] = plots.tau3_comparison(
+        curves, "tau3, T_n = 0.7 s, T_vert = 1 s"
+    )
+    return out
+
+
+def _springs(params: RobotParams, tn: float) -> dict[str, Balancing]:
+    return {"TS": TorsionalSpring.tuned(params, tn), "LS": LinearSpring.tuned(params, tn)}
+
+
+#: Section 10: tuning payload [kg] and natural period [s]; the payload per phase of S [kg].
+SEC10_PAYLOAD, SEC10_TN, SEC10_SCHEDULE = 1.0, 1.0, (0.0, 1.0, 0.0, 1.0)
+
+
+def payload_study(robot: Robot) -> StudyResult:
+    """Section 10 and Fig. 20: springs tuned with a 1 kg payload, S with a variable payload."""
+    loaded = robot.params.with_payload(SEC10_PAYLOAD)
+    ts, ls = TorsionalSpring.tuned(loaded, SEC10_TN), LinearSpring.tuned(loaded, SEC10_TN)
     empty = robot.params.with_payload(0.0)
+    tn0 = float(period_vs_payload(empty, ls, [0.0])[0])
     out = StudyResult()
     out.entries += [
         compared("sec10.k_ts", ts.k_ts),
         compared("sec10.theta3n", ts.theta3n),
         compared("sec10.k_ls", ls.k_ls),
         compared("sec10.l_und", ls.l_und),
-        compared("sec10.Tn0", float(period_vs_payload(empty, ls, [0.0])[0])),
+        compared("sec10.Tn0", tn0),
     ]
+    t_mean = 0.5 * (tn0 + SEC10_TN)
+    by_phase = [tn0 if m == 0.0 else SEC10_TN for m in SEC10_SCHEDULE]
+    for name, t_vert in (("fig20a", t_mean), ("fig20b", by_phase)):
+        tr = sample(robot.params, square_task(t_vert, payload=list(SEC10_SCHEDULE)), label="S")
+        res = {d.label: simulate(robot, tr, d) for d in (ExactBalancing(), ts, ls)}
+        eb = res["EB"].tau3_max
+        out.entries += [
+            compared(f"{name}.ts_vs_eb_pct", change_pct(res["TS"].tau3_max, eb)),
+            compared(f"{name}.ls_vs_eb_pct", change_pct(res["LS"].tau3_max, eb)),
+        ]
+        if name == "fig20a":
+            out.entries += [compared("fig20a.T_vert", t_mean), compared("fig20a.cycle", tr.duration)]
+        else:
+            out.entries.append(Entry("fig20b.cycle", "cycle time, T_vert by phase", "s", tr.duration))
+        curves = {k: (tr.t, r.tau[:, 2], COLORS[k], "-") for k, r in res.items()}
+        label = f"T_vert = {t_mean:.4f} s" if name == "fig20a" else "T_vert by phase"
+        out.figures[f"{name}_variable_payload"] = plots.tau3_comparison(
+            curves, f"tau3, S, variable payload, {label}"
+        )
     return out
 
 
@@ -185,5 +298,6 @@ STUDIES: list[tuple[str, Callable[[Robot], StudyResult]]] = [
     ("Kinematics and workspace (Sections 2-3)", kinematics_study),
     ("Closed form vs Pinocchio (Section 4)", validation_study),
     ("Natural motion (Section 5)", natural_motion_study),
-    ("Tuning for a variable payload (Section 10)", payload_tuning_study),
+    ("Pick-and-place torques (Sections 6-8)", tasks_study),
+    ("Variable payload (Section 10)", payload_study),
 ]

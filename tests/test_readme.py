@@ -10,8 +10,9 @@ README = (ROOT / "README.md").read_text()
 def test_python_example_runs():
     blocks = re.findall(r"```python\n(.*?)```", README, re.S)
     assert blocks
-    for block in blocks:
-        exec(compile(block, "README.md", "exec"), {})
+    namespace: dict = {}
+    for block in blocks:  # the blocks build on each other, as a reader runs them
+        exec(compile(block, "README.md", "exec"), namespace)
 
 
 def test_ci_runs_the_readme_test_command():

@@ -89,9 +89,24 @@ def test_fig6_payload_range(natural):
     assert natural["fig6.payload_for_27pct"].computed == pytest.approx(4.99, abs=0.01)
 
 
-def test_section10_tuning(robot):
-    from rr4rr_pin.studies import payload_tuning_study
+@pytest.fixture(scope="module")
+def payload(robot):
+    from rr4rr_pin.studies import payload_study
 
-    entries = {e.id: e for e in payload_tuning_study(robot).entries}
+    return {e.id: e for e in payload_study(robot).entries}
+
+
+def test_section10_tuning(payload):
+    entries = payload
     for key in ("sec10.k_ts", "sec10.theta3n", "sec10.k_ls", "sec10.l_und", "sec10.Tn0"):
         assert entries[key].computed == pytest.approx(paper_value(key), abs=printed_digits(key)), key
+
+
+def test_fig20_variable_payload(payload):
+    for key in ("fig20a.ts_vs_eb_pct", "fig20a.ls_vs_eb_pct", "fig20b.ts_vs_eb_pct", "fig20b.ls_vs_eb_pct"):
+        assert payload[key].computed == pytest.approx(paper_value(key), abs=0.3), key
+    assert payload["fig20a.T_vert"].computed == pytest.approx(paper_value("fig20a.T_vert"), abs=5e-5)
+    assert payload["fig20a.cycle"].computed == pytest.approx(paper_value("fig20a.cycle"), abs=5e-4)
+    assert payload["fig20b.cycle"].computed == pytest.approx(
+        paper_value("fig20a.cycle"), abs=5e-4
+    )  # same cycle

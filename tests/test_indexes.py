@@ -1,0 +1,37 @@
+import numpy as np
+import pytest
+
+from rr4rr_pin.indexes import change_pct, ice, ice_per_actuator, mechanical_power, percent_of, tau3_max
+from rr4rr_pin.springs import LinearSpring, TorsionalSpring
+from rr4rr_pin.tasks import simulate
+from rr4rr_pin.trajectories import radial_task, sample, square_task
+
+
+def test_ice_known_answer():
+    """tau = sin t, qd = 1 on [0, 2 pi]: only the half with positive power counts, int sin^2 = pi / 2."""
+    t = np.linspace(0, 2 * np.pi, 200001)
+    tau = np.zeros((len(t), 4))
+    tau[:, 0] = np.sin(t)
+    qd = np.ones_like(tau)
+    assert ice(t, tau, qd) == pytest.approx(np.pi / 2, rel=1e-8)
+    # at rest (qd = 0) every torque costs: stop phases count
+    assert ice_per_actuator(t, tau, np.zeros_like(tau))[0] == pytest.approx(np.pi, rel=1e-8)
+    assert np.array_equal(mechanical_power(tau, qd), tau)
+
+
+def test_peak_and_percentages():
+    tau = np.array([[0, 0, 3.0, 0], [0, 0, -5.0, 0]])
+    assert tau3_max(tau) == 5.0
+    assert percent_of(2.0, 8.0) == 25.0
+    assert change_pct(3.0, 4.0) == -25.0
+
+
+@pytest.mark.parametrize("stop", [0.0, 0.2])
+@pytest.mark.parametrize("make", [square_task, radial_task], ids=["S", "R"])
+def test_ice_converges_with_the_time_step(robot, make, stop):
+    """Halving the step from 1 ms changes ICE by less than 0.1 %."""
+    p = robot.params
+    for spring in (TorsionalSpring.tuned(p, 0.7), LinearSpring.tuned(p, 1.6)):
+        coarse = simulate(robot, sample(p, make(1.0, stop), dt=1e-3), spring, "closed_form").ice
+        fine = simulate(robot, sample(p, make(1.0, stop), dt=5e-4), spring, "closed_form").ice
+        assert abs(coarse / fine - 1) < 1e-3

@@ -1,0 +1,71 @@
+import numpy as np
+import pytest
+
+from rr4rr_pin.springs import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
+from rr4rr_pin.tasks import simplified_tau3, simulate
+from rr4rr_pin.trajectories import radial_task, sample, square_task
+
+
+@pytest.fixture(scope="module")
+def trajectories(robot):
+    p = robot.params
+    return {
+        "S": sample(p, square_task(1.0, 0.2)),
+        "R": sample(p, radial_task(0.8, 0.16)),
+        "S-payload": sample(p, square_task([0.934, 1.0, 0.934, 1.0], payload=[0, 1, 0, 1])),
+    }
+
+
+@pytest.mark.parametrize("name", ["S", "R", "S-payload"])
+def test_pinocchio_equals_closed_form_along_the_tasks(robot, trajectories, name):
+    p = robot.params
+    for device in (
+        WithoutBalancing(),
+        ExactBalancing(),
+        TorsionalSpring.tuned(p, 0.7),
+        LinearSpring.tuned(p, 1.2),
+    ):
+        a = simulate(robot, trajectories[name], device)
+        b = simulate(robot, trajectories[name], device, "closed_form")
+        assert np.abs(a.tau - b.tau).max() < 1e-9
+
+
+def test_balancing_changes_tau3_only(robot, trajectories):
+    tr = trajectories["S"]
+    wb = simulate(robot, tr, WithoutBalancing(), "closed_form")
+    ls = simulate(robot, tr, LinearSpring.tuned(robot.params, 1.0), "closed_form")
+    assert np.abs(wb.tau[:, [0, 1, 3]] - ls.tau[:, [0, 1, 3]]).max() == 0.0
+    assert np.abs(wb.tau[:, 2] - ls.tau[:, 2]).max() > 10
+
+
+def test_exact_balancing_needs_no_torque_at_rest(robot, trajectories):
+    tr = trajectories["S"]
+    eb = simulate(robot, tr, ExactBalancing())
+    assert np.abs(eb.tau[~tr.moving, 2]).max() < 1e-12
+    ts = simulate(robot, tr, TorsionalSpring.tuned(robot.params, 1.0))
+    assert np.abs(ts.tau[~tr.moving, 2]).min() > 0.1  # natural balancing holds a torque in the stops
+
+
+def test_resonance_lowers_the_peak_torque(robot):
+    """Section 6: with T_n = T_vert the torque is much lower than with EB (Fig. 9)."""
+    p = robot.params
+    tr = sample(p, square_task(1.0))
+    eb = simulate(robot, tr, ExactBalancing(), "closed_form").tau3_max
+    for spring in (TorsionalSpring.tuned(p, 1.0), LinearSpring.tuned(p, 1.0)):
+        assert simulate(robot, tr, spring, "closed_form").tau3_max < 0.25 * eb
+
+
+def test_simplified_tau3_is_close_but_not_equal(robot, trajectories):
+    """Fig. 10: the simplified Eqs. (33)/(37) miss the J1, J2 inertial effects only."""
+    tr = trajectories["S"]
+    spring = TorsionalSpring.tuned(robot.params, 0.7)
+    full = simulate(robot, tr, spring).tau[:, 2]
+    diff = np.abs(full - simplified_tau3(robot, tr, spring))
+    assert 0.1 < diff.max() < 0.2 * np.abs(full).max()
+    assert diff[~tr.moving].max() < 1e-12  # at rest J1, J2 do not move
+
+
+def test_power_is_torque_times_velocity(robot, trajectories):
+    tr = trajectories["S"]
+    r = simulate(robot, tr, WithoutBalancing())
+    assert np.array_equal(r.power, r.tau * tr.qd)
