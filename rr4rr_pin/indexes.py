@@ -26,6 +26,45 @@ def mechanical_power(tau: ArrayLike, qd: ArrayLike) -> np.ndarray:
     return np.asarray(tau, dtype=float) * np.asarray(qd, dtype=float)
 
 
+def ice_integral(t: ArrayLike, tau: ArrayLike, qd: ArrayLike) -> np.ndarray:
+    """The integral of ``sigma tau^2`` over time for every column of ``tau`` [N^2 m^2 s].
+
+    Args:
+        t: sample times [s], (N,); an instant may appear twice (a jump).
+        tau: torques [N m], (N, ...) (e.g. (N, 4) actuators, or (N, K) candidate springs).
+        qd: joint velocities [rad/s], broadcastable to ``tau``.
+
+    Returns:
+        One integral per column, shape ``tau.shape[1:]``.
+    """
+    time = np.asarray(t, dtype=float)
+    torque = np.asarray(tau, dtype=float)
+    power = torque * np.asarray(qd, dtype=float)
+    sigma = power >= 0.0
+    step = np.diff(time)
+    weight = np.zeros(len(time))  # trapezoid weights: sum of the half steps around each sample
+    weight[:-1] += 0.5 * step
+    weight[1:] += 0.5 * step
+    counted = np.where(sigma, torque * torque, 0.0)
+    total = np.asarray(np.tensordot(weight, counted, axes=(0, 0)))
+    switch = np.nonzero(sigma[:-1] ^ sigma[1:])  # steps on which the power changes sign: few
+    if switch[0].size:
+        h = step[switch[0]]
+        p0, p1 = power[:-1][switch], power[1:][switch]
+        t0, t1 = torque[:-1][switch], torque[1:][switch]
+        frac = p0 / (p0 - p1)  # where P crosses 0 (p0 != p1: their signs differ)
+        tc = t0 + frac * (t1 - t0)
+        exact = np.where(
+            sigma[:-1][switch], 0.5 * h * frac * (t0**2 + tc**2), 0.5 * h * (1 - frac) * (tc**2 + t1**2)
+        )
+        naive = 0.5 * h * (counted[:-1][switch] + counted[1:][switch])
+        if torque.ndim == 1:
+            total = total + (exact - naive).sum()
+        else:
+            np.add.at(total, switch[1:], exact - naive)
+    return total
+
+
 def ice_per_actuator(t: ArrayLike, tau: ArrayLike, qd: ArrayLike) -> np.ndarray:
     """The terms of Eq. (48), one per actuator [N^2 m^2 s], (4,).
 
@@ -34,22 +73,7 @@ def ice_per_actuator(t: ArrayLike, tau: ArrayLike, qd: ArrayLike) -> np.ndarray:
         tau: actuator torques [N m], (N, 4).
         qd: joint velocities [rad/s], (N, 4).
     """
-    time = np.asarray(t, dtype=float)
-    torque = np.asarray(tau, dtype=float)
-    power = mechanical_power(torque, qd)
-    sigma = power >= 0.0
-    h = np.diff(time)[:, None]
-    sq = torque**2
-    full = 0.5 * h * (sq[:-1] + sq[1:])
-    switch = sigma[:-1] != sigma[1:]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        frac = np.where(switch, power[:-1] / (power[:-1] - power[1:]), 0.0)  # where P crosses 0
-    frac = np.clip(np.nan_to_num(frac), 0.0, 1.0)
-    crossing = (torque[:-1] + frac * (torque[1:] - torque[:-1])) ** 2
-    first = 0.5 * h * frac * (sq[:-1] + crossing)  # the part before the crossing
-    second = 0.5 * h * (1 - frac) * (crossing + sq[1:])
-    keep = np.where(switch, np.where(sigma[:-1], first, second), np.where(sigma[:-1], full, 0.0))
-    return keep.sum(axis=0)
+    return ice_integral(t, tau, qd)
 
 
 def ice(t: ArrayLike, tau: ArrayLike, qd: ArrayLike) -> float:

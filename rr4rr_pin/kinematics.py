@@ -90,6 +90,39 @@ def jacobian(params: RobotParams, theta: ArrayLike) -> np.ndarray:
     return unbatch(jac, single)
 
 
+def solve_jacobian(params: RobotParams, theta: ArrayLike, xdot: ArrayLike) -> np.ndarray:
+    """Solve ``J(theta) v = xdot`` for the joint rates ``v`` in closed form (Eq. 3).
+
+    The J3 row decouples (``zd = -l3 c3 v3``), the planar 2x2 block has the
+    determinant ``l1 l3 c3 sin(theta2)`` and ``v4 = thetad - v1 - v2``; this is
+    exact, and several times faster than a batched ``numpy.linalg.solve``.
+
+    Args:
+        params: robot parameters.
+        theta: joint angles [rad], (N, 4).
+        xdot: right-hand sides ``[x, y, z, theta]`` rates (or accelerations), (N, 4).
+
+    Returns:
+        Joint rates [rad/s] (or accelerations), (N, 4).
+    """
+    q, single = as_samples(theta, "theta")
+    b, _ = as_samples(xdot, "xdot")
+    t1, t2, t3, _ = q.T
+    l1, rho = params.l1, params.l3 * np.cos(t3)
+    s1, c1, s12, c12 = np.sin(t1), np.cos(t1), np.sin(t1 + t2), np.cos(t1 + t2)
+    s3 = np.sin(t3)
+    v3 = -b[:, 2] / rho
+    rx = b[:, 0] + params.l3 * s3 * c12 * v3  # move the J3 column to the right-hand side
+    ry = b[:, 1] + params.l3 * s3 * s12 * v3
+    det = l1 * rho * np.sin(t2)
+    j11, j12 = -l1 * s1 - rho * s12, -rho * s12
+    j21, j22 = l1 * c1 + rho * c12, rho * c12
+    v1 = (j22 * rx - j12 * ry) / det
+    v2 = (j11 * ry - j21 * rx) / det
+    out = np.column_stack((v1, v2, v3, b[:, 3] - v1 - v2))
+    return unbatch(out, single)
+
+
 def jacobian_derivative(params: RobotParams, theta: ArrayLike, theta_d: ArrayLike) -> np.ndarray:
     """Time derivative of the Jacobian of Eq. (3) along a motion, for ``xdd = J qdd + Jd qd``.
 

@@ -112,6 +112,31 @@ ERRATA: list[Erratum] = [
         test="tests/test_studies.py::test_fig6_payload_range",
     ),
     Erratum(
+        where="Section 9 and Fig. 19, benefits at T_vert = 0.4 s (not reproduced)",
+        printed=(
+            "ICE: about -51 % (R, no stops, TS and LS) to about -3 % (S, stops); "
+            "tau3,max: about -37 % (LS, no stops) to about -0.5 % (R, stops)"
+        ),
+        corrected=(
+            "computed at T_n = T_vert = 0.4 s: ICE R no stops -61.2 % (TS), -60.7 % (LS); S stops "
+            "-5.3 % (TS), -12.9 % (LS); tau3,max LS no stops -60.2 % (S), -61.6 % (R); R stops -0.9 % (TS), -9.1 % (LS)"
+        ),
+        evidence=(
+            "The small quoted values are matched by TS (-5.3 vs -3, -0.9 vs -0.5); the large ones are not "
+            "(-61 vs -51, -60 vs -37). Checked and ruled out: the time step (1 ms and 0.1 ms give the same "
+            "numbers to 0.1 point), ICE over J3 only (-72 %), ICE without the sign switch sigma (-61 %), the "
+            "grid (the sections are evaluated exactly at T_n = T_vert), the trajectory (S and R agree). The "
+            "dynamics is Pinocchio's and matches the closed form to 1e-12 N m; with EB the crank torque at "
+            "0.4 s is inertial (93 N m peak) and resonance cancels all but 8-15 N m of it, so a -37 % "
+            "reduction (LS peak near 46 N m) would need a residual torque three times larger than the "
+            "coupling of J1, J2 and the nonlinearity of theta3(t) produce. The cause in the paper's Simscape model is "
+            "unknown; every qualitative statement of Section 9 holds (tests/test_sweep.py). Also found: with "
+            "stop phases the minima over T_n move from T_n = T_vert to softer springs (up to +0.65 s), "
+            "because the stops reward a smaller static spring torque."
+        ),
+        test="tests/test_sweep.py::test_quoted_values_at_the_fastest_motion",
+    ),
+    Erratum(
         where="Section 6, joint angles of the square centre C",
         printed="theta1C = -45 deg, theta2C = 90 deg, theta3C = 11.537 deg for C = (0.707, 0, 0.300) m",
         corrected=(

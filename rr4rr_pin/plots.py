@@ -14,6 +14,7 @@ matplotlib.use("Agg")  # no screen needed; figures are written to files
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import xarray as xr  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from .natural_motion import FreeResponse  # noqa: E402
@@ -176,5 +177,65 @@ def tau3_comparison(curves: Mapping[str, tuple[np.ndarray, np.ndarray, str, str]
     ax.set(xlabel="t [s]", ylabel="$\\tau_3$ [N m]", title=title)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=3)
+    fig.tight_layout()
+    return fig
+
+
+def design_map(ds: xr.Dataset, trajectory: str, stop_ratio: float) -> Figure:
+    """Figs. 14-17: ICE and tau3,max [% of WB] over (T_n, T_vert) for TS (red), LS (blue), EB (green)."""
+    fig = plt.figure(figsize=(12, 5))
+    tn, tv = np.meshgrid(ds["T_n"].values, ds["T_vert"].values)
+    for k, index in enumerate(("ICE", "tau3max")):
+        ax = fig.add_subplot(1, 2, k + 1, projection="3d")
+        for label in ("TS", "LS", "EB"):
+            z = ds["pct_of_wb"].sel(
+                trajectory=trajectory, stop_ratio=stop_ratio, balancing=label, index=index
+            )
+            ax.plot_surface(tn, tv, z.values, color=COLORS[label], alpha=0.55, linewidth=0, label=label)
+        name = "ICE" if index == "ICE" else "$\\tau_{3,max}$"
+        ax.set(xlabel="$T_n$ [s]", ylabel="$T_{vert}$ [s]", zlabel=f"{name} [% of WB]", title=name)
+        ax.view_init(elev=25, azim=-130)
+        ax.legend(fontsize=8)
+    stops = "0 s" if stop_ratio == 0 else f"{stop_ratio:g} T_vert"
+    fig.suptitle(f"Trajectory {trajectory}, T_stop = {stops} (TS red, LS blue, EB green)")
+    fig.tight_layout()
+    return fig
+
+
+def fig18_thresholds(ds: xr.Dataset) -> Figure:
+    """Fig. 18: thresholds of convenience T_n(T_vert) between TS/LS and EB, for ICE and tau3,max."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6), sharey=True)
+    styles = {("S", 0.0): "-", ("S", 0.2): "--", ("R", 0.0): "-.", ("R", 0.2): ":"}
+    tv = ds["T_vert"].values
+    for ax, index in zip(axes, ("ICE", "tau3max"), strict=True):
+        for (traj, stop), style in styles.items():
+            for spring in ("TS", "LS"):
+                th = ds["threshold"].sel(trajectory=traj, stop_ratio=stop, spring=spring, index=index)
+                ax.plot(tv, th, style, color=COLORS[spring], label=f"{spring}, {traj}, stop {stop:g} T_vert")
+        ax.plot(tv, tv, color="0.6", lw=0.8, label="$T_n = T_{vert}$")
+        ax.set(xlabel="$T_{vert}$ [s]", title=f"threshold of convenience, {index}")
+        ax.grid(alpha=0.3)
+    axes[0].set(ylabel="$T_n$ [s]")
+    axes[1].legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    return fig
+
+
+def fig19_resonance(ds: xr.Dataset) -> Figure:
+    """Fig. 19: (TS - EB) and (LS - EB) at T_n = T_vert [percentage points of WB] versus T_vert."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    styles = {("S", 0.0): "-", ("S", 0.2): "--", ("R", 0.0): "-.", ("R", 0.2): ":"}
+    tv = ds["T_vert"].values
+    for ax, index in zip(axes, ("ICE", "tau3max"), strict=True):
+        for (traj, stop), style in styles.items():
+            for spring in ("TS", "LS"):
+                r = ds["resonance"].sel(trajectory=traj, stop_ratio=stop, spring=spring, index=index)
+                ax.plot(
+                    tv, r, style, color=COLORS[spring], label=f"{spring} - EB, {traj}, stop {stop:g} T_vert"
+                )
+        ax.axhline(0, color="k", lw=0.8)
+        ax.set(xlabel="$T_{vert}$ [s]", ylabel="difference [% of WB]", title=f"{index} at resonance")
+        ax.grid(alpha=0.3)
+    axes[1].legend(fontsize=6, ncol=2)
     fig.tight_layout()
     return fig

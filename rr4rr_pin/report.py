@@ -23,6 +23,7 @@ from .model import Robot
 from .paper_errata import ERRATA
 from .results import Entry, StudyResult
 from .studies import STUDIES
+from .sweep import save
 
 
 def run_studies(
@@ -73,6 +74,8 @@ def reproduce(out: str | Path = "results", progress: bool | None = None, robot: 
                 fig.savefig(tmp / f"{name}.png", dpi=110)
                 plt.close(fig)
                 figures.append((name, f"{name}.png"))
+            for name, dataset in result.data.items():
+                save(dataset, tmp / f"{name}.nc")
         entries += [Entry(f"validation.{k}", k.replace("_", " "), "", v) for k, v in validation.items()]
         (tmp / "results.json").write_text(json.dumps([e.to_dict() for e in entries], indent=2) + "\n")
         timings = [(title, seconds) for title, _, seconds in done]

@@ -62,3 +62,4 @@ class StudyResult:
     entries: list[Entry] = field(default_factory=list)
     figures: dict[str, Any] = field(default_factory=dict)
     validation: dict[str, float] = field(default_factory=dict)
+    data: dict[str, Any] = field(default_factory=dict)

@@ -207,7 +207,7 @@ class LinearSpring(Balancing):
                 f"attachment points give C = 2 (zS2 xS4 - xS2 zS4) = {self.C:.6g} m^2 <= 0: "
                 "the spring cannot lift the arm at theta3 = 0"
             )
-        self.check_range(RobotParams().theta3_range)
+        self.check_range(_PAPER_THETA3_RANGE)
 
     @classmethod
     def at(cls, params: RobotParams, k_ls: float, l_und: float) -> LinearSpring:
@@ -385,6 +385,8 @@ class LinearSpring(Balancing):
         out[:, j2, :3], out[:, j2, 3:] = f2, np.cross(p2_local, f2)
         return out
 
+
+_PAPER_THETA3_RANGE = RobotParams().theta3_range
 
 #: The balancing cases by their paper label.
 LABELS = ("WB", "EB", "TS", "LS")

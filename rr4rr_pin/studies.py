@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from concurrent.futures import Executor
 
 import numpy as np
 from scipy.optimize import brentq
@@ -29,6 +30,7 @@ from .springs import (
     WithoutBalancing,
     gravity_moment,
 )
+from .sweep import sweep
 from .tasks import simplified_tau3, simulate
 from .trajectories import radial_task, sample, square_task
 from .workspace import rr4rr_workspace, scara_workspace, vertical_section, workspace_volume
@@ -293,6 +295,53 @@ def payload_study(robot: Robot) -> StudyResult:
     return out
 
 
+def maps_study(robot: Robot, executor: Executor | str = "process") -> StudyResult:
+    """Section 9: the design maps of Figs. 14-17, thresholds (Fig. 18), resonance sections (Fig. 19)."""
+    ds = sweep(robot.params, executor=executor, progress=False)  # type: ignore[arg-type]
+    out = StudyResult()
+    out.data["sweep"] = ds
+    for fig, (traj, stop) in zip(
+        (14, 15, 16, 17), (("S", 0.0), ("S", 0.2), ("R", 0.0), ("R", 0.2)), strict=True
+    ):
+        out.figures[f"fig{fig}_map_{traj}_stop_{stop:g}"] = plots.design_map(ds, traj, stop)
+    out.figures["fig18_thresholds"] = plots.fig18_thresholds(ds)
+    out.figures["fig19_resonance"] = plots.fig19_resonance(ds)
+
+    def at(traj: str, stop: float, spring: str, index: str) -> float:
+        return float(
+            ds["resonance"].sel(trajectory=traj, stop_ratio=stop, spring=spring, index=index, T_vert=0.4)
+        )
+
+    note = "not reproduced: see docs/errata.md, Section 9"
+    for key, traj, stop, index in (
+        ("fig19.ice.R.nostop.0.4", "R", 0.0, "ICE"),
+        ("fig19.ice.S.stop.0.4", "S", 0.2, "ICE"),
+        ("fig19.tau3max.R.stop.0.4", "R", 0.2, "tau3max"),
+    ):
+        ts, ls = at(traj, stop, "TS", index), at(traj, stop, "LS", index)
+        out.entries.append(compared(key, ts, f"TS; LS gives {ls:.2f}. {note}"))
+    ls_s, ls_r = at("S", 0.0, "LS", "tau3max"), at("R", 0.0, "LS", "tau3max")
+    out.entries.append(
+        compared("fig19.tau3max.ls.nostop.0.4", ls_s, f"trajectory S; R gives {ls_r:.2f}. {note}")
+    )
+    resonance = ds["resonance"].sel(index="tau3max")
+    out.entries += [
+        Entry(
+            "fig19.ls_minus_eb_tau3max_worst",
+            "largest LS - EB tau3,max at resonance (all T_vert)",
+            "% of WB",
+            float(resonance.sel(spring="LS").max()),
+        ),
+        Entry(
+            "fig19.ts_minus_eb_tau3max_worst",
+            "largest TS - EB tau3,max at resonance (all T_vert)",
+            "% of WB",
+            float(resonance.sel(spring="TS").max()),
+        ),
+    ]
+    return out
+
+
 #: The studies ``rr4rr reproduce`` runs, in order, with a short title each.
 STUDIES: list[tuple[str, Callable[[Robot], StudyResult]]] = [
     ("Kinematics and workspace (Sections 2-3)", kinematics_study),
@@ -300,4 +349,5 @@ STUDIES: list[tuple[str, Callable[[Robot], StudyResult]]] = [
     ("Natural motion (Section 5)", natural_motion_study),
     ("Pick-and-place torques (Sections 6-8)", tasks_study),
     ("Variable payload (Section 10)", payload_study),
+    ("Design maps (Section 9)", maps_study),
 ]

@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .errors import JointLimitError, ParameterError, UnreachableError
-from .kinematics import ik, jacobian, jacobian_derivative
+from .kinematics import ik, jacobian_derivative, solve_jacobian
 from .params import RobotParams
 
 #: Defaults of the paper's tasks (Section 6).
@@ -244,10 +244,16 @@ def check_reachable(params: RobotParams, moves: Sequence[Move], elbow: int = 1) 
     Raises:
         UnreachableError: naming the waypoint (or the move's highest point) and why.
     """
-    for i, point in enumerate([moves[0].start] + [m.end for m in moves]):
+    points = [moves[0].start] + [m.end for m in moves]
+    tops = [np.add(np.add(m.start, m.end) / 2, (0, 0, m.rise, 0)) for m in moves]
+    try:  # one batched solve; only on failure look for the culprit
+        ik(params, np.array(points + tops, dtype=float), elbow=elbow)
+        return
+    except (UnreachableError, JointLimitError):
+        pass
+    for i, point in enumerate(points):
         _reach(params, point, elbow, f"waypoint {i} {list(point[:3])}")
-    for i, m in enumerate(moves):
-        top = np.add(np.add(m.start, m.end) / 2, (0, 0, m.rise, 0))
+    for i, top in enumerate(tops):
         _reach(params, tuple(top), elbow, f"the top of move {i} {top[:3].round(6).tolist()}")
 
 
@@ -318,9 +324,8 @@ def sample(
         q = ik(params, x, elbow=elbow)
     except (UnreachableError, JointLimitError) as err:
         raise UnreachableError(f"the path leaves the workspace: {err}") from None
-    jac = jacobian(params, q)
-    qd = np.linalg.solve(jac, xd[:, :, None])[:, :, 0]
+    qd = solve_jacobian(params, q, xd)
     jd = jacobian_derivative(params, q, qd)
-    qdd = np.linalg.solve(jac, (xdd - np.einsum("nij,nj->ni", jd, qd))[:, :, None])[:, :, 0]
+    qdd = solve_jacobian(params, q, xdd - np.einsum("nij,nj->ni", jd, qd))
     payloads = np.array([params.m_p if m.payload is None else m.payload for m in moves])[phase]
     return Trajectory(t, x, xd, xdd, q, qd, qdd, payloads, phase, moving, label)

@@ -1,0 +1,432 @@
+r"""Design maps over (T_n, T_vert): ICE and tau3,max of WB, EB, TS, LS (Section 9, Figs. 14-19).
+
+Speed by design: a balancing device changes only the crank torque, through an
+elastic moment that depends on :math:`\theta_3` alone:
+
+.. math::
+
+    \tau_3^{X}(t) = \tau_3^{WB}(t) + \tau_{3el}^{X}(\theta_3(t))
+
+So for each scenario (trajectory, stop ratio) and each :math:`T_{vert}` the
+robot dynamics is computed once (:class:`BaseDynamics`, Pinocchio by default,
+the closed form as cross-check) and every :math:`T_n` is a vectorized
+evaluation. For the tuned springs the elastic moment is linear in two
+:math:`T_n`-dependent constants: TS, :math:`k_{ts}\theta_3 + m_{eq} g l_3`
+(Eq. 34); LS, :math:`k_{ls}\,u/2 - k_{ls} l_{und}\,u/(2d)` with
+:math:`u = C c_3 - B s_3`, :math:`d = \overline{S_2S_4}` (Eq. 37).
+
+Thresholds of convenience (Fig. 18) are the roots in :math:`T_n` of
+``index_X(T_n) - index_EB``, bracketed on the grid and refined by Brent's
+method on the continuous function; resonance sections (Fig. 19) are evaluated
+exactly at :math:`T_n = T_{vert}`.
+
+The (scenario, :math:`T_{vert}`) tasks run on any
+``concurrent.futures.Executor``: by default a local process pool over the
+available cores; a ``dask.distributed`` client's ``client.get_executor()``
+runs the same sweep on a cluster.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from functools import cached_property, lru_cache
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+import xarray as xr
+from scipy.optimize import brentq
+from threadpoolctl import threadpool_limits
+from tqdm.auto import tqdm
+
+from .closed_form import torques
+from .errors import ParameterError
+from .indexes import ice_integral
+from .model import Robot
+from .params import RobotParams
+from .springs import LinearSpring, TorsionalSpring, gravity_moment
+from .trajectories import radial_task, sample, square_task
+
+#: The default grid of T_n and T_vert [s] (Figs. 14-17): 0.4 to 2.2 s by 0.05 s.
+DEFAULT_GRID = np.round(np.arange(0.4, 2.2 + 1e-9, 0.05), 10)
+TRAJECTORIES = ("S", "R")
+STOP_RATIOS = (0.0, 0.2)
+BALANCING = ("WB", "EB", "TS", "LS")
+SPRINGS = ("TS", "LS")
+INDEXES = ("ICE", "tau3max")
+#: Tolerance of the threshold roots [s].
+THRESHOLD_XTOL = 1e-10
+
+Method = Literal["pinocchio", "closed_form"]
+
+
+@dataclass(frozen=True)
+class BaseDynamics:
+    """The robot dynamics along one task without balancing, reused for every spring.
+
+    Attributes:
+        params: robot parameters.
+        t: sample times [s], (N,).
+        tau: WB actuator torques [N m], (N, 4).
+        qd: joint velocities [rad/s], (N, 4).
+        theta3: crank angle [rad], (N,).
+    """
+
+    params: RobotParams
+    t: np.ndarray
+    tau: np.ndarray
+    qd: np.ndarray
+    theta3: np.ndarray
+
+    @cached_property
+    def ice_fixed(self) -> float:
+        """ICE terms of J1, J2, J4, the same for every balancing device [N^2 m^2 s]."""
+        return float(ice_integral(self.t, self.tau[:, [0, 1, 3]], self.qd[:, [0, 1, 3]]).sum())
+
+    @cached_property
+    def _basis(self) -> dict[str, np.ndarray]:
+        """Time series the elastic moments are linear combinations of, (N, m) per device."""
+        p, th = self.params, self.theta3
+        geometry = LinearSpring.tuned(p, 1.0)  # any tuning: only the attachment geometry is used
+        u = geometry.C * np.cos(th) - geometry.B * np.sin(th)
+        ones = np.ones_like(th)
+        return {
+            "WB": np.zeros((len(th), 1)),
+            "EB": (gravity_moment(p) * np.cos(th))[:, None],
+            "TS": np.column_stack((th, ones)),
+            "LS": np.column_stack((0.5 * u, -0.5 * u / geometry.length(th))),
+        }
+
+    def _coefficients(self, balancing: str, T_n: np.ndarray) -> np.ndarray:
+        """Coefficients (m, K) of the basis for each natural period."""
+        if balancing in ("WB", "EB"):
+            return np.ones((1, len(T_n)))
+        if balancing in SPRINGS:
+            return np.column_stack([_spring_coefficients(self.params, balancing, float(x)) for x in T_n])
+        raise ParameterError(f"balancing must be one of {BALANCING}, got {balancing!r}")
+
+    def elastic_moment(self, balancing: str, T_n: Sequence[float] | np.ndarray) -> np.ndarray:
+        """Elastic moment of a device along the task [N m], (N, K) for K natural periods.
+
+        WB and EB do not depend on ``T_n``; their K columns are equal.
+        """
+        tn = np.atleast_1d(np.asarray(T_n, dtype=float))
+        return self._basis[balancing] @ self._coefficients(balancing, tn)
+
+    def indexes(self, balancing: str, T_n: Sequence[float] | np.ndarray) -> dict[str, np.ndarray]:
+        """``{"ICE": (K,), "tau3max": (K,)}`` of a device for each natural period."""
+        tau3 = self.tau[:, 2:3] + self.elastic_moment(balancing, T_n)
+        ice3 = ice_integral(self.t, tau3, self.qd[:, 2:3])
+        return {"ICE": self.ice_fixed + ice3, "tau3max": np.maximum(tau3.max(axis=0), -tau3.min(axis=0))}
+
+
+@lru_cache(maxsize=4096)
+def _spring_coefficients(params: RobotParams, balancing: str, T_n: float) -> tuple[float, float]:
+    """``(k_ts, m_eq g l3)`` of the tuned TS or ``(k_ls, k_ls l_und)`` of the tuned LS at ``T_n`` [s]."""
+    if balancing == "TS":
+        return TorsionalSpring.tuned(params, T_n).k_ts, gravity_moment(params)
+    spring = LinearSpring.tuned(params, T_n)
+    return spring.k_ls, spring.k_ls * spring.l_und
+
+
+def task_trajectory(params: RobotParams, trajectory: str, stop_ratio: float, T_vert: float, dt: float):  # noqa: ANN201
+    """The sampled trajectory of a scenario: S or R at ``T_vert`` [s], stops ``stop_ratio * T_vert``."""
+    if trajectory not in TRAJECTORIES:
+        raise ParameterError(f"trajectory must be one of {TRAJECTORIES}, got {trajectory!r}")
+    make = square_task if trajectory == "S" else radial_task
+    return sample(params, make(T_vert, stop_ratio * T_vert), dt=dt, label=trajectory)
+
+
+def base_dynamics(
+    robot: Robot,
+    trajectory: str,
+    stop_ratio: float,
+    T_vert: float,
+    dt: float = 1e-3,
+    method: Method = "pinocchio",
+) -> BaseDynamics:
+    """WB dynamics of a scenario, through Pinocchio or the closed form."""
+    tr = task_trajectory(robot.params, trajectory, stop_ratio, T_vert, dt)
+    if method == "pinocchio":
+        tau = robot.inverse_dynamics(tr.q, tr.qd, tr.qdd)
+    elif method == "closed_form":
+        tau = torques(robot.params, tr.q, tr.qd, tr.qdd)
+    else:
+        raise ParameterError(f"method must be 'pinocchio' or 'closed_form', got {method!r}")
+    return BaseDynamics(robot.params, tr.t, tau, tr.qd, tr.q[:, 2])
+
+
+_ROBOTS: dict[RobotParams, Robot] = {}
+
+
+def _robot(params: RobotParams) -> Robot:
+    """One Robot per parameter set and process (workers build theirs once)."""
+    if params not in _ROBOTS:
+        _ROBOTS[params] = Robot(params)
+    return _ROBOTS[params]
+
+
+def thresholds(
+    base: BaseDynamics, spring: str, index: str, T_n: np.ndarray, grid_values: np.ndarray | None = None
+) -> list[float]:
+    """The natural periods [s] where ``spring`` is as good as EB for ``index``, by Brent's method.
+
+    Roots are bracketed by sign changes of ``index_spring - index_EB`` on the
+    grid ``T_n`` and refined to :data:`THRESHOLD_XTOL` on the continuous function.
+
+    Args:
+        base: the dynamics of the task.
+        spring: ``"TS"`` or ``"LS"``.
+        index: ``"ICE"`` or ``"tau3max"``.
+        T_n: the bracketing grid [s].
+        grid_values: the spring's index on ``T_n``, if already computed.
+    """
+    eb = float(base.indexes("EB", [1.0])[index][0])
+
+    def gap(tn: float) -> float:
+        return float(base.indexes(spring, [tn])[index][0]) - eb
+
+    values = (base.indexes(spring, T_n)[index] if grid_values is None else grid_values) - eb
+    roots = []
+    for i in np.nonzero(np.sign(values[:-1]) * np.sign(values[1:]) <= 0)[0]:
+        if values[i] == 0.0:
+            roots.append(float(T_n[i]))
+        elif values[i + 1] != 0.0:
+            roots.append(float(brentq(gap, T_n[i], T_n[i + 1], xtol=THRESHOLD_XTOL)))
+    return sorted(set(roots))
+
+
+def _task(
+    params: RobotParams,
+    trajectory: str,
+    stop_ratio: float,
+    T_vert: float,
+    T_n: np.ndarray,
+    dt: float,
+    method: Method,
+) -> dict[str, Any]:
+    """One (scenario, T_vert) cell of the sweep: every device and T_n, thresholds, resonance.
+
+    BLAS is held to one thread: the products here are thin (N x 2 by 2 x K), and
+    threads only fight the pool's processes for the cores.
+    """
+    with threadpool_limits(1):
+        return _cell(params, trajectory, stop_ratio, T_vert, T_n, dt, method)
+
+
+def _cell(
+    params: RobotParams,
+    trajectory: str,
+    stop_ratio: float,
+    T_vert: float,
+    T_n: np.ndarray,
+    dt: float,
+    method: Method,
+) -> dict[str, Any]:
+    base = base_dynamics(_robot(params), trajectory, stop_ratio, T_vert, dt, method)
+    values = np.empty((len(BALANCING), len(INDEXES), len(T_n)))
+    for b, label in enumerate(BALANCING):
+        found = base.indexes(label, T_n if label in SPRINGS else [T_vert])  # WB, EB: one column
+        for i, index in enumerate(INDEXES):
+            values[b, i] = found[index]
+    wb, eb = values[0, :, 0], values[1, :, 0]
+    threshold = np.full((len(SPRINGS), len(INDEXES)), np.nan)
+    count = np.zeros((len(SPRINGS), len(INDEXES)), dtype=int)
+    resonance = np.empty((len(SPRINGS), len(INDEXES)))
+    for s, spring in enumerate(SPRINGS):
+        at_resonance = base.indexes(spring, [T_vert])
+        for i, index in enumerate(INDEXES):
+            roots = thresholds(base, spring, index, T_n, values[BALANCING.index(spring), i])
+            count[s, i] = len(roots)
+            if roots:
+                threshold[s, i] = min(roots, key=lambda r: abs(r - T_vert))
+            resonance[s, i] = 100.0 * (at_resonance[index][0] - eb[i]) / wb[i]
+    return {
+        "trajectory": trajectory,
+        "stop_ratio": stop_ratio,
+        "T_vert": T_vert,
+        "value": values,
+        "threshold": threshold,
+        "threshold_count": count,
+        "resonance": resonance,
+        "samples": len(base.t),
+    }
+
+
+def sweep(
+    params: RobotParams | None = None,
+    T_n: Sequence[float] | np.ndarray = DEFAULT_GRID,
+    T_vert: Sequence[float] | np.ndarray = DEFAULT_GRID,
+    trajectories: Sequence[str] = TRAJECTORIES,
+    stop_ratios: Sequence[float] = STOP_RATIOS,
+    dt: float = 1e-3,
+    method: Method = "pinocchio",
+    executor: Executor | Literal["process", "serial"] = "process",
+    progress: bool | None = None,
+) -> xr.Dataset:
+    """The (T_n, T_vert) maps of ICE and tau3,max for WB, EB, TS, LS (Figs. 14-19).
+
+    Args:
+        params: robot parameters; ``None`` is the paper robot.
+        T_n: natural periods of the tuned springs [s] (Eqs. 41, 34, 46, 47).
+        T_vert: vertical motion periods [s].
+        trajectories: any of ``"S"``, ``"R"``.
+        stop_ratios: stop phases as fractions of ``T_vert`` (the paper: 0 and 0.2).
+        dt: time step of the trajectories [s].
+        method: robot dynamics through ``"pinocchio"`` or the ``"closed_form"``.
+        executor: ``"process"`` (a local process pool over the available cores),
+            ``"serial"`` (this process), or any ``concurrent.futures.Executor``
+            (e.g. ``dask.distributed.Client(...).get_executor()``).
+        progress: progress bar; ``None`` shows it only on a terminal.
+
+    Returns:
+        A labelled data set: ``value`` and ``pct_of_wb`` over (trajectory,
+        stop_ratio, balancing, index, T_vert, T_n); ``threshold``,
+        ``threshold_count`` and ``resonance`` (percentage points of WB, spring
+        minus EB at T_n = T_vert) over (trajectory, stop_ratio, spring, index,
+        T_vert); the robot parameters and package version in ``attrs``.
+    """
+    from . import __version__
+
+    p = params if params is not None else RobotParams()
+    tn = np.asarray(T_n, dtype=float)
+    tv = np.asarray(T_vert, dtype=float)
+    for name, grid in (("T_n", tn), ("T_vert", tv)):
+        if grid.ndim != 1 or len(grid) < 2 or np.any(~np.isfinite(grid)) or np.any(grid <= 0):
+            raise ParameterError(f"{name} must be at least two finite periods > 0 s, got {grid!r}")
+        if np.any(np.diff(grid) <= 0):
+            raise ParameterError(f"{name} must be increasing, got {grid!r}")
+    for tr in trajectories:
+        if tr not in TRAJECTORIES:
+            raise ParameterError(f"trajectory must be one of {TRAJECTORIES}, got {tr!r}")
+    jobs = [(tr, float(sr), float(t)) for tr in trajectories for sr in stop_ratios for t in tv]
+    jobs.sort(key=lambda j: -(j[2] * (1 + j[1]) * (12 if j[0] == "R" else 2)))  # longest first
+
+    own_pool = executor == "process"
+    pool: Executor | None
+    if executor == "serial":
+        pool = None
+    elif own_pool:
+        pool = ProcessPoolExecutor(max_workers=os.cpu_count() or 1)
+    else:
+        pool = executor  # type: ignore[assignment]
+    results = []
+    bar = tqdm(
+        total=len(jobs),
+        desc="rr4rr sweep",
+        unit="map cell",
+        disable=None if progress is None else not progress,
+    )
+    try:
+        if pool is None:
+            for job in jobs:
+                results.append(_task(p, *job, tn, dt, method))
+                bar.update()
+        else:
+            futures = [pool.submit(_task, p, *job, tn, dt, method) for job in jobs]
+            for future in as_completed(futures):
+                results.append(future.result())
+                bar.update()
+    finally:
+        bar.close()
+        if own_pool and pool is not None:
+            pool.shutdown()
+    return _assemble(
+        results, p, list(trajectories), [float(s) for s in stop_ratios], tv, tn, dt, method, __version__
+    )
+
+
+def _assemble(
+    results: list[dict[str, Any]],
+    params: RobotParams,
+    trajectories: list[str],
+    stop_ratios: list[float],
+    tv: np.ndarray,
+    tn: np.ndarray,
+    dt: float,
+    method: str,
+    version: str,
+) -> xr.Dataset:
+    shape = (len(trajectories), len(stop_ratios))
+    value = np.empty((*shape, len(BALANCING), len(INDEXES), len(tv), len(tn)))
+    threshold = np.empty((*shape, len(SPRINGS), len(INDEXES), len(tv)))
+    count = np.empty_like(threshold, dtype=int)
+    resonance = np.empty_like(threshold)
+    samples = np.empty((*shape, len(tv)), dtype=int)
+    for r in results:
+        a, b = trajectories.index(r["trajectory"]), stop_ratios.index(r["stop_ratio"])
+        c = int(np.argmin(np.abs(tv - r["T_vert"])))
+        value[a, b, :, :, c] = r["value"]
+        threshold[a, b, :, :, c] = r["threshold"]
+        count[a, b, :, :, c] = r["threshold_count"]
+        resonance[a, b, :, :, c] = r["resonance"]
+        samples[a, b, c] = r["samples"]
+    wb = value[:, :, :1, :, :, :1]
+    coords = {
+        "trajectory": trajectories,
+        "stop_ratio": stop_ratios,
+        "balancing": list(BALANCING),
+        "spring": list(SPRINGS),
+        "index": list(INDEXES),
+        "T_vert": tv,
+        "T_n": tn,
+    }
+    main = ("trajectory", "stop_ratio", "balancing", "index", "T_vert", "T_n")
+    side = ("trajectory", "stop_ratio", "spring", "index", "T_vert")
+    ds = xr.Dataset(
+        {
+            "value": (main, value, {"long_name": "index value", "units": "ICE: N^2 m^2 s; tau3max: N m"}),
+            "pct_of_wb": (
+                main,
+                100.0 * value / wb,
+                {"long_name": "index as a percentage of WB", "units": "%"},
+            ),
+            "threshold": (side, threshold, {"long_name": "T_n where the spring equals EB", "units": "s"}),
+            "threshold_count": (side, count, {"long_name": "number of thresholds found on the T_n range"}),
+            "resonance": (side, resonance, {"long_name": "spring - EB at T_n = T_vert", "units": "% of WB"}),
+            "samples": (("trajectory", "stop_ratio", "T_vert"), samples, {"long_name": "trajectory samples"}),
+        },
+        coords=coords,
+    )
+    ds["T_n"].attrs["units"] = ds["T_vert"].attrs["units"] = "s"
+    ds.attrs.update(
+        {
+            "title": "RR-4R-R design maps (Bruzzone, Verotti, Fanghella, Section 9)",
+            "rr4rr_pin_version": version,
+            "robot_params": json.dumps(params.to_dict()),
+            "dt": dt,
+            "method": method,
+        }
+    )
+    return ds
+
+
+def save(ds: xr.Dataset, path: str | Path) -> Path:
+    """Write a sweep to NetCDF (``.nc``) [path]; readable by any NetCDF tool."""
+    path = Path(path)
+    ds.to_netcdf(path, engine="scipy")
+    return path
+
+
+def load(path: str | Path) -> xr.Dataset:
+    """Read a sweep written by :func:`save`."""
+    with xr.open_dataset(Path(path), engine="scipy") as ds:
+        return ds.load()
+
+
+def robot_params(ds: xr.Dataset) -> RobotParams:
+    """The robot parameters a sweep was computed with."""
+    return RobotParams.from_dict(json.loads(ds.attrs["robot_params"]))
+
+
+def grid_from_step(step: float, low: float = 0.4, high: float = 2.2) -> np.ndarray:
+    """A grid ``low, low + step, ..., high`` [s] (the ends included)."""
+    if not (math.isfinite(step) and step > 0):
+        raise ParameterError(f"step must be > 0 s, got {step!r}")
+    n = int(round((high - low) / step))
+    return np.round(np.linspace(low, high, n + 1), 12)
