@@ -107,6 +107,8 @@ class FreeResponse:
         turning_angles: crank angles there [rad].
         energy_drift: ``max |E - E0| / max T`` over the run (pinocchio model only) [-].
         closure_residual: largest loop-closure error along the run [m] (pinocchio model only).
+        energy: total energy at the output samples [J] (pinocchio model only).
+        kinetic_peak: largest kinetic energy of the run [J], the scale of ``energy_drift``.
     """
 
     model: str
@@ -117,6 +119,8 @@ class FreeResponse:
     turning_angles: np.ndarray
     energy_drift: float | None = None
     closure_residual: float | None = None
+    energy: np.ndarray | None = None
+    kinetic_peak: float | None = None
 
     @property
     def peak(self) -> float:
@@ -260,12 +264,15 @@ def free_vibration(
         raise RuntimeError(f"free-vibration integration failed: {sol.message}")
     times, states = sol.t_events[0], sol.y_events[0]
     keep = times > 1e-9 * t_end  # the release itself is a turning point
-    drift = closure = None
+    drift = closure = total = peak = None
     if bar is not None:
         energies = np.array([bar.energy(a, b) for a, b in sol.y.T])
-        drift = float(np.abs(energies[:, 0] - energies[0, 0]).max() / energies[:, 1].max())
+        total, peak = energies[:, 0], float(energies[:, 1].max())
+        drift = float(np.abs(total - total[0]).max() / peak)
         closure = max(bar.closure_residual(a) for a in sol.y[0])
-    return FreeResponse(model, sol.t, sol.y[0], sol.y[1], times[keep], states[keep, 0], drift, closure)
+    return FreeResponse(
+        model, sol.t, sol.y[0], sol.y[1], times[keep], states[keep, 0], drift, closure, total, peak
+    )
 
 
 def _linear_response(

@@ -62,6 +62,18 @@ def validation_residuals(residuals: Mapping[str, np.ndarray]) -> Figure:
     return fig
 
 
+def validation_energy(run: FreeResponse, title: str) -> Figure:
+    """Relative energy drift [-] of a Pinocchio free vibration over time."""
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    if run.energy is None or run.kinetic_peak is None:
+        raise ValueError("the energy is recorded by the 'pinocchio' model only")
+    ax.plot(run.t, (run.energy - run.energy[0]) / run.kinetic_peak, color="k")
+    ax.set(xlabel="t [s]", ylabel="(E - E0) / max T [-]", title=title)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
 def fig5_free_vibration(responses: Mapping[float, Mapping[str, FreeResponse]]) -> Figure:
     """Fig. 5: free responses theta3(t) [deg] of TS, LS and the linear model, one panel per release angle.
 

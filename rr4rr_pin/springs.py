@@ -155,6 +155,13 @@ class TorsionalSpring(Balancing):
         k_ts = stiffness_for_period(params, Tn)
         return cls(k_ts, -gravity_moment(params) / k_ts)
 
+    @classmethod
+    def balanced(cls, params: RobotParams, k_ts: float) -> TorsionalSpring:
+        """A spring of stiffness ``k_ts`` [N m/rad] preloaded to balance at ``theta3 = 0`` (Eq. 34)."""
+        if not (isinstance(k_ts, (int, float)) and math.isfinite(k_ts) and k_ts > 0):
+            raise ParameterError(f"k_ts must be > 0 N m/rad, got {k_ts!r}")
+        return cls(float(k_ts), -gravity_moment(params) / k_ts)
+
     def potential(self, params: RobotParams, theta3: ArrayLike) -> np.ndarray:
         """``k_ts (theta3 - theta3n)^2 / 2`` [J]."""
         return 0.5 * self.k_ts * (np.asarray(theta3, dtype=float) - self.theta3n) ** 2

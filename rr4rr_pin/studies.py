@@ -98,8 +98,7 @@ FIG12_PERIODS = (0.7, 1.0, 1.6)
 def section5_springs(params: RobotParams) -> tuple[TorsionalSpring, LinearSpring]:
     """The springs of Section 5.3: LS with l_und/l_o = 0.6, TS with the same linear stiffness (Eq. 45)."""
     ls = LinearSpring.from_length_ratio(params, 0.6)
-    k = ls.equivalent_stiffness()
-    return TorsionalSpring(k, -gravity_moment(params) / k), ls
+    return TorsionalSpring.balanced(params, ls.equivalent_stiffness()), ls
 
 
 def natural_motion_study(robot: Robot) -> StudyResult:
@@ -136,6 +135,11 @@ def natural_motion_study(robot: Robot) -> StudyResult:
             ]
             if angle != 1.0:
                 out.entries.append(compared(f"table1.{key}.period_pct.{a}", period_pct))
+    long_run = free_vibration(p, ls, math.radians(20.0), periods=10, robot=robot)
+    drifts.append(long_run.energy_drift or 0.0)
+    out.figures["validation_energy_drift"] = plots.validation_energy(
+        long_run, "Energy of the Pinocchio free vibration, LS, 20 deg, 10 periods"
+    )
     out.validation["free_vibration_energy_drift_max"] = max(drifts)
     out.validation["free_vibration_closure_residual_max_m"] = max(closures)
     out.figures["fig05_free_vibration"] = plots.fig5_free_vibration(responses)

@@ -21,3 +21,10 @@ def test_ci_runs_the_readme_test_command():
     main_job, tests = commands
     assert "rr4rr reproduce" in main_job and "pytest" in tests
     assert tests in (ROOT / ".ci" / "run").read_text()
+
+
+def test_gallery_images_exist():
+    images = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", README)
+    assert len(images) >= 3
+    for image in images:
+        assert (ROOT / image).stat().st_size > 10_000, image

@@ -1,0 +1,121 @@
+"""The meshcat viewer: static HTML, the spring geometry, a real headless browser, the live server."""
+
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import urllib.request
+
+import matplotlib.image as mpimg
+import numpy as np
+import pytest
+
+from rr4rr_pin import LinearSpring, sample, square_task
+from rr4rr_pin.viz import RobotViewer, _segment_transform, write_html
+
+CHROMIUM_FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--enable-unsafe-swiftshader",
+    "--use-angle=swiftshader",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--window-size=900,700",
+    "--virtual-time-budget=8000",
+]
+
+
+@pytest.fixture(scope="module")
+def html_file(tmp_path_factory, robot):
+    path = tmp_path_factory.mktemp("view") / "rr4rr.html"
+    task = sample(robot.params, square_task(1.0), dt=1e-3)
+    return write_html(path, task, robot, LinearSpring.tuned(robot.params, 1.0))
+
+
+def test_static_html_is_self_contained(html_file):
+    text = html_file.read_text()
+    assert "<script>" in text and "MeshCat" in text
+    assert not re.search(r"""(src|href)=["']https?://""", text)  # opens offline
+    assert "animation" in text.lower()
+
+
+def test_spring_cylinder_spans_the_attachment_points():
+    a, b = np.array([0.1, 0.2, 0.3]), np.array([0.4, -0.1, 0.9])
+    t = _segment_transform(a, b)
+    ends = t @ np.array([[0, -0.5, 0, 1], [0, 0.5, 0, 1]]).T  # a unit meshcat cylinder is along y
+    assert np.allclose(ends[:3, 0], a, atol=1e-15) and np.allclose(ends[:3, 1], b, atol=1e-15)
+    r = t[:3, :3] / np.linalg.norm(t[:3, :3], axis=0)
+    assert np.allclose(r.T @ r, np.eye(3), atol=1e-12)
+
+
+def find_chromium():
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        if shutil.which(name):
+            return shutil.which(name)
+    pytest.fail("headless Chromium is needed for the browser test: apt-get install chromium (see .ci/run)")
+
+
+def test_browser_draws_the_robot(html_file, tmp_path):
+    """Headless Chromium renders the static page; the robot's colours are on the screenshot."""
+    shot = tmp_path / "shot.png"
+    run = subprocess.run(
+        [
+            find_chromium(),
+            *CHROMIUM_FLAGS,
+            f"--user-data-dir={tmp_path / 'profile'}",
+            f"--screenshot={shot}",
+            html_file.as_uri(),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=180,
+    )
+    assert shot.exists(), run.stderr[-2000:]
+    rgb = mpimg.imread(shot)[..., :3]
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    green = (g > r + 0.15) & (g > b + 0.1)  # bars L3, L4 (0.20, 0.62, 0.35)
+    orange = (r > 0.7) & (g > 0.35) & (g < 0.7) & (b < 0.3)  # end effector L6
+    red = (r > 0.55) & (g < 0.3) & (b < 0.3)  # the coil spring
+    assert green.sum() > 500, f"only {green.sum()} green pixels: the robot is not drawn"
+    assert orange.sum() > 10 and red.sum() > 30
+    assert rgb.std() > 0.05  # not a blank canvas
+
+
+def test_live_viewer_serves_on_localhost():
+    run = subprocess.Popen(
+        [sys.executable, "-m", "rr4rr_pin.cli", "view", "--seconds", "20"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        deadline = time.monotonic() + 60
+        line = ""
+        while time.monotonic() < deadline and "meshcat viewer:" not in line:
+            line = run.stdout.readline()
+        url = re.search(r"http://127\.0\.0\.1:\d+/static/", line)
+        assert url, line
+        with urllib.request.urlopen(url.group(0), timeout=10) as page:
+            assert page.status == 200 and b"meshcat" in page.read().lower()
+    finally:
+        run.send_signal(signal.SIGINT)  # the CLI stops its meshcat server on Ctrl-C
+        try:
+            assert run.wait(timeout=20) == 0
+        finally:
+            run.kill()
+
+
+def test_viewer_displays_a_configuration(robot):
+    viewer = RobotViewer(robot, LinearSpring.tuned(robot.params, 1.0))
+    try:
+        viewer.display([0.1, 1.2, 0.3, -0.5])
+        viewer.draw_path(np.array([[0.7, 0.0, 0.3], [0.8, 0.1, 0.4]]))
+        assert viewer.url.startswith("http://127.0.0.1:")
+    finally:
+        viewer.close()
