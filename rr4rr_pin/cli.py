@@ -35,30 +35,28 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USER_ERROR, f"rr4rr: error: {message} (see '{self.prog} --help')\n")
 
 
-def _positive(kind: str) -> Callable[[str], float]:
+def _number(kind: str, strict: bool) -> Callable[[str], float]:
+    """An argparse type: a finite number, > 0 (``strict``) or >= 0."""
+    bound = "> 0" if strict else ">= 0"
+
     def parse(text: str) -> float:
         try:
             value = float(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{kind} must be a number, got {text!r}") from None
-        if not (math.isfinite(value) and value > 0):
-            raise argparse.ArgumentTypeError(f"{kind} must be > 0, got {text!r}")
+        if not math.isfinite(value) or value < 0 or (strict and value == 0):
+            raise argparse.ArgumentTypeError(f"{kind} must be {bound}, got {text!r}")
         return value
 
     return parse
+
+
+def _positive(kind: str) -> Callable[[str], float]:
+    return _number(kind, strict=True)
 
 
 def _non_negative(kind: str) -> Callable[[str], float]:
-    def parse(text: str) -> float:
-        try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{kind} must be a number, got {text!r}") from None
-        if not (math.isfinite(value) and value >= 0):
-            raise argparse.ArgumentTypeError(f"{kind} must be >= 0, got {text!r}")
-        return value
-
-    return parse
+    return _number(kind, strict=False)
 
 
 def _robot_params(args: argparse.Namespace) -> Any:

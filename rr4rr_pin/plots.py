@@ -214,19 +214,33 @@ def design_map(ds: xr.Dataset, trajectory: str, stop_ratio: float) -> Figure:
     return fig
 
 
+_SCENARIO_STYLES = {("S", 0.0): "-", ("S", 0.2): "--", ("R", 0.0): "-.", ("R", 0.2): ":"}
+
+
+def _scenario_curves(ax: plt.Axes, data: xr.DataArray, index: str, legend: str) -> None:
+    """One curve over T_vert per scenario and spring of ``data`` (a threshold or resonance array)."""
+    tv = data["T_vert"].values
+    for (traj, stop), style in _SCENARIO_STYLES.items():
+        for spring in ("TS", "LS"):
+            curve = data.sel(trajectory=traj, stop_ratio=stop, spring=spring, index=index)
+            ax.plot(
+                tv,
+                curve,
+                style,
+                color=COLORS[spring],
+                label=legend.format(spring=spring, traj=traj, stop=stop),
+            )
+    ax.grid(alpha=0.3)
+
+
 def fig18_thresholds(ds: xr.Dataset) -> Figure:
     """Fig. 18: thresholds of convenience T_n(T_vert) between TS/LS and EB, for ICE and tau3,max."""
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.6), sharey=True)
-    styles = {("S", 0.0): "-", ("S", 0.2): "--", ("R", 0.0): "-.", ("R", 0.2): ":"}
     tv = ds["T_vert"].values
     for ax, index in zip(axes, ("ICE", "tau3max"), strict=True):
-        for (traj, stop), style in styles.items():
-            for spring in ("TS", "LS"):
-                th = ds["threshold"].sel(trajectory=traj, stop_ratio=stop, spring=spring, index=index)
-                ax.plot(tv, th, style, color=COLORS[spring], label=f"{spring}, {traj}, stop {stop:g} T_vert")
+        _scenario_curves(ax, ds["threshold"], index, "{spring}, {traj}, stop {stop:g} T_vert")
         ax.plot(tv, tv, color="0.6", lw=0.8, label="$T_n = T_{vert}$")
         ax.set(xlabel="$T_{vert}$ [s]", title=f"threshold of convenience, {index}")
-        ax.grid(alpha=0.3)
     axes[0].set(ylabel="$T_n$ [s]")
     axes[1].legend(fontsize=6, ncol=2)
     fig.tight_layout()
@@ -236,18 +250,10 @@ def fig18_thresholds(ds: xr.Dataset) -> Figure:
 def fig19_resonance(ds: xr.Dataset) -> Figure:
     """Fig. 19: (TS - EB) and (LS - EB) at T_n = T_vert [percentage points of WB] versus T_vert."""
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
-    styles = {("S", 0.0): "-", ("S", 0.2): "--", ("R", 0.0): "-.", ("R", 0.2): ":"}
-    tv = ds["T_vert"].values
     for ax, index in zip(axes, ("ICE", "tau3max"), strict=True):
-        for (traj, stop), style in styles.items():
-            for spring in ("TS", "LS"):
-                r = ds["resonance"].sel(trajectory=traj, stop_ratio=stop, spring=spring, index=index)
-                ax.plot(
-                    tv, r, style, color=COLORS[spring], label=f"{spring} - EB, {traj}, stop {stop:g} T_vert"
-                )
+        _scenario_curves(ax, ds["resonance"], index, "{spring} - EB, {traj}, stop {stop:g} T_vert")
         ax.axhline(0, color="k", lw=0.8)
         ax.set(xlabel="$T_{vert}$ [s]", ylabel="difference [% of WB]", title=f"{index} at resonance")
-        ax.grid(alpha=0.3)
     axes[1].legend(fontsize=6, ncol=2)
     fig.tight_layout()
     return fig

@@ -201,22 +201,14 @@ def thresholds(
     return sorted(set(roots))
 
 
-def _task(
-    params: RobotParams,
-    trajectory: str,
-    stop_ratio: float,
-    T_vert: float,
-    T_n: np.ndarray,
-    dt: float,
-    method: Method,
-) -> dict[str, Any]:
-    """One (scenario, T_vert) cell of the sweep: every device and T_n, thresholds, resonance.
+def _task(*args: Any) -> dict[str, Any]:
+    """One (scenario, T_vert) cell of the sweep (the arguments of :func:`_cell`), for an executor.
 
     BLAS is held to one thread: the products here are thin (N x 2 by 2 x K), and
     threads only fight the pool's processes for the cores.
     """
     with threadpool_limits(1):
-        return _cell(params, trajectory, stop_ratio, T_vert, T_n, dt, method)
+        return _cell(*args)
 
 
 def _cell(
@@ -228,6 +220,7 @@ def _cell(
     dt: float,
     method: Method,
 ) -> dict[str, Any]:
+    """Every device and T_n of one (scenario, T_vert) cell, its thresholds and resonance values."""
     base = base_dynamics(_robot(params), trajectory, stop_ratio, T_vert, dt, method)
     values = np.empty((len(BALANCING), len(INDEXES), len(T_n)))
     for b, label in enumerate(BALANCING):

@@ -74,7 +74,7 @@ def test_inverse_then_pinocchio_constraint_dynamics(robot):
         acc = pin.constraintDynamics(
             model, data, tq[i], tv[i], tau_tree, robot.loop.constraint_models, datas, settings
         )
-        assert np.abs(acc - ta[i]).max() < 1e-7  # proximal regularisation mu = 1e-10
+        assert np.abs(acc - ta[i]).max() < 1e-9  # the proximal iterations converge to round-off (~1e-11)
 
 
 def ee_force(robot, q_tree, force_world):
