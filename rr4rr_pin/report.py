@@ -99,8 +99,13 @@ def _html(entries: list[Entry], figures: list[tuple[str, str]], timings: list[tu
     rows = []
     for e in entries:
         rel = e.rel_diff
-        diff = "&ndash;" if rel is None else f"{100 * rel:+.3f} %"
-        cls = "" if rel is None else ("ok" if abs(rel) <= 5e-3 else "off")
+        if e.paper is None:
+            diff, cls = "&ndash;", ""
+        elif e.unit.startswith("%"):  # percentages compare in points, not in percent of a percent
+            points = e.computed - e.paper
+            diff, cls = f"{points:+.3f} pt", "ok" if abs(points) <= 0.1 else "off"
+        else:
+            diff, cls = f"{100 * (rel or 0.0):+.3f} %", "ok" if abs(rel or 0.0) <= 5e-3 else "off"
         rows.append(
             f"<tr class='{cls}'><td><code>{html.escape(e.id)}</code></td><td>{html.escape(e.quantity)}</td>"
             f"<td>{html.escape(e.unit)}</td><td>{_fmt(e.paper)}</td><td>{_fmt(e.computed)}</td>"
@@ -127,8 +132,8 @@ figure {{ display: inline-block; margin: 0.5em; }} img {{ max-width: 560px; }}
 </style></head><body>
 <h1>Reproduction of Bruzzone, Verotti, Fanghella: natural motion of the RR-4R-R</h1>
 <p>rr4rr_pin {html.escape(__version__)}. Every number below is computed by the package;
-the paper's printed value stands beside it. Green: within 0.5 %; red: further, with the reason in the note
-or the errata.</p>
+the paper's printed value stands beside it. Green: within 0.5 % (0.1 point for percentages); red: further,
+with the reason in the note or the errata.</p>
 <h2>Results</h2>
 <table><tr><th>id</th><th>quantity</th><th>unit</th><th>paper</th><th>computed</th><th>difference</th>
 <th>note</th></tr>{"".join(rows)}</table>
