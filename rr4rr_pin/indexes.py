@@ -46,7 +46,7 @@ def ice_integral(t: ArrayLike, tau: ArrayLike, qd: ArrayLike) -> np.ndarray:
     weight[:-1] += 0.5 * step
     weight[1:] += 0.5 * step
     counted = np.where(sigma, torque * torque, 0.0)
-    total = np.asarray(np.tensordot(weight, counted, axes=(0, 0)))
+    total = np.asarray(np.einsum("n,n...->...", weight, counted))  # einsum's own loop: deterministic
     switch = np.nonzero(sigma[:-1] ^ sigma[1:])  # steps on which the power changes sign: few
     if switch[0].size:
         h = step[switch[0]]

@@ -31,6 +31,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import threading
 from collections.abc import Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
@@ -41,7 +42,6 @@ from typing import Any, Literal
 import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
-from threadpoolctl import threadpool_limits
 from tqdm.auto import tqdm
 
 from .closed_form import torques
@@ -116,7 +116,11 @@ class BaseDynamics:
         WB and EB do not depend on ``T_n``; their K columns are equal.
         """
         tn = np.atleast_1d(np.asarray(T_n, dtype=float))
-        return self._basis[balancing] @ self._coefficients(balancing, tn)
+        basis, coefficients = self._basis[balancing], self._coefficients(balancing, tn)
+        out = basis[:, :1] * coefficients[0]  # an explicit sum, not BLAS: the same bits on any thread count
+        for j in range(1, basis.shape[1]):
+            out += basis[:, j : j + 1] * coefficients[j]
+        return out
 
     def indexes(self, balancing: str, T_n: Sequence[float] | np.ndarray) -> dict[str, np.ndarray]:
         """``{"ICE": (K,), "tau3max": (K,)}`` of a device for each natural period."""
@@ -161,14 +165,19 @@ def base_dynamics(
     return BaseDynamics(robot.params, tr.t, tau, tr.qd, tr.q[:, 2])
 
 
-_ROBOTS: dict[RobotParams, Robot] = {}
+_LOCAL = threading.local()
 
 
 def _robot(params: RobotParams) -> Robot:
-    """One Robot per parameter set and process (workers build theirs once)."""
-    if params not in _ROBOTS:
-        _ROBOTS[params] = Robot(params)
-    return _ROBOTS[params]
+    """One Robot per parameter set and thread: a worker builds its own once.
+
+    Per thread, because a Pinocchio ``Data`` is scratch memory that two threads
+    must not share (thread executors such as dask's run cells concurrently).
+    """
+    robots: dict[RobotParams, Robot] = _LOCAL.__dict__.setdefault("robots", {})
+    if params not in robots:
+        robots[params] = Robot(params)
+    return robots[params]
 
 
 def thresholds(
@@ -201,17 +210,7 @@ def thresholds(
     return sorted(set(roots))
 
 
-def _task(*args: Any) -> dict[str, Any]:
-    """One (scenario, T_vert) cell of the sweep (the arguments of :func:`_cell`), for an executor.
-
-    BLAS is held to one thread: the products here are thin (N x 2 by 2 x K), and
-    threads only fight the pool's processes for the cores.
-    """
-    with threadpool_limits(1):
-        return _cell(*args)
-
-
-def _cell(
+def _task(
     params: RobotParams,
     trajectory: str,
     stop_ratio: float,
@@ -220,7 +219,12 @@ def _cell(
     dt: float,
     method: Method,
 ) -> dict[str, Any]:
-    """Every device and T_n of one (scenario, T_vert) cell, its thresholds and resonance values."""
+    """Every device and T_n of one (scenario, T_vert) cell, its thresholds and resonance values.
+
+    No BLAS call is on this path (the products are thin, N x 2 by 2 x K, and
+    written out): results are bitwise the same on any executor, and threads of
+    BLAS do not fight the pool's processes for the cores.
+    """
     base = base_dynamics(_robot(params), trajectory, stop_ratio, T_vert, dt, method)
     values = np.empty((len(BALANCING), len(INDEXES), len(T_n)))
     for b, label in enumerate(BALANCING):

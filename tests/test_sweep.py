@@ -167,3 +167,12 @@ def test_bad_sweep_arguments():
         sweep(P, T_vert=[1.0, 0.5], executor="serial", progress=False)
     with pytest.raises(ParameterError, match=r"trajectory must be one of \('S', 'R'\), got 'X'"):
         sweep(P, trajectories=["X"], executor="serial", progress=False)
+
+
+def test_thread_executor_gives_the_same_data_set(small):
+    """Cells running concurrently in threads must not share Pinocchio scratch data."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        threaded = sweep(P, **SMALL, executor=pool, progress=False)
+    xr.testing.assert_identical(threaded, small)
