@@ -5,14 +5,12 @@ import xarray as xr
 from rr4rr_pin import ParameterError, RobotParams
 from rr4rr_pin.springs import ExactBalancing, LinearSpring, TorsionalSpring
 from rr4rr_pin.sweep import (
-    base_dynamics,
     grid_from_step,
     load,
     robot_params,
     save,
     sweep,
     task_trajectory,
-    thresholds,
 )
 from rr4rr_pin.tasks import simulate
 
@@ -56,20 +54,6 @@ def test_wb_is_100_percent_and_eb_does_not_depend_on_tn(small):
     assert np.allclose(small["pct_of_wb"].sel(balancing="WB"), 100.0, atol=1e-12)
     eb = small["value"].sel(balancing="EB")
     assert float(np.abs(eb - eb.isel(T_n=0)).max()) == 0.0
-
-
-def test_thresholds_are_roots(robot):
-    base = base_dynamics(robot, "S", 0.0, 1.0, 1e-3)
-    grid = grid_from_step(0.05)
-    for spring in ("TS", "LS"):
-        for index in ("ICE", "tau3max"):
-            roots = thresholds(base, spring, index, grid)
-            assert len(roots) == 1
-            root = roots[0]
-            eb = base.indexes("EB", [1.0])[index][0]
-            at = base.indexes(spring, [root - 1e-6, root, root + 1e-6])[index] - eb
-            assert abs(at[1]) < 1e-6 * eb  # both sides equal at the root (Brent's xtol is 1e-10 s)
-            assert at[0] * at[2] < 0  # and the difference changes sign within 1e-6 s
 
 
 def test_save_load_round_trip(small, tmp_path):

@@ -1,0 +1,36 @@
+import numpy as np
+import pytest
+
+from rr4rr_pin.separated import base_dynamics, thresholds
+from rr4rr_pin.springs import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
+from rr4rr_pin.sweep import grid_from_step
+
+
+@pytest.fixture(scope="module")
+def base(robot):
+    return base_dynamics(robot, "S", 0.0, 1.0, 1e-3)
+
+
+def test_elastic_moment_basis_equals_each_devices_own_moment(base):
+    """The T_n-linear basis of the separated path gives the moment of the tuned device itself."""
+    p, th = base.params, base.theta3
+    periods = [0.5, 1.1, 2.0]
+    for label, make in (("TS", TorsionalSpring.tuned), ("LS", LinearSpring.tuned)):
+        moments = base.elastic_moment(label, periods)
+        for k, tn in enumerate(periods):
+            assert np.abs(moments[:, k] - make(p, tn).torque(p, th)).max() < 1e-10
+    assert np.abs(base.elastic_moment("EB", [1.0])[:, 0] - ExactBalancing().torque(p, th)).max() == 0.0
+    assert np.abs(base.elastic_moment("WB", [1.0])[:, 0] - WithoutBalancing().torque(p, th)).max() == 0.0
+
+
+def test_thresholds_are_roots(base):
+    grid = grid_from_step(0.05)
+    for spring in ("TS", "LS"):
+        for index in ("ICE", "tau3max"):
+            roots = thresholds(base, spring, index, grid)
+            assert len(roots) == 1
+            root = roots[0]
+            eb = base.indexes("EB", [1.0])[index][0]
+            at = base.indexes(spring, [root - 1e-6, root, root + 1e-6])[index] - eb
+            assert abs(at[1]) < 1e-6 * eb  # both sides equal at the root (Brent's xtol is 1e-10 s)
+            assert at[0] * at[2] < 0  # and the difference changes sign within 1e-6 s
