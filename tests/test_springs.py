@@ -135,3 +135,12 @@ def test_bad_spring_parameters(make, message):
 def test_no_spring_for_too_long_a_period():
     with pytest.raises(ParameterError, match="no linear spring at these attachment points gives Tn = 20.0 s"):
         LinearSpring.tuned(P, 20.0)
+
+
+def test_tension_is_the_body_force_pinocchio_gets(robot):
+    """The two-point force on L4 has the magnitude k_ls (S2S4 - l_und) of Eq. (25), at Pinocchio's S2, S4 frames."""
+    theta = random_states(P, 20, seed=44)[0]
+    q = robot.tree_state(theta)[0]
+    forces = LS.body_forces(robot.model, robot.data, P, q)
+    j4 = robot.model.getJointId("P24")
+    assert np.abs(np.linalg.norm(forces[:, j4, :3], axis=1) - np.abs(LS.tension(theta[:, 2]))).max() < 1e-10
