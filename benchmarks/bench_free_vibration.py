@@ -10,8 +10,8 @@ import math
 import time
 
 from rr4rr_pin import Robot
-from rr4rr_pin.natural_motion import free_vibration
-from rr4rr_pin.studies import TABLE1_ANGLES, section5_springs
+from rr4rr_pin.balancing.natural_motion import free_vibration
+from rr4rr_pin.paper.studies import TABLE1_ANGLES, section5_springs
 
 
 def table1(robot: Robot, model: str) -> float:
@@ -19,7 +19,7 @@ def table1(robot: Robot, model: str) -> float:
     t0 = time.perf_counter()
     for angle in TABLE1_ANGLES:
         for spring in (ts, ls):
-            free_vibration(robot.params, spring, math.radians(angle), model=model, robot=robot)
+            free_vibration(robot, spring, math.radians(angle), model=model)
     return time.perf_counter() - t0
 
 

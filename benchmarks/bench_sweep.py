@@ -17,9 +17,10 @@ import time
 import numpy as np
 
 from rr4rr_pin import Robot
-from rr4rr_pin.springs import ExactBalancing, LinearSpring, TorsionalSpring
-from rr4rr_pin.sweep import DEFAULT_GRID, grid_from_step, sweep, task_trajectory
-from rr4rr_pin.tasks import simulate
+from rr4rr_pin.balancing import ExactBalancing, LinearSpring, TorsionalSpring
+from rr4rr_pin.maps.cell import task_trajectory
+from rr4rr_pin.maps.sweep import DEFAULT_GRID, grid_from_step, sweep
+from rr4rr_pin.tasks.simulate import simulate
 
 
 def timed(fn):

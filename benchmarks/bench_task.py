@@ -11,9 +11,9 @@ from __future__ import annotations
 import time
 
 from rr4rr_pin import Robot
-from rr4rr_pin.springs import LinearSpring, WithoutBalancing
-from rr4rr_pin.tasks import simulate
-from rr4rr_pin.trajectories import sample, square_task
+from rr4rr_pin.balancing import LinearSpring, WithoutBalancing
+from rr4rr_pin.tasks.simulate import simulate
+from rr4rr_pin.tasks.trajectories import sample, square_task
 
 
 def best_of(fn, repeat=5):

@@ -1,26 +1,33 @@
-"""rr4rr_pin: dynamics and natural motion of the RR-4R-R robot on Pinocchio.
+"""rr4rr_pin: dynamics, elastic balancing and natural motion of the RR-4R-R robot on Pinocchio.
 
 Reference: L. Bruzzone, M. Verotti, P. Fanghella, "Dynamic model and
 performance assessment of the natural motion of a SCARA-like manipulator in
 pick-and-place tasks". Corrections to printed equations: ``docs/errata.md``.
+
+The layout (``docs/design.md``): :mod:`~rr4rr_pin.chain` (any closed chain:
+URDF plus loop description), :mod:`~rr4rr_pin.robot` (the RR-4R-R and its
+closed forms), :mod:`~rr4rr_pin.balancing` (the devices, their registry, the
+natural motion), :mod:`~rr4rr_pin.tasks` (trajectories, simulation, metrics),
+:mod:`~rr4rr_pin.maps` (design maps), :mod:`~rr4rr_pin.paper` (the
+reproduction) and :mod:`~rr4rr_pin.app` (command line, config, viewer).
 """
 
 from importlib.metadata import PackageNotFoundError, version
 
-from .closed_form import DynamicConstants, constants, gravity_torque, tau3_simplified, torques
-from .errors import JointLimitError, ParameterError, Rr4rrError, ShapeError, UnreachableError
-from .indexes import change_pct, ice, ice_per_actuator, mechanical_power, percent_of, tau3_max
-from .kinematics import (
-    NearSingularWarning,
-    check_joint_limits,
-    fk,
-    ik,
-    jacobian,
-    jacobian_derivative,
-    vertical_range,
+from .app.config import Config, load_config, load_params
+from .balancing import (
+    DEVICES,
+    PAPER_ATTACHMENT,
+    Attachment,
+    Balancing,
+    DeviceEntry,
+    ExactBalancing,
+    LinearSpring,
+    TorsionalSpring,
+    WithoutBalancing,
+    make_device,
 )
-from .model import Robot
-from .natural_motion import (
+from .balancing.natural_motion import (
     FreeResponse,
     LockedFourBar,
     free_vibration,
@@ -28,70 +35,129 @@ from .natural_motion import (
     period_vs_payload,
     static_equilibrium,
 )
-from .params import RobotParams
-from .springs import Balancing, ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
-from .tasks import TaskResult, simplified_tau3, simulate
-from .trajectories import Move, Trajectory, radial_task, sample, square_task, waypoint_task
-from .urdf import urdf_text, write_urdf
-from .workspace import Workspace, rr4rr_workspace, scara_workspace, vertical_section, workspace_volume
+from .chain import ClosedChain, ForceElement, JointCouple, LoopConstraint, LoopDescription, PointToPointSpring
+from .errors import JointLimitError, ParameterError, Rr4rrError, ShapeError, UnreachableError
+from .maps import grid_from_step, load, save, sweep
+from .robot import (
+    NearSingularWarning,
+    Robot,
+    RobotParams,
+    Workspace,
+    constants,
+    fk,
+    gravity_torque,
+    ik,
+    jacobian,
+    rr4rr_workspace,
+    scara_workspace,
+    tau3_simplified,
+    torques,
+    urdf_text,
+    vertical_range,
+    vertical_section,
+    workspace_volume,
+)
+from .robot.links import UniformBar
+from .tasks import (
+    METRICS,
+    Metric,
+    Move,
+    TaskResult,
+    Trajectory,
+    change_pct,
+    ice,
+    percent_of,
+    radial_task,
+    sample,
+    simulate,
+    square_task,
+    tau3_max,
+    waypoint_task,
+)
 
 try:
     __version__ = version("rr4rr_pin")
 except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0+unknown"
 
+
+def __getattr__(name: str) -> object:
+    """The viewer, imported on first use (it starts nothing until a :class:`RobotViewer` is made)."""
+    if name in ("RobotViewer", "write_html"):
+        from .app import viz
+
+        return getattr(viz, name)
+    raise AttributeError(f"module 'rr4rr_pin' has no attribute {name!r}")
+
+
 __all__ = [
+    "DEVICES",
+    "METRICS",
+    "PAPER_ATTACHMENT",
+    "Attachment",
     "Balancing",
-    "DynamicConstants",
+    "ClosedChain",
+    "Config",
+    "DeviceEntry",
     "ExactBalancing",
+    "ForceElement",
     "FreeResponse",
+    "JointCouple",
+    "JointLimitError",
     "LinearSpring",
     "LockedFourBar",
+    "LoopConstraint",
+    "LoopDescription",
+    "Metric",
     "Move",
+    "NearSingularWarning",
+    "ParameterError",
+    "PointToPointSpring",
+    "Robot",
+    "RobotParams",
+    "RobotViewer",
+    "Rr4rrError",
+    "ShapeError",
     "TaskResult",
     "TorsionalSpring",
     "Trajectory",
+    "UniformBar",
+    "UnreachableError",
     "WithoutBalancing",
+    "Workspace",
+    "__version__",
     "change_pct",
+    "constants",
+    "fk",
     "free_vibration",
+    "grid_from_step",
+    "gravity_torque",
     "ice",
-    "ice_per_actuator",
-    "jacobian_derivative",
-    "mechanical_power",
+    "ik",
+    "jacobian",
+    "load",
+    "load_config",
+    "load_params",
+    "make_device",
     "natural_period",
     "percent_of",
     "period_vs_payload",
     "radial_task",
+    "rr4rr_workspace",
     "sample",
-    "simplified_tau3",
+    "save",
+    "scara_workspace",
     "simulate",
     "square_task",
     "static_equilibrium",
+    "sweep",
     "tau3_max",
-    "waypoint_task",
-    "JointLimitError",
-    "NearSingularWarning",
-    "ParameterError",
-    "Robot",
-    "RobotParams",
-    "Rr4rrError",
-    "ShapeError",
-    "UnreachableError",
-    "Workspace",
-    "__version__",
-    "check_joint_limits",
-    "constants",
-    "fk",
-    "gravity_torque",
-    "ik",
-    "jacobian",
-    "rr4rr_workspace",
-    "scara_workspace",
     "tau3_simplified",
     "torques",
     "urdf_text",
     "vertical_range",
     "vertical_section",
+    "waypoint_task",
     "workspace_volume",
-    "write_urdf",
+    "write_html",
 ]

@@ -30,3 +30,11 @@ def as_samples(value: ArrayLike, name: str, width: int = 4) -> tuple[np.ndarray,
 def unbatch(arr: np.ndarray, single: bool) -> np.ndarray:
     """Undo :func:`as_samples`: drop the sample axis if the input was one sample."""
     return arr[0] if single else arr
+
+
+def same_shape(value: ArrayLike, name: str, like: np.ndarray) -> np.ndarray:
+    """``value`` as samples of exactly the shape of ``like`` (N, k); a :class:`ShapeError` naming it."""
+    arr, _ = as_samples(value, name, like.shape[1])
+    if arr.shape != like.shape:
+        raise ShapeError(f"{name} must have the shape of theta {like.shape}, got {np.shape(value)}")
+    return arr

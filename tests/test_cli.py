@@ -7,7 +7,11 @@ import pytest
 
 def rr4rr(*args, cwd=None):
     return subprocess.run(
-        [sys.executable, "-m", "rr4rr_pin.cli", *args], capture_output=True, text=True, cwd=cwd, timeout=600
+        [sys.executable, "-m", "rr4rr_pin.app.cli", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=600,
     )
 
 
@@ -49,7 +53,7 @@ def test_unwritable_output_is_a_user_error(tmp_path):
 
 
 def test_reproduce_covers_every_printed_number(reproduced):
-    from rr4rr_pin.paper_values import PAPER
+    from rr4rr_pin.paper.values import PAPER
 
     entries = {e["id"]: e for e in json.loads((reproduced / "results.json").read_text())}
     missing = sorted(set(PAPER) - set(entries))
@@ -74,7 +78,7 @@ def test_tune_prints_the_section10_springs():
     assert data["ts"]["theta3n"] == pytest.approx(-0.5393, abs=5e-5)
     assert data["ls"]["k_ls"] == pytest.approx(1081.4, abs=0.05)
     assert data["ls"]["l_und"] == pytest.approx(0.2880, abs=5e-5)
-    assert data["ls"]["Tn0"] == pytest.approx(0.9340, abs=5e-5)
+    assert data["ls"]["T_n0"] == pytest.approx(0.9340, abs=5e-5)
     text = rr4rr("tune", "--tn", "1.0", "--spring", "ls")
     assert "k_ls" in text.stdout and "k_ts" not in text.stdout
 
@@ -113,7 +117,7 @@ def test_map_writes_netcdf(tmp_path):
     out = tmp_path / "map.nc"
     run = rr4rr("map", "--step", "0.6", "--trajectory", "S", "--stop-ratio", "0", "--out", str(out), "--json")
     assert run.returncode == 0, run.stderr
-    from rr4rr_pin.sweep import load
+    from rr4rr_pin.maps.sweep import load
 
     ds = load(out)
     assert list(ds["T_n"].values) == [0.4, 1.0, 1.6, 2.2] and list(ds["trajectory"].values) == ["S"]
@@ -148,7 +152,7 @@ def test_params_from_toml_and_yaml(tmp_path):
         (["tune", "--tn", "1", "--params", "missing.toml"], "params file not found: missing.toml"),
         (
             ["tune", "--tn", "30", "--spring", "ls"],
-            "no linear spring at these attachment points gives Tn = 30.0 s",
+            "no linear spring at these attachment points gives T_n = 30.0 s",
         ),
         (
             ["simulate", "--csv", "/no/such/folder/x.csv"],

@@ -20,7 +20,8 @@ import pinocchio as pin
 import pytest
 import yourdfpy
 
-from rr4rr_pin.loop import LoopClosure
+from rr4rr_pin.chain.closure import LoopClosure
+from rr4rr_pin.chain.loops import LoopConstraint
 
 ALPHA = 0.6  # rad, elbow angle at which the loop closure welds the pendulum
 
@@ -89,7 +90,7 @@ def welded(urdf_path):
     model.addFrame(pin.Frame("tip_on_link1", j1, model.getFrameId("link1"), where, pin.FrameType.OP_FRAME))
     data = model.createData()
     assert model.idx_qs[j2] == 1
-    return model, data, LoopClosure(model, "link3", "tip_on_link1")
+    return model, data, LoopClosure(model, [LoopConstraint("tip", "link3", "tip_on_link1")], data)
 
 
 def test_loop_closure_solves_the_weld_and_projects_to_the_textbook(welded, textbook):
@@ -99,12 +100,14 @@ def test_loop_closure_solves_the_weld_and_projects_to_the_textbook(welded, textb
     for _ in range(50):
         q1, v1, a1 = rng.uniform(-3, 3), rng.normal(), rng.normal()
         guess = np.array([q1, ALPHA + rng.uniform(-0.5, 0.5)])
-        q, residual = loop.solve_passive(model, data, guess, passive)
+        q, residual = loop.solve_passive(guess, passive)
         assert residual < 1e-13 and q[1] == pytest.approx(ALPHA, abs=1e-12)
-        s = loop.selection_matrix(model, data, q, actuated, passive)
+        s = np.zeros((2, 1))
+        s[actuated, 0] = 1.0
+        s[passive] = loop.passive_velocity_map(q, actuated, passive)
         v = s @ [v1]
         a = np.array([a1, 0.0])
-        a[passive] = loop.passive_acceleration(model, data, q, v, a, actuated, passive)
+        a[passive] = loop.passive_acceleration(q, v, a, actuated, passive)
         assert np.abs(v[1]) < 1e-14 and np.abs(a[1]) < 1e-12
         tau = s.T @ pin.rnea(model, data, q, v, a)
         # textbook: the elbow is rigid, so tau1 is the first row with q2 = ALPHA and v2 = a2 = 0

@@ -1,14 +1,14 @@
 import re
 from pathlib import Path
 
-from rr4rr_pin.paper_errata import ERRATA, markdown
+from rr4rr_pin.paper.errata import ERRATA, markdown
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_docs_errata_is_generated_from_the_package():
     assert (ROOT / "docs" / "errata.md").read_text() == markdown(), (
-        "stale: run python -m rr4rr_pin.paper_errata > docs/errata.md"
+        "stale: run python -m rr4rr_pin.paper.errata > docs/errata.md"
     )
 
 

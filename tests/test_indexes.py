@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
 
-from rr4rr_pin.indexes import change_pct, ice, ice_per_actuator, mechanical_power, percent_of, tau3_max
-from rr4rr_pin.springs import LinearSpring, TorsionalSpring
-from rr4rr_pin.tasks import simulate
-from rr4rr_pin.trajectories import radial_task, sample, square_task
+from rr4rr_pin.balancing import LinearSpring, TorsionalSpring
+from rr4rr_pin.tasks.indexes import change_pct, ice, ice_integral, mechanical_power, percent_of, tau3_max
+from rr4rr_pin.tasks.simulate import simulate
+from rr4rr_pin.tasks.trajectories import radial_task, sample, square_task
 
 
 def test_ice_known_answer():
@@ -15,7 +15,7 @@ def test_ice_known_answer():
     qd = np.ones_like(tau)
     assert ice(t, tau, qd) == pytest.approx(np.pi / 2, rel=1e-8)
     # at rest (qd = 0) every torque costs: stop phases count
-    assert ice_per_actuator(t, tau, np.zeros_like(tau))[0] == pytest.approx(np.pi, rel=1e-8)
+    assert ice_integral(t, tau, np.zeros_like(tau))[0] == pytest.approx(np.pi, rel=1e-8)
     assert np.array_equal(mechanical_power(tau, qd), tau)
 
 

@@ -38,8 +38,8 @@ def kkt_forward(robot, q_tree, v_tree, tau_tree):
     m = pin.crba(model, data, q_tree)
     m = np.triu(m) + np.triu(m, 1).T
     b = pin.nle(model, data, q_tree, v_tree)
-    jc = robot.loop.jacobian(model, data, q_tree)
-    gamma = robot.loop.drift(model, data, q_tree, v_tree)
+    jc = robot.closure.jacobian(q_tree)
+    gamma = robot.closure.drift(q_tree, v_tree)
     u, sv, _ = np.linalg.svd(jc)
     rows = u[:, sv > 1e-10 * sv[0]].T  # independent constraint directions (drops the zero row)
     jr, gr = rows @ jc, rows @ gamma
@@ -56,7 +56,7 @@ def test_inverse_then_forward_through_a_kkt_solve(robot):
     tq, tv, ta = robot.tree_state(q, qd, qdd)
     for i in range(len(q)):
         tau_tree = np.zeros(robot.model.nv)
-        tau_tree[robot.actuated] = tau[i]
+        tau_tree[robot.actuated_v] = tau[i]
         assert np.abs(kkt_forward(robot, tq[i], tv[i], tau_tree) - ta[i]).max() < 1e-9
 
 
@@ -65,14 +65,14 @@ def test_inverse_then_pinocchio_constraint_dynamics(robot):
     tau = robot.inverse_dynamics(q, qd, qdd)
     tq, tv, ta = robot.tree_state(q, qd, qdd)
     model, data = robot.model, robot.model.createData()
-    datas = robot.loop.create_datas()
-    pin.initConstraintDynamics(model, data, robot.loop.constraint_models, datas)
+    datas = robot.closure.create_datas()
+    pin.initConstraintDynamics(model, data, robot.closure.constraint_models, datas)
     settings = pin.ProximalSettings(1e-14, 1e-10, 50)
     for i in range(len(q)):
         tau_tree = np.zeros(model.nv)
-        tau_tree[robot.actuated] = tau[i]
+        tau_tree[robot.actuated_v] = tau[i]
         acc = pin.constraintDynamics(
-            model, data, tq[i], tv[i], tau_tree, robot.loop.constraint_models, datas, settings
+            model, data, tq[i], tv[i], tau_tree, robot.closure.constraint_models, datas, settings
         )
         assert np.abs(acc - ta[i]).max() < 1e-9  # the proximal iterations converge to round-off (~1e-11)
 
@@ -115,11 +115,11 @@ def test_force_list_and_array_forms_agree(robot):
 
 def test_bad_external_forces(robot):
     q = np.zeros(4)
-    with pytest.raises(ShapeError, match=r"fext must have shape \(1, 7, 6\), got \(1, 6, 6\)"):
+    with pytest.raises(ShapeError, match=r"fext must have shape \(7, 6\) or \(1, 7, 6\), got \(1, 6, 6\)"):
         robot.inverse_dynamics(q, q, q, fext=np.zeros((1, 6, 6)))
     with pytest.raises(ShapeError, match=r"fext must hold one pin.Force per joint \(7\), got 2"):
         robot.inverse_dynamics(q, q, q, fext=[pin.Force.Zero()] * 2)
-    with pytest.raises(ShapeError, match=r"qd must have the shape of theta \(1, 4\), got \(2, 4\)"):
+    with pytest.raises(ShapeError, match=r"theta_d must have the shape of theta \(1, 4\), got \(2, 4\)"):
         robot.inverse_dynamics(q, np.zeros((2, 4)), q)
 
 

@@ -4,14 +4,14 @@ import numpy as np
 import pytest
 
 from rr4rr_pin import ParameterError, RobotParams
-from rr4rr_pin.natural_motion import (
+from rr4rr_pin.balancing import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
+from rr4rr_pin.balancing.natural_motion import (
     LockedFourBar,
     free_vibration,
     natural_period,
     period_vs_payload,
     static_equilibrium,
 )
-from rr4rr_pin.springs import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
 
 P = RobotParams()
 LS = LinearSpring.from_length_ratio(P, 0.6)
@@ -28,7 +28,7 @@ def test_linear_period_is_eq41_with_the_eq45_stiffness():
 @pytest.mark.parametrize("angle", [1.0, 20.0])
 def test_three_models_agree(robot, spring, angle):
     theta0 = math.radians(angle)
-    pin_run = free_vibration(P, spring, theta0, robot=robot)
+    pin_run = free_vibration(robot, spring, theta0)
     ode_run = free_vibration(P, spring, theta0, model="nonlinear")
     lin_run = free_vibration(P, spring, theta0, model="linear")
     assert np.abs(pin_run.theta3 - ode_run.theta3).max() < 1e-9  # two integrations at rtol 1e-10
@@ -39,7 +39,7 @@ def test_three_models_agree(robot, spring, angle):
 
 
 def test_pinocchio_free_vibration_conserves_energy_and_keeps_the_loop_closed(robot):
-    run = free_vibration(P, LS, math.radians(20), periods=10, robot=robot)
+    run = free_vibration(robot, LS, math.radians(20), periods=10)
     assert run.energy_drift < 1e-8
     assert run.closure_residual < 1e-9
     assert len(run.turning_times) >= 19
@@ -47,7 +47,7 @@ def test_pinocchio_free_vibration_conserves_energy_and_keeps_the_loop_closed(rob
 
 def test_locked_four_bar_holds_j1_j2_j4(robot):
     bar = LockedFourBar(robot, LS, held=(0.3, -0.5, 1.0))
-    assert bar.model.nq == 3  # J3 and the two passive pivots
+    assert bar.chain.model.nq == 3  # J3 and the two passive pivots
     # with J1, J2 held the crank sees I_eq and the simplified Eq. (39)
     from rr4rr_pin import constants
 
@@ -76,5 +76,21 @@ def test_period_grows_with_payload():
 def test_bad_release_angle():
     with pytest.raises(ParameterError, match=r"theta3_0 = 40 deg is outside the J3 range \[-35, 35\] deg"):
         free_vibration(P, LS, math.radians(40), model="nonlinear")
-    with pytest.raises(ParameterError, match="model must be 'pinocchio', 'nonlinear' or 'linear'"):
+    with pytest.raises(
+        ParameterError, match=r"model must be one of \('pinocchio', 'nonlinear', 'linear'\), got 'euler'"
+    ):
         free_vibration(P, LS, 0.1, model="euler")
+
+
+@pytest.mark.parametrize("spring", [TS, LS], ids=["TS", "LS"])
+def test_pinocchio_linearization_gives_the_closed_form_period(robot, spring):
+    """Eq. (41) from the Pinocchio model alone: static torque root, its slope, CRBA inertia."""
+    assert LockedFourBar(robot, spring).natural_period() == pytest.approx(
+        natural_period(P, spring), rel=1e-10
+    )
+
+
+def test_free_vibration_refuses_endless_runs():
+    for bad in (math.nan, math.inf, 0.0, -1.0, 1e9):
+        with pytest.raises(ParameterError, match="periods must be a number in"):
+            free_vibration(P, LS, 0.1, periods=bad, model="nonlinear")

@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
 
-from rr4rr_pin.separated import base_dynamics, thresholds
-from rr4rr_pin.springs import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
-from rr4rr_pin.sweep import grid_from_step
+from rr4rr_pin.balancing import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
+from rr4rr_pin.maps.cell import base_dynamics, thresholds
+from rr4rr_pin.maps.sweep import grid_from_step
 
 
 @pytest.fixture(scope="module")
@@ -16,17 +16,27 @@ def test_elastic_moment_basis_equals_each_devices_own_moment(base):
     p, th = base.params, base.theta3
     periods = [0.5, 1.1, 2.0]
     for label, make in (("TS", TorsionalSpring.tuned), ("LS", LinearSpring.tuned)):
-        moments = base.elastic_moment(label, periods)
+        moments = base.columns(label, periods).moment
         for k, tn in enumerate(periods):
             assert np.abs(moments[:, k] - make(p, tn).torque(p, th)).max() < 1e-10
-    assert np.abs(base.elastic_moment("EB", [1.0])[:, 0] - ExactBalancing().torque(p, th)).max() == 0.0
-    assert np.abs(base.elastic_moment("WB", [1.0])[:, 0] - WithoutBalancing().torque(p, th)).max() == 0.0
+    assert np.abs(base.columns("EB", [1.0]).moment[:, 0] - ExactBalancing().torque(p, th)).max() == 0.0
+    assert np.abs(base.columns("WB", [1.0]).moment[:, 0] - WithoutBalancing().torque(p, th)).max() == 0.0
+
+
+def test_infeasible_tunings_are_nan_with_their_reason(base):
+    """No LS with l_und >= 0 gives T_n = 20 s: NaN and the reason, the other periods computed."""
+    cols = base.columns("LS", [1.0, 20.0])
+    assert cols.feasible.tolist() == [True, False]
+    assert np.isnan(cols.moment[:, 1]).all() and np.isfinite(cols.moment[:, 0]).all()
+    assert "no linear spring at these attachment points gives T_n = 20.0 s" in cols.reasons[1]
+    found = base.indexes("LS", [1.0, 20.0])
+    assert np.isfinite(found["ICE"][0]) and np.isnan(found["ICE"][1])
 
 
 def test_thresholds_are_roots(base):
     grid = grid_from_step(0.05)
     for spring in ("TS", "LS"):
-        for index in ("ICE", "tau3max"):
+        for index in ("ICE", "tau3_max"):
             roots = thresholds(base, spring, index, grid)
             assert len(roots) == 1
             root = roots[0]

@@ -5,7 +5,9 @@ import pytest
 from conftest import random_states
 
 from rr4rr_pin import ParameterError, RobotParams, tau3_simplified, torques
-from rr4rr_pin.springs import (
+from rr4rr_pin.balancing import (
+    PAPER_ATTACHMENT,
+    Attachment,
     ExactBalancing,
     LinearSpring,
     TorsionalSpring,
@@ -44,8 +46,7 @@ def test_linear_spring_torque_is_the_derivative_of_its_potential():
 
 def test_printed_eq38_does_not_give_the_papers_stiffness():
     """Erratum of Eq. (38): only the form with the factor l_o gives k_ls = 799.7 N/m (Section 5.3)."""
-    geometry = LinearSpring.at(P, 1.0, 0.0)
-    lo, c = geometry.l_o, geometry.C
+    lo, c = PAPER_ATTACHMENT.l_o, PAPER_ATTACHMENT.C
     printed = 2 * gravity_moment(P) / (c * 0.4 * lo)
     corrected = LinearSpring.from_length_ratio(P, 0.6).k_ls
     assert corrected == pytest.approx(799.7, abs=0.05)
@@ -54,10 +55,11 @@ def test_printed_eq38_does_not_give_the_papers_stiffness():
 
 def test_geometry_of_eq26():
     """A, B, C of Eq. (26) and the length as the distance of the two attachment points."""
-    assert LS.A == pytest.approx(P.xS2**2 + P.zS2**2 + P.xS4**2 + P.zS4**2, abs=1e-15)
+    a = LS.attachment
+    assert LS.A == pytest.approx(a.xS2**2 + a.zS2**2 + a.xS4**2 + a.zS4**2, abs=1e-15)
     t = 0.3
-    s4 = np.array([P.xS4 * math.cos(t) + P.zS4 * math.sin(t), -P.xS4 * math.sin(t) + P.zS4 * math.cos(t)])
-    assert LS.length(t) == pytest.approx(np.linalg.norm(np.array([P.xS2, P.zS2]) - s4), abs=1e-15)
+    s4 = np.array([a.xS4 * math.cos(t) + a.zS4 * math.sin(t), -a.xS4 * math.sin(t) + a.zS4 * math.cos(t)])
+    assert LS.length(t) == pytest.approx(np.linalg.norm(np.array([a.xS2, a.zS2]) - s4), abs=1e-15)
     assert LS.l_o == pytest.approx(LS.length(0.0), abs=1e-15)
 
 
@@ -91,7 +93,7 @@ def test_spring_forces_are_internal(robot):
 
     q = robot.tree_state(random_states(P, 1, seed=42)[0])[0]
     for device in ALL[1:]:
-        f = device.body_forces(robot.model, robot.data, P, q)[0]
+        f = robot.balancing_forces(device, robot.actuated_coordinates(q))[0]
         pin.forwardKinematics(robot.model, robot.data, q[0])
         total = sum(
             (robot.data.oMi[j].act(pin.Force(f[j])) for j in range(1, robot.model.njoints)), pin.Force.Zero()
@@ -103,7 +105,7 @@ def test_forward_dynamics_with_springs_inverts_inverse_dynamics(robot):
     q, qd, qdd = random_states(P, 30, seed=43)
     for device in ALL:
         tau = robot.inverse_dynamics(q, qd, qdd, fext=robot.balancing_forces(device, q))
-        assert np.abs(robot.forward_dynamics(q, qd, tau, device) - qdd).max() < 1e-9
+        assert np.abs(robot.forward_dynamics(q, qd, tau, balancing=device) - qdd).max() < 1e-9
 
 
 @pytest.mark.parametrize(
@@ -114,15 +116,19 @@ def test_forward_dynamics_with_springs_inverts_inverse_dynamics(robot):
         (lambda: LinearSpring(-1.0, 0.2), "k_ls must be > 0 N/m, got -1.0"),
         (lambda: LinearSpring(800.0, -0.1), "l_und must be >= 0 m, got -0.1"),
         (
-            lambda: LinearSpring(800.0, 0.2, xS2=0.4, zS2=0.05, xS4=0.05, zS4=0.3),
+            lambda: LinearSpring(800.0, 0.2, Attachment(xS2=0.4, zS2=0.05, xS4=0.05, zS4=0.3)),
             "C = 2 (zS2 xS4 - xS2 zS4) = -0.235 m^2 <= 0",
         ),
         (
-            lambda: LinearSpring(800.0, 0.7),
-            "l_und = 0.7 m leaves the spring in compression over the whole J3 range",
+            lambda: LinearSpring(800.0, 0.7).check_fits(P),
+            "l_und = 0.7 m leaves LS (k_ls = 800 N/m, l_und = 0.7 m) in compression over the whole J3 range",
+        ),
+        (
+            lambda: LinearSpring(800.0, 0.2, Attachment(xS4=0.6)).check_fits(P),
+            "attachment xS4 = 0.6 m does not fit the robot: S4 must lie on L4, in [0, l3] = [0, 0.5] m",
         ),
         (lambda: LinearSpring(float("inf"), 0.2), "k_ls must be a finite number, got inf"),
-        (lambda: TorsionalSpring.tuned(P, 0.0), "Tn must be a finite period > 0 s, got 0.0"),
+        (lambda: TorsionalSpring.tuned(P, 0.0), "T_n must be a finite period > 0 s, got 0.0"),
         (lambda: LinearSpring.from_length_ratio(P, 1.0), r"ratio = l_und / l_o must be in [0, 1), got 1.0"),
     ],
 )
@@ -133,14 +139,40 @@ def test_bad_spring_parameters(make, message):
 
 
 def test_no_spring_for_too_long_a_period():
-    with pytest.raises(ParameterError, match="no linear spring at these attachment points gives Tn = 20.0 s"):
+    with pytest.raises(
+        ParameterError, match="no linear spring at these attachment points gives T_n = 20.0 s"
+    ):
         LinearSpring.tuned(P, 20.0)
 
 
 def test_tension_is_the_body_force_pinocchio_gets(robot):
-    """The two-point force on L4 has the magnitude k_ls (S2S4 - l_und) of Eq. (25), at Pinocchio's S2, S4 frames."""
+    """The two-point force on L4 has the magnitude k_ls (S2S4 - l_und) of Eq. (25), at the spring's own S2, S4."""
     theta = random_states(P, 20, seed=44)[0]
-    q = robot.tree_state(theta)[0]
-    forces = LS.body_forces(robot.model, robot.data, P, q)
+    forces = robot.balancing_forces(LS, theta)
     j4 = robot.model.getJointId("P24")
     assert np.abs(np.linalg.norm(forces[:, j4, :3], axis=1) - np.abs(LS.tension(theta[:, 2]))).max() < 1e-10
+
+
+def test_the_attachment_has_one_owner(robot):
+    """A spring at other attachment points: Pinocchio reads the spring's points, as the closed form does."""
+    other = LinearSpring.tuned(P, 1.0, Attachment(0.08, 0.33, 0.30, 0.04))
+    q, qd, qdd = random_states(P, 200, seed=45)
+    tau_pin = robot.inverse_dynamics(q, qd, qdd, balancing=other)
+    tau_cf = torques(P, q, qd, qdd, other.torque(P, q[:, 2]))
+    assert np.abs(tau_pin - tau_cf).max() < 1e-9
+    (element,) = robot.balancing_elements(other)
+    a, b = element.endpoints(robot.model, robot.data, robot.tree_state(q)[0])
+    assert np.abs(np.linalg.norm(a - b, axis=1) - other.length(q[:, 2])).max() < 1e-14
+
+
+def test_moment_basis_times_coefficients_is_the_torque():
+    for device in ALL:
+        basis = device.moment_basis(P, THETA3)
+        assert np.abs(basis @ device.moment_coefficients(P) - device.torque(P, THETA3)).max() < 1e-12
+
+
+def test_reanchored_attachment_fits_a_longer_robot():
+    longer = P.replace(l3=0.8)
+    scaled = PAPER_ATTACHMENT.scaled(0.8 / 0.5, 1.0)
+    scaled.check_fits(longer)
+    assert scaled.xS4 == pytest.approx(0.56)

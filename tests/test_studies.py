@@ -3,8 +3,8 @@ import math
 import pytest
 
 from rr4rr_pin import Robot
-from rr4rr_pin.paper_values import PAPER, paper_value
-from rr4rr_pin.studies import kinematics_study, validation_study
+from rr4rr_pin.paper.studies import kinematics_study, validation_study
+from rr4rr_pin.paper.values import PAPER, paper_value
 
 
 @pytest.fixture(scope="module")
@@ -42,7 +42,7 @@ def test_entry_ids_of_printed_values_are_known(kinematics):
 
 @pytest.fixture(scope="module")
 def natural(robot):
-    from rr4rr_pin.studies import natural_motion_study
+    from rr4rr_pin.paper.studies import natural_motion_study
 
     return {e.id: e for e in natural_motion_study(robot).entries}
 
@@ -59,7 +59,7 @@ def test_section5_tuning(natural):
         assert natural[key].computed == pytest.approx(paper_value(key), abs=printed_digits(key))
     # erratum: k_ts printed truncated (54.1657), T_n 0.011 % below print
     assert natural["sec5.k_ts"].computed == pytest.approx(paper_value("sec5.k_ts"), abs=0.01)
-    assert natural["sec5.Tn"].computed == pytest.approx(paper_value("sec5.Tn"), abs=2e-4)
+    assert natural["sec5.T_n"].computed == pytest.approx(paper_value("sec5.T_n"), abs=2e-4)
 
 
 def test_table1(natural):
@@ -91,14 +91,14 @@ def test_fig6_payload_range(natural):
 
 @pytest.fixture(scope="module")
 def payload(robot):
-    from rr4rr_pin.studies import payload_study
+    from rr4rr_pin.paper.studies import payload_study
 
     return {e.id: e for e in payload_study(robot).entries}
 
 
 def test_section10_tuning(payload):
     entries = payload
-    for key in ("sec10.k_ts", "sec10.theta3n", "sec10.k_ls", "sec10.l_und", "sec10.Tn0"):
+    for key in ("sec10.k_ts", "sec10.theta3n", "sec10.k_ls", "sec10.l_und", "sec10.T_n0"):
         assert entries[key].computed == pytest.approx(paper_value(key), abs=printed_digits(key)), key
 
 

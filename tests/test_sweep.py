@@ -3,16 +3,16 @@ import pytest
 import xarray as xr
 
 from rr4rr_pin import ParameterError, RobotParams
-from rr4rr_pin.springs import ExactBalancing, LinearSpring, TorsionalSpring
-from rr4rr_pin.sweep import (
+from rr4rr_pin.balancing import ExactBalancing, LinearSpring, TorsionalSpring
+from rr4rr_pin.maps.cell import task_trajectory
+from rr4rr_pin.maps.sweep import (
     grid_from_step,
     load,
     robot_params,
     save,
     sweep,
-    task_trajectory,
 )
-from rr4rr_pin.tasks import simulate
+from rr4rr_pin.tasks.simulate import simulate
 
 P = RobotParams()
 SMALL = {"T_n": [0.6, 0.9, 1.2], "T_vert": [0.7, 1.0], "stop_ratios": [0.0, 0.2]}
@@ -41,7 +41,7 @@ def test_separated_map_value_equals_the_direct_computation(robot, small):
         direct = simulate(robot, tr, spring)
         cell = small["value"].sel(trajectory="S", stop_ratio=0.2, T_vert=0.7, T_n=0.9, balancing=label)
         assert float(cell.sel(index="ICE")) == pytest.approx(direct.ice, rel=1e-9)
-        assert float(cell.sel(index="tau3max")) == pytest.approx(direct.tau3_max, rel=1e-9)
+        assert float(cell.sel(index="tau3_max")) == pytest.approx(direct.tau3_max, rel=1e-9)
 
 
 def test_pinocchio_and_closed_form_maps(small):
@@ -82,7 +82,7 @@ def test_dask_executor_gives_the_same_data_set(small):
 
 
 def test_minima_near_resonance_without_stops(coarse):
-    for index in ("ICE", "tau3max"):
+    for index in ("ICE", "tau3_max"):
         for spring in ("TS", "LS"):
             pct = coarse["pct_of_wb"].sel(stop_ratio=0.0, balancing=spring, index=index)
             best = pct["T_n"].values[pct.argmin("T_n").values]
@@ -109,7 +109,7 @@ def test_ls_beats_ts_with_stop_phases(coarse):
     pct = coarse["pct_of_wb"].sel(stop_ratio=0.2)
     better = pct.sel(balancing="LS") < pct.sel(balancing="TS")
     assert float(better.sel(index="ICE").mean()) > 0.95  # 'almost all the plane'
-    assert float(better.sel(index="tau3max").mean()) > 0.5
+    assert float(better.sel(index="tau3_max").mean()) > 0.5
 
 
 def test_thresholds_and_the_effect_of_stops(coarse):
@@ -122,7 +122,7 @@ def test_thresholds_and_the_effect_of_stops(coarse):
 
 
 def test_resonance_ls_always_beats_eb_and_ts_can_lose_with_stops(coarse):
-    res = coarse["resonance"].sel(index="tau3max")
+    res = coarse["resonance"].sel(index="tau3_max")
     assert float(res.sel(spring="LS").max()) < 0
     assert float(res.sel(spring="TS", stop_ratio=0.2).max()) > 0
 
@@ -136,10 +136,10 @@ def test_quoted_values_at_the_fastest_motion(coarse):
     assert float(res.sel(trajectory="S", stop_ratio=0.2, spring="TS", index="ICE")) == pytest.approx(
         -5.3, abs=0.1
     )
-    assert float(res.sel(trajectory="S", stop_ratio=0.0, spring="LS", index="tau3max")) == pytest.approx(
+    assert float(res.sel(trajectory="S", stop_ratio=0.0, spring="LS", index="tau3_max")) == pytest.approx(
         -60.2, abs=0.1
     )
-    assert float(res.sel(trajectory="R", stop_ratio=0.2, spring="TS", index="tau3max")) == pytest.approx(
+    assert float(res.sel(trajectory="R", stop_ratio=0.2, spring="TS", index="tau3_max")) == pytest.approx(
         -0.9, abs=0.1
     )
 
@@ -160,3 +160,34 @@ def test_thread_executor_gives_the_same_data_set(small):
     with ThreadPoolExecutor(max_workers=4) as pool:
         threaded = sweep(P, **SMALL, executor=pool, progress=False)
     xr.testing.assert_identical(threaded, small)
+
+
+def test_an_infeasible_period_is_nan_and_the_rest_of_the_map_is_computed():
+    """No LS with l_und >= 0 reaches T_n = 2.5 s: those cells are NaN with the reason; WB, EB, TS are kept."""
+    ds = sweep(
+        P,
+        T_n=[0.4, 1.0, 2.5],
+        T_vert=[0.7, 1.0],
+        trajectories=["S"],
+        stop_ratios=[0.0],
+        method="closed_form",
+        executor="serial",
+        progress=False,
+    )
+    ls = ds["value"].sel(balancing="LS", T_n=2.5)
+    assert bool(np.isnan(ls).all()) and bool(np.isfinite(ds["value"].sel(balancing="LS", T_n=1.0)).all())
+    assert bool(np.isfinite(ds["value"].sel(balancing=["WB", "EB", "TS"])).all())
+    assert ds["feasible"].sel(balancing="LS").values.tolist() == [True, True, False]
+    assert "no linear spring" in str(ds["infeasible_reason"].sel(balancing="LS", T_n=2.5).values)
+    from rr4rr_pin.maps import infeasible_summary
+
+    (summary,) = infeasible_summary(ds)
+    assert summary[:2] == ("LS", 1)
+
+
+def test_unknown_executor_is_a_parameter_error():
+    with pytest.raises(
+        ParameterError,
+        match="executor must be 'process', 'serial' or a concurrent.futures.Executor, got 'thread'",
+    ):
+        sweep(P, **SMALL, executor="thread", progress=False)  # type: ignore[arg-type]

@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
 
-from rr4rr_pin.springs import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
-from rr4rr_pin.tasks import simplified_tau3, simulate
-from rr4rr_pin.trajectories import radial_task, sample, square_task
+from rr4rr_pin.balancing import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
+from rr4rr_pin.tasks.simulate import simplified_tau3, simulate
+from rr4rr_pin.tasks.trajectories import radial_task, sample, square_task
 
 
 @pytest.fixture(scope="module")
@@ -68,4 +68,4 @@ def test_simplified_tau3_is_close_but_not_equal(robot, trajectories):
 def test_power_is_torque_times_velocity(robot, trajectories):
     tr = trajectories["S"]
     r = simulate(robot, tr, WithoutBalancing())
-    assert np.array_equal(r.power, r.tau * tr.qd)
+    assert np.array_equal(r.power, r.tau * tr.theta_d)

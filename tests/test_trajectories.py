@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from rr4rr_pin import ParameterError, RobotParams, UnreachableError
-from rr4rr_pin.trajectories import Move, radial_task, sample, square_task, waypoint_task
+from rr4rr_pin.tasks.trajectories import Move, radial_task, sample, square_task, waypoint_task
 
 P = RobotParams()
 
@@ -39,7 +39,7 @@ def test_each_move_is_a_parabola_in_a_vertical_plane(square):
 def test_mean_height_is_the_horizontal_bars(square):
     """z oscillates around l0 - l5 = 0.4 m, i.e. theta3 around 0 (Fig. 7d)."""
     assert square.x[:, 2].mean() == pytest.approx(P.l0 - P.l5, abs=1e-3)
-    assert math.degrees(square.q[:, 2].max()) == pytest.approx(11.537, abs=1e-3)
+    assert math.degrees(square.theta[:, 2].max()) == pytest.approx(11.537, abs=1e-3)
 
 
 def test_joint_derivatives_match_finite_differences_of_the_samples():
@@ -47,18 +47,20 @@ def test_joint_derivatives_match_finite_differences_of_the_samples():
     h = tr.dt
     inner = np.arange(1, len(tr.t) - 1)
     inner = inner[(tr.phase[inner - 1] == tr.phase[inner + 1]) & tr.moving[inner + 1] & tr.moving[inner - 1]]
-    qd_fd = (tr.q[inner + 1] - tr.q[inner - 1]) / (2 * h)
-    qdd_fd = (tr.q[inner + 1] - 2 * tr.q[inner] + tr.q[inner - 1]) / h**2
+    qd_fd = (tr.theta[inner + 1] - tr.theta[inner - 1]) / (2 * h)
+    qdd_fd = (tr.theta[inner + 1] - 2 * tr.theta[inner] + tr.theta[inner - 1]) / h**2
     # truncation h^2/6 |q'''| ~ 1e-7 for qd, h^2/12 |q''''| ~ 1e-6 for qdd; round-off eps |q| / h^2 ~ 1e-8
-    assert np.abs(tr.qd[inner] - qd_fd).max() < 1e-6
-    assert np.abs(tr.qdd[inner] - qdd_fd).max() < 1e-4
+    assert np.abs(tr.theta_d[inner] - qd_fd).max() < 1e-6
+    assert np.abs(tr.theta_dd[inner] - qdd_fd).max() < 1e-4
 
 
 def test_fk_of_the_joint_trajectory_is_the_cartesian_one(square):
     from rr4rr_pin import fk, jacobian
 
-    assert np.abs(fk(P, square.q)[:, :3] - square.x[:, :3]).max() < 1e-12
-    assert np.abs(np.einsum("nij,nj->ni", jacobian(P, square.q), square.qd) - square.xd).max() < 1e-12
+    assert np.abs(fk(P, square.theta)[:, :3] - square.x[:, :3]).max() < 1e-12
+    assert (
+        np.abs(np.einsum("nij,nj->ni", jacobian(P, square.theta), square.theta_d) - square.xd).max() < 1e-12
+    )
 
 
 def test_stop_phases_hold_still():
@@ -66,7 +68,7 @@ def test_stop_phases_hold_still():
     assert tr.duration == pytest.approx(4.8, abs=1e-12)
     stopped = ~tr.moving
     assert stopped.sum() == pytest.approx(4 * 200, abs=4)
-    assert np.abs(tr.qd[stopped]).max() < 1e-12 and np.abs(tr.qdd[stopped]).max() == 0.0
+    assert np.abs(tr.theta_d[stopped]).max() < 1e-12 and np.abs(tr.theta_dd[stopped]).max() == 0.0
 
 
 def test_radial_trajectory():

@@ -7,7 +7,7 @@ import pytest
 import yourdfpy
 
 from rr4rr_pin import RobotParams, urdf_text
-from rr4rr_pin.closed_form import constants
+from rr4rr_pin.robot.closed_form import constants
 
 CHECKED_IN = Path(__file__).resolve().parent.parent / "urdf" / "rr4rr.urdf"
 

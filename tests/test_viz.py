@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from rr4rr_pin import LinearSpring, sample, square_task
-from rr4rr_pin.viz import RobotViewer, _segment_transform, write_html
+from rr4rr_pin.app.viz import RobotViewer, _segment_transform, write_html
 
 CHROMIUM_FLAGS = [
     "--headless",
@@ -89,7 +89,7 @@ def test_browser_draws_the_robot(html_file, tmp_path):
 
 def test_live_viewer_serves_on_localhost():
     run = subprocess.Popen(
-        [sys.executable, "-m", "rr4rr_pin.cli", "view", "--seconds", "20"],
+        [sys.executable, "-m", "rr4rr_pin.app.cli", "view", "--seconds", "20"],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,

@@ -151,18 +151,11 @@
     <child link="cut_L5"/>
     <origin xyz="0.0 0.0 -0.4" rpy="0 0 0"/>
   </joint>
-  <link name="S2">
+  <link name="pivot24">
   </link>
-  <joint name="S2_fixed" type="fixed">
+  <joint name="pivot24_fixed" type="fixed">
     <parent link="L2"/>
-    <child link="S2"/>
-    <origin xyz="0.0667 0.0 0.86" rpy="0 0 0"/>
-  </joint>
-  <link name="S4">
-  </link>
-  <joint name="S4_fixed" type="fixed">
-    <parent link="L4"/>
-    <child link="S4"/>
-    <origin xyz="0.35 0.0 0.05" rpy="0 0 0"/>
+    <child link="pivot24"/>
+    <origin xyz="0.0 0.0 0.5" rpy="0 0 0"/>
   </joint>
 </robot>

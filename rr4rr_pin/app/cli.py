@@ -1,0 +1,387 @@
+"""The ``rr4rr`` command line: parses arguments, calls the API, prints.
+
+Commands: ``reproduce`` (the paper, end to end), ``tune`` (spring parameters
+for a natural period), ``simulate`` (torques of a task), ``map`` (a design
+map to NetCDF) and ``view`` (the meshcat viewer). A user error (bad parameter,
+unreachable task, missing file) prints one line ``rr4rr: error: ...`` on
+stderr and exits with status 2, without a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import os
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any, NoReturn
+
+import numpy as np
+
+from .. import __version__
+from ..balancing.registry import LABELS, SPRINGS
+from ..errors import Rr4rrError
+
+EXIT_USER_ERROR = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line and exit status 2."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_USER_ERROR, f"rr4rr: error: {message} (see '{self.prog} --help')\n")
+
+
+def _number(kind: str, strict: bool) -> Callable[[str], float]:
+    """An argparse type: a finite number, > 0 (``strict``) or >= 0."""
+    bound = "> 0" if strict else ">= 0"
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{kind} must be a number, got {text!r}") from None
+        if not math.isfinite(value) or value < 0 or (strict and value == 0):
+            raise argparse.ArgumentTypeError(f"{kind} must be {bound}, got {text!r}")
+        return value
+
+    return parse
+
+
+def _positive(kind: str) -> Callable[[str], float]:
+    return _number(kind, strict=True)
+
+
+def _non_negative(kind: str) -> Callable[[str], float]:
+    return _number(kind, strict=False)
+
+
+def _config(args: argparse.Namespace) -> Any:
+    from .config import Config, load_config
+
+    return load_config(args.params) if args.params is not None else Config()
+
+
+def _robot_params(args: argparse.Namespace) -> Any:
+    params = _config(args).robot
+    if getattr(args, "payload", None) is not None:
+        params = params.with_payload(args.payload)
+    return params
+
+
+def _device_options(args: argparse.Namespace) -> dict[str, dict[str, Any]]:
+    """Factory options per device label from the params file (the spring's attachment)."""
+    return {"LS": {"attachment": _config(args).attachment}}
+
+
+def _emit(args: argparse.Namespace, data: dict[str, Any], lines: Sequence[str]) -> None:
+    if getattr(args, "json", False):
+        print(json.dumps(data, indent=2))
+    else:
+        print("\n".join(lines))
+
+
+def _write_atomic(path: Path, write: Callable[[Path], Any]) -> None:
+    """Write through a temporary file beside ``path`` so a failure leaves nothing half-written."""
+    path = path.resolve()
+    if not path.parent.is_dir():
+        raise Rr4rrError(f"cannot write {path}: folder {path.parent} does not exist")
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}-", suffix=path.suffix, dir=path.parent)
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+# ---------------------------------------------------------------------------------------------- commands
+def _cmd_reproduce(args: argparse.Namespace) -> int:
+    from ..paper.report import reproduce
+    from ..robot.model import Robot
+
+    robot = Robot(_robot_params(args)) if args.params is not None else None
+    report = reproduce(args.out, progress=False if args.quiet else None, robot=robot)
+    print(f"wrote {report}")
+    return 0
+
+
+def _cmd_tune(args: argparse.Namespace) -> int:
+    from ..balancing import LinearSpring, TorsionalSpring
+    from ..balancing.natural_motion import natural_period, period_vs_payload
+
+    params = _robot_params(args)
+    data: dict[str, Any] = {"T_n": args.tn, "payload": params.m_p}
+    lines = [
+        f"springs for T_n = {args.tn:g} s with a payload of {params.m_p:g} kg (static balance at theta3 = 0)"
+    ]
+    if args.spring in ("ts", "both"):
+        ts = TorsionalSpring.tuned(params, args.tn)
+        t0 = float(period_vs_payload(params.with_payload(0.0), ts, [0.0])[0])
+        data["ts"] = {
+            "k_ts": ts.k_ts,
+            "theta3n": ts.theta3n,
+            "Tn_check": natural_period(params, ts),
+            "T_n0": t0,
+        }
+        lines += [
+            "torsional spring (TS, Eqs. 41, 34):",
+            f"  k_ts    = {ts.k_ts:.6g} N m/rad",
+            f"  theta3n = {ts.theta3n:.6g} rad ({math.degrees(ts.theta3n):.6g} deg)",
+            f"  T_n without payload = {t0:.6g} s",
+        ]
+    if args.spring in ("ls", "both"):
+        ls = LinearSpring.tuned(params, args.tn, _config(args).attachment)
+        t0 = float(period_vs_payload(params.with_payload(0.0), ls, [0.0])[0])
+        data["ls"] = {
+            "k_ls": ls.k_ls,
+            "l_und": ls.l_und,
+            "l_o": ls.l_o,
+            "k_ls_eq": ls.equivalent_stiffness(),
+            "attachment": dataclasses.asdict(ls.attachment),
+            "Tn_check": natural_period(params, ls),
+            "T_n0": t0,
+        }
+        lines += [
+            "linear spring (LS, Eqs. 46, 47):",
+            f"  k_ls    = {ls.k_ls:.6g} N/m",
+            f"  l_und   = {ls.l_und:.6g} m (length with the bars horizontal l_o = {ls.l_o:.6g} m)",
+            f"  k_ls,eq = {ls.equivalent_stiffness():.6g} N m/rad (Eq. 45)",
+            f"  T_n without payload = {t0:.6g} s",
+        ]
+    _emit(args, data, lines)
+    return 0
+
+
+def _balancing(args: argparse.Namespace, params: Any) -> Any:
+    from ..balancing.registry import entry
+
+    device = entry(args.balancing)
+    options = _device_options(args).get(args.balancing, {})
+    return device.make(params, args.tn if device.tuned else None, **options)
+
+
+def _trajectory(args: argparse.Namespace, params: Any) -> Any:
+    from ..tasks.trajectories import radial_task, sample, square_task
+
+    make = square_task if args.trajectory == "S" else radial_task
+    return sample(params, make(args.t_vert, args.t_stop), dt=args.dt, label=args.trajectory)
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    from ..robot.model import Robot
+    from ..tasks.simulate import simulate
+
+    params = _robot_params(args)
+    device = _balancing(args, params)
+    tr = _trajectory(args, params)
+    result = simulate(Robot(params), tr, device, args.method)
+    peaks = np.abs(result.tau).max(axis=0)
+    data = {
+        "trajectory": args.trajectory,
+        "t_vert": args.t_vert,
+        "t_stop": args.t_stop,
+        "balancing": args.balancing,
+        "T_n": args.tn,
+        "cycle_s": tr.duration,
+        "samples": len(tr.t),
+        "ice": result.ice,
+        "tau3_max": result.tau3_max,
+        "tau_peak": peaks.tolist(),
+        "power_peak": np.abs(result.power).max(axis=0).tolist(),
+    }
+    lines = [
+        f"trajectory {args.trajectory}, T_vert = {args.t_vert:g} s, T_stop = {args.t_stop:g} s, "
+        f"{args.balancing}" + (f" (T_n = {args.tn:g} s)" if args.balancing in SPRINGS else ""),
+        f"  cycle time     : {tr.duration:.6g} s ({len(tr.t)} samples, {args.method})",
+        f"  ICE (Eq. 48)   : {result.ice:.6g} N^2 m^2 s",
+        f"  tau3,max       : {result.tau3_max:.6g} N m",
+        "  peak torques   : " + ", ".join(f"tau{j + 1} {v:.4g}" for j, v in enumerate(peaks)) + " N m",
+    ]
+    if args.csv is not None:
+        columns = np.column_stack((tr.t, tr.x[:, :3], tr.theta, result.tau, result.power, tr.payload))
+        header = "t_s,x_m,y_m,z_m," + ",".join(f"theta{j}_rad" for j in range(1, 5)) + ","
+        header += ",".join(f"tau{j}_Nm" for j in range(1, 5)) + "," + ",".join(f"P{j}_W" for j in range(1, 5))
+        header += ",payload_kg"
+        _write_atomic(args.csv, lambda p: np.savetxt(p, columns, delimiter=",", header=header, comments=""))
+        lines.append(f"  time series    : {args.csv}")
+        data["csv"] = str(args.csv)
+    _emit(args, data, lines)
+    return 0
+
+
+def _cmd_map(args: argparse.Namespace) -> int:
+    from ..maps.sweep import grid_from_step, infeasible_summary, save, sweep
+
+    params = _robot_params(args)
+    grid = grid_from_step(args.step, args.min, args.max)
+    t0 = time.perf_counter()
+    ds = sweep(
+        params,
+        T_n=grid,
+        T_vert=grid,
+        trajectories=args.trajectory,
+        stop_ratios=args.stop_ratio,
+        dt=args.dt,
+        method=args.method,
+        executor="serial" if args.serial else "process",
+        progress=False if args.json else None,
+        options=_device_options(args),
+    )
+    _write_atomic(args.out, lambda p: save(ds, p))
+    res = ds["resonance"].sel(T_vert=grid[0])
+    data = {
+        "out": str(args.out),
+        "seconds": time.perf_counter() - t0,
+        "grid": grid.tolist(),
+        "resonance_at_fastest": {
+            f"{tr}/{sr:g}/{sp}/{ix}": float(res.sel(trajectory=tr, stop_ratio=sr, spring=sp, index=ix))
+            for tr in res["trajectory"].values
+            for sr in res["stop_ratio"].values
+            for sp in res["spring"].values
+            for ix in res["index"].values
+        },
+    }
+    infeasible = infeasible_summary(ds)
+    data["infeasible"] = [{"balancing": b, "T_n_count": n, "reason": why} for b, n, why in infeasible]
+    lines = [f"wrote {args.out}: {len(grid)} x {len(grid)} map in {data['seconds']:.1f} s"]
+    for label, count, why in infeasible:
+        lines.append(f"  {label}: {count} of {len(grid)} T_n infeasible (NaN in the map): {why}")
+    lines += [f"  at T_vert = {grid[0]:g} s, spring - EB [% of WB]:"]
+    lines += [f"    {k:24s} {v:8.2f}" for k, v in data["resonance_at_fastest"].items()]
+    _emit(args, data, lines)
+    return 0
+
+
+def _cmd_view(args: argparse.Namespace) -> int:
+    from ..robot.model import Robot
+    from .viz import RobotViewer, write_html
+
+    params = _robot_params(args)
+    robot = Robot(params)
+    spring = _balancing(args, params)
+    tr = _trajectory(args, params)
+    if args.html is not None:
+        _write_atomic(args.html, lambda p: write_html(p, tr, robot, spring))
+        print(f"wrote {args.html}")
+        return 0
+    viewer = RobotViewer(robot, spring)
+    try:
+        viewer.animate(tr)
+        print(f"meshcat viewer: {viewer.url} (Ctrl-C to stop)", flush=True)
+        deadline = None if args.seconds is None else time.monotonic() + args.seconds
+        while deadline is None or time.monotonic() < deadline:
+            time.sleep(0.2)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        viewer.close()
+    return 0
+
+
+# ---------------------------------------------------------------------------------------------- parser
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``rr4rr`` with all its subcommands."""
+    parser = _Parser(
+        prog="rr4rr",
+        description="Dynamics and natural motion of the RR-4R-R robot (Bruzzone, Verotti, Fanghella).",
+    )
+    parser.add_argument("--version", action="version", version=f"rr4rr_pin {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
+
+    def add(name: str, help_text: str, func: Callable[[argparse.Namespace], int]) -> argparse.ArgumentParser:
+        p = sub.add_parser(name, help=help_text, description=help_text)
+        p.add_argument(
+            "--params", type=Path, help="robot parameters, a TOML or YAML file (default: the paper's)"
+        )
+        p.set_defaults(func=func)
+        return p
+
+    def task_options(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--trajectory", choices=("S", "R"), default="S", help="square S or radial R (default S)"
+        )
+        p.add_argument("--t-vert", type=_positive("--t-vert"), default=1.0, help="vertical period T_vert [s]")
+        p.add_argument(
+            "--t-stop", type=_non_negative("--t-stop"), default=0.0, help="stop after each move [s]"
+        )
+        p.add_argument(
+            "--tn", type=_positive("--tn"), help="natural period T_n of TS/LS [s] (default: T_vert)"
+        )
+        p.add_argument("--payload", type=_non_negative("--payload"), help="payload mass m_p [kg]")
+        p.add_argument("--dt", type=_positive("--dt"), default=1e-3, help="time step [s] (default 1e-3)")
+
+    rep = add(
+        "reproduce",
+        "regenerate every result of the paper (figures, results.json, report.html)",
+        _cmd_reproduce,
+    )
+    rep.add_argument("--out", type=Path, default=Path("results"), help="output folder (default: results/)")
+    rep.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    tune = add("tune", "spring parameters for a wanted natural period", _cmd_tune)
+    tune.add_argument("--tn", type=_positive("--tn"), required=True, help="natural period T_n [s]")
+    tune.add_argument(
+        "--payload", type=_non_negative("--payload"), help="payload mass m_p [kg] (default 0.5)"
+    )
+    tune.add_argument(
+        "--spring", choices=("ts", "ls", "both"), default="both", help="which spring (default both)"
+    )
+    tune.add_argument("--json", action="store_true", help="print JSON")
+
+    sim = add("simulate", "torques, power, ICE and tau3,max of a pick-and-place task", _cmd_simulate)
+    task_options(sim)
+    sim.add_argument("--balancing", choices=LABELS, default="LS", help="balancing device (default LS)")
+    sim.add_argument("--method", choices=("pinocchio", "closed_form"), default="pinocchio", help="dynamics")
+    sim.add_argument("--csv", type=Path, help="write the time series to this CSV file")
+    sim.add_argument("--json", action="store_true", help="print JSON")
+
+    mp = add("map", "a (T_n, T_vert) design map of ICE and tau3,max, to NetCDF", _cmd_map)
+    mp.add_argument(
+        "--out", type=Path, default=Path("design_map.nc"), help="NetCDF file (default design_map.nc)"
+    )
+    mp.add_argument("--step", type=_positive("--step"), default=0.05, help="grid step [s] (default 0.05)")
+    mp.add_argument("--min", type=_positive("--min"), default=0.4, help="smallest period [s] (default 0.4)")
+    mp.add_argument("--max", type=_positive("--max"), default=2.2, help="largest period [s] (default 2.2)")
+    mp.add_argument("--trajectory", nargs="+", choices=("S", "R"), default=["S", "R"], help="trajectories")
+    mp.add_argument(
+        "--stop-ratio",
+        nargs="+",
+        type=_non_negative("--stop-ratio"),
+        default=[0.0, 0.2],
+        help="stops as fractions of T_vert (default 0 0.2)",
+    )
+    mp.add_argument("--dt", type=_positive("--dt"), default=1e-3, help="time step [s] (default 1e-3)")
+    mp.add_argument("--method", choices=("pinocchio", "closed_form"), default="pinocchio", help="dynamics")
+    mp.add_argument("--serial", action="store_true", help="run in this process (no process pool)")
+    mp.add_argument("--json", action="store_true", help="print JSON")
+
+    view = add("view", "the robot and a task in the meshcat browser viewer", _cmd_view)
+    task_options(view)
+    view.add_argument("--balancing", choices=LABELS, default="LS", help="device drawn (default LS)")
+    view.add_argument("--html", type=Path, help="write a self-contained HTML animation instead of serving")
+    view.add_argument("--seconds", type=_positive("--seconds"), help="serve for this long, then stop")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``rr4rr`` console script; returns the exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if getattr(args, "tn", None) is None and getattr(args, "balancing", "WB") in SPRINGS:
+        args.tn = args.t_vert  # resonance by default
+    try:
+        return int(args.func(args))
+    except (Rr4rrError, ValueError, OSError) as err:
+        print(f"rr4rr: error: {err}", file=sys.stderr)
+        return EXIT_USER_ERROR
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,179 @@
+"""Meshcat browser viewer of the RR-4R-R: robot, closed parallelogram, spring, path, animation.
+
+The robot is drawn from the visual geometry of its URDF with Pinocchio's
+``MeshcatVisualizer``; the parallelogram is drawn closed (the passive joints
+come from the loop closure), the linear spring as a cylinder between S2 and S4,
+and a task's end-effector path as a line. An animation plays a task at real
+speed; :meth:`RobotViewer.static_html` packs scene and animation into one
+self-contained HTML file that opens offline.
+
+The meshcat server binds 127.0.0.1 only.
+"""
+
+from __future__ import annotations
+
+import atexit
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import ArrayLike
+
+from ..balancing import Balancing, LinearSpring
+from ..chain.forces import PointToPointSpring
+from ..robot.model import Robot
+from ..tasks.trajectories import Trajectory
+
+try:  # optional at import time: the science does not need a viewer
+    import meshcat
+    import meshcat.animation
+    import meshcat.geometry as mg
+    from pinocchio.visualize import MeshcatVisualizer
+    from pinocchio.visualize.meshcat_visualizer import applyScalingOnHomegeneousTransform
+except ImportError as err:  # pragma: no cover - meshcat is a declared dependency
+    raise ImportError("the viewer needs meshcat: pip install meshcat") from err
+
+ROOT = "rr4rr"
+SPRING_NODE = "rr4rr_extras/spring"
+PATH_NODE = "rr4rr_extras/path"
+SPRING_RADIUS = 0.008  # [m], drawn only
+SPRING_COLOR = 0xD62728
+PATH_COLOR = 0x1F77B4
+
+
+class RobotViewer:
+    """A meshcat viewer of a robot.
+
+    Args:
+        robot: the robot to draw; ``None`` is the paper's.
+        spring: a linear spring to draw between S2 and S4 (other devices draw nothing).
+        zmq_url: an existing meshcat server; ``None`` starts one on 127.0.0.1.
+    """
+
+    def __init__(
+        self, robot: Robot | None = None, spring: Balancing | None = None, zmq_url: str | None = None
+    ):
+        self.robot = robot if robot is not None else Robot()
+        self.spring = spring if isinstance(spring, LinearSpring) else None
+        visual = pin.buildGeomFromUrdfString(self.robot.model, self.robot.urdf, pin.GeometryType.VISUAL)
+        self.viz = MeshcatVisualizer(self.robot.model, visual, visual)
+        self.viewer = meshcat.Visualizer(zmq_url=zmq_url)
+        atexit.register(self.close)  # never leave a server behind
+        self.viz.initViewer(viewer=self.viewer)
+        self.viz.loadViewerModel(rootNodeName=ROOT)
+        if self.spring is not None:
+            material = mg.MeshLambertMaterial(color=SPRING_COLOR)
+            self.viewer[SPRING_NODE].set_object(mg.Cylinder(1.0, SPRING_RADIUS), material)
+        self.look_at(target=(0.55, 0.0, 0.45), eye=(1.9, -1.7, 1.3))
+        self.display(np.zeros(4))
+
+    def look_at(self, target: ArrayLike, eye: ArrayLike) -> None:
+        """Point the camera from ``eye`` at ``target`` (world coordinates [m]).
+
+        Meshcat's camera orbits the origin of ``/Cameras/default``; its
+        ``rotated`` child is y-up, so world ``(dx, dy, dz)`` is ``(dx, dz, -dy)`` there.
+        """
+        t = np.asarray(target, dtype=float)
+        d = np.asarray(eye, dtype=float) - t
+        placement = np.eye(4)
+        placement[:3, 3] = t
+        self.viewer["/Cameras/default"].set_transform(placement)
+        self.viewer["/Cameras/default/rotated/<object>"].set_property("position", [d[0], d[2], -d[1]])
+
+    @property
+    def url(self) -> str:
+        """The address of the viewer in a browser (on 127.0.0.1)."""
+        return str(self.viewer.url())
+
+    def display(self, theta: ArrayLike) -> None:
+        """Show the robot at actuated angles ``theta`` [rad], (4,)."""
+        q = self.robot.tree_state(np.asarray(theta, dtype=float))[0]
+        self.viz.display(q)
+        for node, transform in self._extras(q):
+            self.viewer[node].set_transform(transform)
+
+    def draw_path(self, points: ArrayLike) -> None:
+        """Draw a polyline through end-effector points (N, 3) [m]."""
+        pts = np.asarray(points, dtype=float)[:, :3].T.astype(np.float32)
+        self.viewer[PATH_NODE].set_object(
+            mg.Line(mg.PointsGeometry(pts), mg.LineBasicMaterial(color=PATH_COLOR, linewidth=2))
+        )
+
+    def animate(
+        self, trajectory: Trajectory, fps: float = 30.0, play: bool = True
+    ) -> meshcat.animation.Animation:
+        """Record the task as a meshcat animation at real speed (``fps`` frames per second)."""
+        self.draw_path(trajectory.x)
+        anim = meshcat.animation.Animation(default_framerate=fps)
+        times = np.arange(0.0, trajectory.duration + 1e-12, 1.0 / fps)
+        rows = np.minimum(np.searchsorted(trajectory.t, times), len(trajectory.t) - 1)
+        model, data = self.robot.model, self.viz.data
+        for frame_index, row in enumerate(rows):
+            q = self.robot.tree_state(trajectory.theta[row])[0]
+            pin.forwardKinematics(model, data, q)
+            pin.updateGeometryPlacements(model, data, self.viz.visual_model, self.viz.visual_data)
+            with anim.at_frame(self.viewer, frame_index) as frame:
+                for obj in self.viz.visual_model.geometryObjects:
+                    node = self.viz.getViewerNodeName(obj, pin.GeometryType.VISUAL)
+                    placement = self.viz.visual_data.oMg[self.viz.visual_model.getGeometryId(obj.name)]
+                    frame[node].set_transform(
+                        applyScalingOnHomegeneousTransform(placement.homogeneous, obj.meshScale)
+                    )
+                for node, transform in self._extras(q):
+                    frame[node].set_transform(transform)
+        self.viewer.set_animation(anim, play=play, repetitions=1000)
+        return anim
+
+    def static_html(self) -> str:
+        """The scene (and animation, if any) as one self-contained HTML page."""
+        return str(self.viewer.static_html())
+
+    def close(self) -> None:
+        """Stop the meshcat server this viewer started."""
+        window = self.viewer.window
+        proc = getattr(window, "server_proc", None)
+        if proc is not None and proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+    def _extras(self, q: np.ndarray) -> list[tuple[str, np.ndarray]]:
+        if self.spring is None:
+            return []
+        (element,) = self.robot.balancing_elements(self.spring)
+        assert isinstance(element, PointToPointSpring)
+        a, b = element.endpoints(self.robot.model, self.robot.data, q)
+        return [(SPRING_NODE, _segment_transform(a[0], b[0]))]
+
+
+def _segment_transform(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Transform of a unit meshcat cylinder (along y, centred) onto the segment a-b."""
+    axis = b - a
+    length = float(np.linalg.norm(axis))
+    y = axis / length
+    helper = np.array([1.0, 0.0, 0.0]) if abs(y[0]) < 0.9 else np.array([0.0, 0.0, 1.0])
+    x = np.cross(y, helper)
+    x /= np.linalg.norm(x)
+    z = np.cross(x, y)
+    out = np.eye(4)
+    out[:3, 0], out[:3, 1], out[:3, 2] = x, y * length, z
+    out[:3, 3] = 0.5 * (a + b)
+    return out
+
+
+def write_html(
+    path: str | Path,
+    trajectory: Trajectory | None = None,
+    robot: Robot | None = None,
+    spring: Balancing | None = None,
+) -> Path:
+    """Write a static HTML page of the robot (animating ``trajectory`` if given) [path]."""
+    viewer = RobotViewer(robot, spring)
+    try:
+        if trajectory is not None:
+            viewer.animate(trajectory)
+        html = viewer.static_html()
+    finally:
+        viewer.close()
+    path = Path(path)
+    path.write_text(html)
+    return path

@@ -1,0 +1,335 @@
+r"""Natural motion of the four-bar in its vertical plane (paper Section 5).
+
+With J1, J2 and J4 held still, the balanced four-bar is a one-degree-of-freedom
+oscillator in the crank angle :math:`\theta_3`:
+
+.. math::
+
+    I_{eq}\ddot\theta_3 = m_{eq} g l_3 c_3 - \tau_{3el}(\theta_3)
+    \qquad\text{(Eqs. 35 and 39)}
+
+Three models of its free vibration are offered and cross-checked:
+
+* ``"pinocchio"``: the Pinocchio tree with J1, J2, J4 *locked*
+  (``buildReducedModel``), the loop closed by the point constraint, the
+  accelerations from Pinocchio's constrained ABA and the spring as external
+  body forces. It is integrated in the independent coordinate
+  :math:`(\theta_3, \dot\theta_3)` (coordinate partitioning): the passive
+  joints follow from the loop closure at every step, so the loop stays closed
+  by construction, and the residual is reported.
+* ``"nonlinear"``: the closed-form ODE above.
+* ``"linear"``: the linearization about the static equilibrium
+  :math:`\theta_{3e}`, :math:`\theta_3(t) = \theta_{3e} + (\theta_{3,0} - \theta_{3e})\cos\omega_n t`
+  with :math:`\omega_n^2 = (\tau_{3el}'(\theta_{3e}) + m_{eq} g l_3 s_{3e}) / I_{eq}`
+  (Eqs. 40-44 when the spring is tuned, :math:`\theta_{3e} = 0`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import ArrayLike
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+from ..chain.closed_chain import ClosedChain
+from ..chain.loops import LoopDescription
+from ..errors import ParameterError
+from ..robot.closed_form import constants
+from ..robot.model import Robot
+from ..robot.params import RobotParams
+from .base import Balancing, gravity_moment
+from .exact import ExactBalancing
+
+FreeModel = Literal["pinocchio", "nonlinear", "linear"]
+FREE_MODELS = ("pinocchio", "nonlinear", "linear")
+#: The longest free vibration computed, in natural periods.
+MAX_PERIODS = 1000
+
+
+def static_equilibrium(params: RobotParams, balancing: Balancing) -> float:
+    """Crank angle [rad] where the elastic moment holds gravity, ``tau_3el = m_eq g l3 cos(theta3)``.
+
+    Raises:
+        ParameterError: for exact balancing (every angle is an equilibrium) or
+            when there is no equilibrium inside the J3 range.
+    """
+    if isinstance(balancing, ExactBalancing):
+        raise ParameterError("exact balancing (EB) is in equilibrium at every theta3: no natural motion")
+    moment = gravity_moment(params)
+
+    def net(t: float) -> float:
+        return float(balancing.torque(params, t) - moment * math.cos(t))
+
+    lo, hi = params.theta3_range
+    grid = np.linspace(lo, hi, 721)
+    values = np.array([net(t) for t in grid])
+    sign_change = np.nonzero(np.sign(values[:-1]) != np.sign(values[1:]))[0]
+    if values[0] == 0.0:
+        return float(lo)
+    if len(sign_change) == 0:
+        raise ParameterError(
+            f"{balancing.label} has no static equilibrium in the J3 range "
+            f"[{math.degrees(lo):.4g}, {math.degrees(hi):.4g}] deg"
+        )
+    near = sign_change[np.argmin(np.abs(grid[sign_change]))]
+    return float(brentq(net, grid[near], grid[near + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps))
+
+
+def linear_stiffness(params: RobotParams, balancing: Balancing, theta3_eq: float | None = None) -> float:
+    """Stiffness of the linearized oscillator about the equilibrium [N m/rad].
+
+    ``tau_3el'(theta3e) + m_eq g l3 sin(theta3e)``: Eq. (40) for TS and (43)
+    for LS when the spring is tuned (``theta3e = 0``).
+    """
+    t = static_equilibrium(params, balancing) if theta3_eq is None else theta3_eq
+    return float(balancing.stiffness(params, t)) + gravity_moment(params) * math.sin(t)
+
+
+def natural_period(params: RobotParams, balancing: Balancing) -> float:
+    """Linearized natural period ``2 pi sqrt(I_eq / k)`` [s] about the static equilibrium, Eqs. (41)/(44)."""
+    balancing.check_fits(params)
+    k = linear_stiffness(params, balancing)
+    if k <= 0:
+        raise ParameterError(f"{balancing.label}: the equilibrium is unstable (stiffness {k:.6g} N m/rad)")
+    return 2.0 * math.pi * math.sqrt(constants(params).I_eq / k)
+
+
+@dataclass(frozen=True)
+class FreeResponse:
+    """A free vibration of the crank angle.
+
+    Attributes:
+        model: ``"pinocchio"``, ``"nonlinear"`` or ``"linear"``.
+        t: times [s], (K,).
+        theta3: crank angle [rad], (K,).
+        theta3_d: crank velocity [rad/s], (K,).
+        turning_times: times of the turning points (``theta3_d = 0``) after t = 0 [s].
+        turning_angles: crank angles there [rad].
+        energy_drift: ``max |E - E0| / max T`` over the run (pinocchio model only) [-].
+        closure_residual: largest loop-closure error along the run [m] (pinocchio model only).
+        energy: total energy at the output samples [J] (pinocchio model only).
+        kinetic_peak: largest kinetic energy of the run [J], the scale of ``energy_drift``.
+    """
+
+    model: str
+    t: np.ndarray
+    theta3: np.ndarray
+    theta3_d: np.ndarray
+    turning_times: np.ndarray
+    turning_angles: np.ndarray
+    energy_drift: float | None = None
+    closure_residual: float | None = None
+    energy: np.ndarray | None = None
+    kinetic_peak: float | None = None
+
+    @property
+    def peak(self) -> float:
+        """``|min theta3|`` [rad]: the first negative peak after release (Table 1)."""
+        return float(abs(self.turning_angles[0]))
+
+    @property
+    def period(self) -> float:
+        """Natural period [s]: the time of the first return to the release angle (Table 1)."""
+        return float(self.turning_times[1])
+
+
+class LockedFourBar:
+    """The four-bar with J1, J2, J4 held, as a reduced Pinocchio model closed by the loop constraint.
+
+    ``buildReducedModel`` locks J1, J2, J4 of the robot's model; the reduced
+    tree, with the robot's loop and gravity, is a
+    :class:`~rr4rr_pin.chain.ClosedChain` actuated by J3 alone.
+
+    Args:
+        robot: the robot.
+        balancing: the balancing device (its force elements act on the reduced model).
+        held: the held angles ``(theta1, theta2, theta4)`` [rad].
+    """
+
+    def __init__(
+        self, robot: Robot, balancing: Balancing, held: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    ):
+        self.params, self.balancing = robot.params, balancing
+        balancing.check_fits(robot.params)
+        theta = np.array([held[0], held[1], 0.0, held[2]])
+        q_ref = robot.tree_state(theta)[0]
+        locked = [robot.model.getJointId(n) for n in ("J1", "J2", "J4")]
+        reduced = pin.buildReducedModel(robot.model, locked, q_ref)
+        description = LoopDescription(("J3",), robot.description.loops)
+        self.chain = ClosedChain(reduced, description, gravity=robot.model.gravity.linear.copy())
+        if self.chain.affine_map is None:
+            raise ParameterError("the passive joints of this four-bar are not affine in theta3")
+        self.elements = balancing.elements(robot.params)
+        for element in self.elements:
+            element.check(reduced)
+
+    def acceleration(self, theta3: float, theta3_d: float) -> float:
+        """Crank acceleration [rad/s^2] with zero actuator torque, by Pinocchio's constrained ABA."""
+        acc = self.chain.forward_dynamics([theta3], [theta3_d], [0.0], elements=self.elements)
+        return float(acc[0])
+
+    def energy(self, theta3: float, theta3_d: float) -> tuple[float, float]:
+        """``(total, kinetic)`` energy [J]: Pinocchio kinetic + gravity potential + elastic potential."""
+        e = self.chain.energy([theta3], [theta3_d], self.elements)
+        return float(e["total"]), float(e["kinetic"])
+
+    def closure_residual(self, theta3: float) -> float:
+        """Loop-closure error [m] at crank angle ``theta3``."""
+        q = self.chain.tree_state([theta3])[0]
+        return float(np.linalg.norm(self.chain.closure_residual(q)))
+
+    def static_torque(self, theta3: float) -> float:
+        """J3 torque [N m] that holds the crank at rest at ``theta3`` [rad], gravity and device, Pinocchio."""
+        return float(self.chain.inverse_dynamics([theta3], [0.0], [0.0], elements=self.elements)[0])
+
+    def inertia(self, theta3: float) -> float:
+        """Inertia of the four-bar about J3 [kg m^2]: ``S^T M S`` of Pinocchio's CRBA on the closed loop."""
+        q = self.chain.tree_state([theta3])[0]
+        m = pin.crba(self.chain.model, self.chain.data, q)
+        m = np.triu(m) + np.triu(m, 1).T
+        s = self.chain.selection_matrix()
+        return float((s.T @ m @ s)[0, 0])
+
+    def natural_period(self, step: float = 1e-2) -> float:
+        """Linearized natural period [s] from the Pinocchio model alone (compare Eqs. 41/44).
+
+        The equilibrium is the root of :meth:`static_torque` (Brent, near the
+        closed form's); the stiffness its slope there by a 6th-order central
+        difference (step ``h``: truncation ~ h^6 |f^(7)| ~ 1e-12, round-off
+        ~ eps |f| / h ~ 1e-13, relative to k ~ 10-100 N m/rad); the inertia
+        :meth:`inertia`.
+        """
+        lo, hi = self.params.theta3_range
+        guess = static_equilibrium(self.params, self.balancing)
+        half = 0.05
+        a, b = max(lo, guess - half), min(hi, guess + half)
+        theta_e = float(brentq(self.static_torque, a, b, xtol=1e-15, rtol=4 * np.finfo(float).eps))
+        h = step
+        f = [self.static_torque(theta_e + k * h) for k in (-3, -2, -1, 1, 2, 3)]
+        slope = (-f[0] + 9 * f[1] - 45 * f[2] + 45 * f[3] - 9 * f[4] + f[5]) / (60 * h)
+        if slope <= 0:
+            raise ParameterError(
+                f"{self.balancing.label}: the equilibrium is unstable (stiffness {slope:.6g} N m/rad)"
+            )
+        return 2.0 * math.pi * math.sqrt(self.inertia(theta_e) / slope)
+
+
+def free_vibration(
+    robot: Robot | RobotParams,
+    balancing: Balancing,
+    theta3_0: float,
+    periods: float = 2.0,
+    model: FreeModel = "pinocchio",
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    samples: int = 400,
+) -> FreeResponse:
+    """Free vibration of the crank from rest at ``theta3_0`` with J1, J2, J4 held (Section 5, Fig. 5).
+
+    Args:
+        robot: the robot, or its parameters (a Pinocchio model is built from
+            them for ``model="pinocchio"``).
+        balancing: the balancing device (TS or LS; a tuned or any other spring).
+        theta3_0: release angle [rad].
+        periods: duration in linearized natural periods [-].
+        model: ``"pinocchio"``, ``"nonlinear"`` (Eqs. 35/39) or ``"linear"`` (Eqs. 40-44).
+        rtol: relative tolerance of ``solve_ivp`` (DOP853).
+        atol: absolute tolerance [rad, rad/s].
+        samples: number of output samples.
+
+    Returns:
+        The response; turning points are located by event detection.
+    """
+    params = robot.params if isinstance(robot, Robot) else robot
+    balancing.check_fits(params)
+    if model not in FREE_MODELS:
+        raise ParameterError(f"model must be one of {FREE_MODELS}, got {model!r}")
+    lo, hi = params.theta3_range
+    if not (isinstance(theta3_0, (int, float)) and math.isfinite(theta3_0) and lo <= theta3_0 <= hi):
+        raise ParameterError(
+            f"theta3_0 = {math.degrees(theta3_0):.6g} deg is outside the J3 range "
+            f"[{math.degrees(lo):.6g}, {math.degrees(hi):.6g}] deg"
+        )
+    if not (isinstance(periods, (int, float)) and math.isfinite(periods) and 0 < periods <= MAX_PERIODS):
+        raise ParameterError(f"periods must be a number in (0, {MAX_PERIODS}], got {periods!r}")
+    t_end = periods * natural_period(params, balancing)
+    t_eval = np.linspace(0.0, t_end, samples)
+    if model == "linear":
+        return _linear_response(params, balancing, theta3_0, t_eval)
+    accel: Callable[[float, float], float]
+    if model == "nonlinear":
+        k = constants(params)
+        moment = gravity_moment(params)
+
+        def accel(theta: float, _rate: float) -> float:  # noqa: F811 - declared above
+            return float((moment * math.cos(theta) - balancing.torque(params, theta)) / k.I_eq)
+
+        bar = None
+    elif model == "pinocchio":
+        bar = LockedFourBar(robot if isinstance(robot, Robot) else Robot(params), balancing)
+        accel = bar.acceleration
+    else:
+        raise ParameterError(f"model must be 'pinocchio', 'nonlinear' or 'linear', got {model!r}")
+
+    def rhs(_t: float, y: np.ndarray) -> list[float]:
+        return [y[1], accel(y[0], y[1])]
+
+    def turning(_t: float, y: np.ndarray) -> float:
+        return float(y[1])
+
+    sol = solve_ivp(
+        rhs,
+        (0.0, t_end),
+        [theta3_0, 0.0],
+        method="DOP853",
+        t_eval=t_eval,
+        events=turning,
+        rtol=rtol,
+        atol=atol,
+    )
+    if not sol.success:
+        raise RuntimeError(f"free-vibration integration failed: {sol.message}")
+    times, states = sol.t_events[0], sol.y_events[0]
+    keep = times > 1e-9 * t_end  # the release itself is a turning point
+    drift = closure = total = peak = None
+    if bar is not None:
+        energies = np.array([bar.energy(a, b) for a, b in sol.y.T])
+        total, peak = energies[:, 0], float(energies[:, 1].max())
+        drift = float(np.abs(total - total[0]).max() / peak)
+        closure = max(bar.closure_residual(a) for a in sol.y[0])
+    return FreeResponse(
+        model, sol.t, sol.y[0], sol.y[1], times[keep], states[keep, 0], drift, closure, total, peak
+    )
+
+
+def _linear_response(
+    params: RobotParams, balancing: Balancing, theta3_0: float, t: np.ndarray
+) -> FreeResponse:
+    theta_e = static_equilibrium(params, balancing)
+    omega = 2.0 * math.pi / natural_period(params, balancing)
+    amplitude = theta3_0 - theta_e
+    theta = theta_e + amplitude * np.cos(omega * t)
+    rate = -amplitude * omega * np.sin(omega * t)
+    half = math.pi / omega
+    turning_times = half * np.arange(1, int(t[-1] / half) + 1)
+    turning_angles = theta_e + amplitude * np.cos(omega * turning_times)
+    return FreeResponse("linear", t, theta, rate, turning_times, turning_angles)
+
+
+def period_vs_payload(params: RobotParams, balancing: Balancing, payloads: ArrayLike) -> np.ndarray:
+    """Natural period [s] of a fixed spring versus payload mass ``m_p`` [kg], by Eq. (41) (Fig. 6).
+
+    The spring keeps its stiffness at ``theta3 = 0`` (``k_ts``, or ``k_ls,eq`` of
+    Eq. 45); only ``I_eq = k_T4`` changes with ``m6 = m_ee + m_p`` (Eq. 17).
+    """
+    k = float(balancing.stiffness(params, 0.0))
+    if k <= 0:
+        raise ParameterError(f"{balancing.label} has no positive stiffness at theta3 = 0")
+    inertia = np.array([constants(params.with_payload(float(m))).I_eq for m in np.atleast_1d(payloads)])
+    return 2.0 * np.pi * np.sqrt(inertia / k)

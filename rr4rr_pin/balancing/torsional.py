@@ -1,0 +1,93 @@
+r"""The torsional spring (TS) of the four-bar, Eqs. (22), (33), (34), (41).
+
+.. math::
+
+    V_{e,ts} = \tfrac12 k_{ts}(\theta_3 - \theta_{3n})^2, \qquad
+    \tau_{3el,ts} = k_{ts}(\theta_3 - \theta_{3n})
+
+It acts as a couple between L2 and the crank L3 about J3 (several springs on
+the joints of the four-bar add up to one equivalent stiffness).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..chain.forces import ForceElement, joint_spring
+from ..errors import ParameterError
+from ..robot.params import RobotParams
+from .base import Balancing, as_angles, check_finite, gravity_moment, stiffness_for_period
+
+
+@dataclass(frozen=True)
+class TorsionalSpring(Balancing):
+    """TS: linear torsional spring on a joint of the four-bar, Eq. (22).
+
+    Attributes:
+        k_ts: stiffness [N m/rad], > 0.
+        theta3n: preload angle at which the spring is undeformed [rad].
+    """
+
+    k_ts: float
+    theta3n: float
+    label: ClassVar[str] = "TS"
+
+    def __post_init__(self) -> None:
+        check_finite(k_ts=self.k_ts, theta3n=self.theta3n)
+        if self.k_ts <= 0:
+            raise ParameterError(f"k_ts must be > 0 N m/rad, got {self.k_ts!r}")
+
+    @classmethod
+    def tuned(cls, params: RobotParams, T_n: float) -> TorsionalSpring:
+        r"""The spring with linearized natural period ``T_n`` [s], statically balanced at ``theta3 = 0``.
+
+        Eq. (41) gives the stiffness and Eq. (34) the preload:
+
+        .. math::
+
+            k_{ts} = I_{eq}\left(\frac{2\pi}{T_n}\right)^2, \qquad \theta_{3n} = -\frac{m_{eq} g l_3}{k_{ts}}
+        """
+        return cls.balanced(params, stiffness_for_period(params, T_n))
+
+    @classmethod
+    def balanced(cls, params: RobotParams, k_ts: float) -> TorsionalSpring:
+        """A spring of stiffness ``k_ts`` [N m/rad] preloaded to balance at ``theta3 = 0`` (Eq. 34)."""
+        check_finite(k_ts=k_ts)
+        if not (math.isfinite(k_ts) and k_ts > 0):
+            raise ParameterError(f"k_ts must be > 0 N m/rad, got {k_ts!r}")
+        return cls(float(k_ts), -gravity_moment(params) / k_ts)
+
+    @property
+    def name(self) -> str:
+        """``TS (k_ts = ..., theta3n = ...)``."""
+        return f"TS (k_ts = {self.k_ts:.4g} N m/rad, theta3n = {self.theta3n:.4g} rad)"
+
+    def potential(self, params: RobotParams, theta3: ArrayLike) -> np.ndarray:
+        """``k_ts (theta3 - theta3n)^2 / 2`` [J]."""
+        return 0.5 * self.k_ts * (as_angles(theta3) - self.theta3n) ** 2
+
+    def torque(self, params: RobotParams, theta3: ArrayLike) -> np.ndarray:
+        """``tau_3el,ts = k_ts (theta3 - theta3n)`` [N m], Eq. (33)."""
+        return self.k_ts * (as_angles(theta3) - self.theta3n)
+
+    def stiffness(self, params: RobotParams, theta3: ArrayLike = 0.0) -> np.ndarray:
+        """``k_ts`` [N m/rad] at every angle."""
+        return np.full_like(as_angles(theta3), self.k_ts)
+
+    def elements(self, params: RobotParams) -> list[ForceElement]:
+        """A torsional spring on J3: a couple between L2 and L3."""
+        return [joint_spring("J3", self.k_ts, self.theta3n)]
+
+    def moment_basis(self, params: RobotParams, theta3: ArrayLike) -> np.ndarray:
+        """``[theta3, 1]``, (N, 2)."""
+        t = np.ravel(as_angles(theta3))
+        return np.column_stack((t, np.ones_like(t)))
+
+    def moment_coefficients(self, params: RobotParams) -> np.ndarray:
+        """``[k_ts, -k_ts theta3n]``."""
+        return np.array([self.k_ts, -self.k_ts * self.theta3n])

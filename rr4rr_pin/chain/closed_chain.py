@@ -1,0 +1,430 @@
+r"""A closed kinematic chain on Pinocchio: any open-chain URDF plus its loop description.
+
+:class:`ClosedChain` loads the open chain, closes it with
+:class:`~rr4rr_pin.chain.closure.LoopClosure` and maps the actuated
+coordinates :math:`\theta` (one per actuated 1-DoF joint, in the order of the
+:class:`~rr4rr_pin.chain.loops.LoopDescription`) to the full tree state
+:math:`(q, v, \dot v)` and back. Nothing here assumes ``nq == nv``:
+configurations change through ``pin.integrate`` and start at ``pin.neutral``.
+
+Passive joints are solved from the loop closure by Newton iterations (warm
+started along a batch, so a trajectory stays on one assembly branch). At load
+time the chain also checks whether the passive coordinates are an *affine*
+function of the actuated ones, :math:`q_p = c + G\theta` (a parallelogram
+passes, a general four-bar does not); the batched paths then use that
+verified map.
+
+Inverse dynamics (virtual work): with :math:`S = \partial v / \partial\dot\theta`
+(the actuated identity stacked with :math:`G = -J_p^+ J_a`), the actuator
+torques of the closed chain are
+
+.. math::
+
+    \tau_a = S^T\,\mathrm{RNEA}(q, v, \dot v, f_{ext} + \textstyle\sum f_{elements}),
+
+since the constraint forces :math:`J_c^T\lambda` do no work on loop-consistent
+motions (:math:`J_c S = 0`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import ArrayLike
+
+from ..errors import ParameterError, Rr4rrError, ShapeError
+from ..samples import as_samples, unbatch
+from .closure import ConstrainedDynamics, LoopClosure, force_vector
+from .forces import ForceElement, joint_id, total_wrenches
+from .loops import LoopDescription
+
+#: Tolerance [-] of the load-time check that the passive map is affine.
+AFFINE_TOL = 1e-11
+#: Closure residual [m] above which a Newton solve counts as failed.
+CLOSURE_TOL = 1e-12
+#: Largest change of the actuated coordinates [rad or m] between two samples of a batch for which
+#: the Newton solve starts from the previous solution (continuation along a trajectory, so it stays
+#: on one assembly branch); farther samples start from ``pin.neutral``.
+WARM_START_STEP = 0.1
+
+Method = Literal["auto", "newton"]
+METHODS = ("auto", "newton")
+
+
+class ClosedChain:
+    """A closed chain: a Pinocchio model of its open-chain equivalent, its loops, its actuators.
+
+    Args:
+        model: the open-chain model (e.g. ``pin.buildModelFromUrdf``).
+        description: loops and actuated joints.
+        gravity: gravity vector [m/s^2] in world axes; ``None`` keeps ``model.gravity``.
+        affine_samples: configurations sampled for the affine-map check (0 skips it).
+
+    Attributes:
+        model, data: the Pinocchio model (with ``gravity`` set) and its data.
+        closure: the :class:`LoopClosure`.
+        actuated_v, passive_v: indices of actuated / passive coordinates in the velocity space.
+        actuated_q: indices of the actuated coordinates in the configuration (1-DoF joints).
+        affine_map: ``(c, G)`` with ``q_p = c + G theta`` if verified, else ``None``.
+    """
+
+    def __init__(
+        self,
+        model: pin.Model,
+        description: LoopDescription,
+        gravity: ArrayLike | None = None,
+        affine_samples: int = 6,
+    ) -> None:
+        self.model = model
+        if gravity is not None:
+            g = np.asarray(gravity, dtype=float)
+            if g.shape != (3,) or not np.all(np.isfinite(g)):
+                raise ParameterError(f"gravity must be a finite 3-vector [m/s^2], got {gravity!r}")
+            self.model.gravity = pin.Motion(g, np.zeros(3))
+        self.description = description
+        self.data = model.createData()
+        self.closure = LoopClosure(model, description.loops, self.data)
+        ids = [joint_id(model, name, "actuated joint") for name in description.actuated]
+        for name, j in zip(description.actuated, ids, strict=True):
+            if model.nqs[j] != 1 or model.nvs[j] != 1:
+                raise ParameterError(
+                    f"actuated joint {name!r} of model {model.name!r} must be 1-DoF with nq = nv = 1, "
+                    f"got nq = {model.nqs[j]}, nv = {model.nvs[j]}"
+                )
+        self.actuated_q = np.array([model.idx_qs[j] for j in ids], dtype=int)
+        self.actuated_v = np.array([model.idx_vs[j] for j in ids], dtype=int)
+        self.passive_v = np.array(sorted(set(range(model.nv)) - set(self.actuated_v.tolist())), dtype=int)
+        self.passive_joints = [j for j in range(1, model.njoints) if j not in ids and model.nvs[j] > 0]
+        self._fd: ConstrainedDynamics | None = None
+        self.affine_map = self._check_affine_map(affine_samples) if affine_samples else None
+
+    @classmethod
+    def from_files(
+        cls, urdf: str | Path | None = None, loops: str | Path | None = None, gravity: ArrayLike | None = None
+    ) -> ClosedChain:
+        """Load a URDF and its loop sidecar (``loops``; the URDF may be named inside it).
+
+        Raises:
+            ParameterError: a missing file, an invalid sidecar, or names that are not in the URDF.
+        """
+        if loops is None:
+            raise ParameterError("a closed chain needs its loop description file (loops=...)")
+        description = LoopDescription.load(loops)
+        path = Path(urdf) if urdf is not None else description.urdf
+        if path is None:
+            raise ParameterError(f"{loops} names no urdf and none was given")
+        if not Path(path).is_file():
+            raise ParameterError(f"URDF not found: {path}")
+        return cls(pin.buildModelFromUrdf(str(path)), description, gravity)
+
+    @property
+    def n_actuated(self) -> int:
+        """Number of actuated coordinates."""
+        return len(self.actuated_v)
+
+    # ------------------------------------------------------------------ coordinates
+    def neutral(self) -> np.ndarray:
+        """Pinocchio's neutral configuration of the tree (nq,)."""
+        return pin.neutral(self.model)
+
+    def closed_configuration(self, theta: ArrayLike, guess: ArrayLike | None = None) -> np.ndarray:
+        """Tree configurations that close the loops, by Newton iterations (the general solve).
+
+        Args:
+            theta: actuated coordinates [rad or m], (na,) or (N, na).
+            guess: tree configuration(s) (nq,) or (N, nq) whose passive entries
+                start the iteration; ``None`` starts from the previous sample's
+                solution when the actuated coordinates moved by at most
+                :data:`WARM_START_STEP` (continuation along a trajectory), else
+                from ``pin.neutral``.
+
+        Raises:
+            Rr4rrError: the iteration does not close the loops (an actuated
+                configuration the mechanism cannot assemble in).
+        """
+        th, single = as_samples(theta, "theta", self.n_actuated)
+        n, nq = th.shape[0], self.model.nq
+        if guess is None:
+            start = None
+        else:
+            g = np.asarray(guess, dtype=float)
+            if g.shape not in ((nq,), (n, nq)):
+                raise ShapeError(f"guess must have shape ({nq},) or ({n}, {nq}), got {g.shape}")
+            start = np.broadcast_to(g, (n, nq))
+        out = np.empty((n, nq))
+        neutral = previous = self.neutral()
+        for i in range(n):
+            if start is not None:
+                q = np.array(start[i])
+            elif i > 0 and np.abs(th[i] - th[i - 1]).max() <= WARM_START_STEP:
+                q = np.array(previous)
+            else:
+                q = np.array(neutral)
+            q[self.actuated_q] = th[i]
+            q, norm = self.closure.solve_passive(q, self.passive_v)
+            if not norm < CLOSURE_TOL:
+                raise Rr4rrError(
+                    f"loop closure failed at sample {i} (theta = {th[i].tolist()}): residual {norm:.3g}; "
+                    "the mechanism cannot assemble there"
+                )
+            out[i] = previous = q
+        return unbatch(out, single)
+
+    def actuated_coordinates(self, q: ArrayLike) -> np.ndarray:
+        """The actuated coordinates ``theta`` of tree configurations (nq,) or (N, nq)."""
+        qs, single = as_samples(q, "q", self.model.nq)
+        return unbatch(qs[:, self.actuated_q], single)
+
+    def closure_residual(self, q: ArrayLike) -> np.ndarray:
+        """Loop-closure error [m, rad] of tree configurations: (rows,) or (N, rows)."""
+        qs, single = as_samples(q, "q", self.model.nq)
+        return unbatch(np.array([self.closure.residual(qi) for qi in qs]), single)
+
+    def selection_matrix(self, q: np.ndarray | None = None) -> np.ndarray:
+        """``S = d v / d theta_d`` (nv, na): the affine map's, or the constraint Jacobian's at ``q``."""
+        s = np.zeros((self.model.nv, self.n_actuated))
+        s[self.actuated_v, np.arange(self.n_actuated)] = 1.0
+        if q is not None:
+            s[self.passive_v] = self.closure.passive_velocity_map(q, self.actuated_v, self.passive_v)
+        elif self.affine_map is not None:
+            s[self.passive_v] = self.affine_map[1]
+        else:
+            raise ParameterError("q is required: this chain's passive map is not affine")
+        return s
+
+    def tree_state(
+        self,
+        theta: ArrayLike,
+        theta_d: ArrayLike | None = None,
+        theta_dd: ArrayLike | None = None,
+        method: Method = "auto",
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Full tree state ``(q, v, a)`` of the closed chain from the actuated state.
+
+        Args:
+            theta: actuated positions, (na,) or (N, na).
+            theta_d: actuated velocities, same shape; ``None`` is zero.
+            theta_dd: actuated accelerations, same shape; ``None`` is zero.
+            method: ``"auto"`` uses the verified affine map when there is one;
+                ``"newton"`` solves positions by Newton and velocities and
+                accelerations through the constraint Jacobian and drift.
+
+        Returns:
+            ``q`` (N, nq), ``v`` and ``a`` (N, nv) (or unbatched for one sample).
+        """
+        if method not in METHODS:
+            raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
+        th, single = as_samples(theta, "theta", self.n_actuated)
+        thd = np.zeros_like(th) if theta_d is None else self.same_shape(theta_d, "theta_d", th)
+        thdd = np.zeros_like(th) if theta_dd is None else self.same_shape(theta_dd, "theta_dd", th)
+        n, nv = th.shape[0], self.model.nv
+        v, a = np.zeros((n, nv)), np.zeros((n, nv))
+        v[:, self.actuated_v], a[:, self.actuated_v] = thd, thdd
+        if method == "auto" and self.affine_map is not None:
+            c, g = self.affine_map
+            q = np.zeros((n, self.model.nq))
+            q[:, self.actuated_q] = th
+            q[:, self.passive_v] = c + th @ g.T  # affine maps exist only where passive nq == nv
+            v[:, self.passive_v] = thd @ g.T
+            a[:, self.passive_v] = thdd @ g.T
+        else:
+            q = np.atleast_2d(self.closed_configuration(th))
+            for i in range(n):
+                v[i] = self.selection_matrix(q[i]) @ thd[i]
+                a[i, self.passive_v] = self.closure.passive_acceleration(
+                    q[i], v[i], a[i], self.actuated_v, self.passive_v
+                )
+        return unbatch(q, single), unbatch(v, single), unbatch(a, single)
+
+    # ------------------------------------------------------------------ dynamics
+    def external_forces(self, fext: Sequence[pin.Force] | np.ndarray | None, n: int) -> np.ndarray | None:
+        """``fext`` as an array (n, njoints, 6) [N, N m]; a list of ``pin.Force`` applies to every sample.
+
+        Raises:
+            ShapeError: wrong shape, or a value that is not finite.
+        """
+        if fext is None:
+            return None
+        nj = self.model.njoints
+        if isinstance(fext, np.ndarray):
+            arr = fext[None] if fext.ndim == 2 else fext
+            if arr.shape != (n, nj, 6):
+                raise ShapeError(f"fext must have shape ({nj}, 6) or ({n}, {nj}, 6), got {fext.shape}")
+            arr = np.asarray(arr, dtype=float)
+            if arr.shape[0] == 1 and n != 1:
+                arr = np.broadcast_to(arr, (n, nj, 6))
+        else:
+            forces = list(fext)
+            if len(forces) != nj:
+                raise ShapeError(f"fext must hold one pin.Force per joint ({nj}), got {len(forces)}")
+            arr = np.broadcast_to(np.array([f.vector for f in forces], dtype=float), (n, nj, 6))
+        if not np.all(np.isfinite(arr)):
+            raise ShapeError("fext must be finite")
+        return arr
+
+    def inverse_dynamics(
+        self,
+        theta: ArrayLike,
+        theta_d: ArrayLike,
+        theta_dd: ArrayLike,
+        fext: Sequence[pin.Force] | np.ndarray | None = None,
+        elements: Sequence[ForceElement] = (),
+        method: Method = "auto",
+    ) -> np.ndarray:
+        """Actuator torques of the closed chain, by Pinocchio's RNEA and virtual work.
+
+        Args:
+            theta: actuated positions, (na,) or (N, na) [rad or m].
+            theta_d: actuated velocities, same shape [rad/s or m/s].
+            theta_dd: actuated accelerations, same shape [rad/s^2 or m/s^2].
+            fext: external spatial forces on the bodies, in each joint's local
+                frame [N, N m]: one list of ``njoints`` ``pin.Force`` for every
+                sample, or an array (N, njoints, 6) of ``[f, tau]``.
+            elements: force elements (springs) acting on the chain.
+            method: see :meth:`tree_state`; with ``"newton"`` the projection
+                ``S`` is recomputed per sample from the constraint Jacobian.
+
+        Returns:
+            Actuator torques [N m or N], same shape as ``theta``.
+        """
+        th, single = as_samples(theta, "theta", self.n_actuated)
+        thd, thdd = self.same_shape(theta_d, "theta_d", th), self.same_shape(theta_dd, "theta_dd", th)
+        q, v, a = (np.atleast_2d(x) for x in self.tree_state(th, thd, thdd, method))
+        forces = self._forces(q, fext, elements)
+        model, data = self.model, self.data
+        tau_tree = np.empty_like(v)
+        for i in range(len(q)):
+            if forces is None:
+                tau_tree[i] = pin.rnea(model, data, q[i], v[i], a[i])
+            else:
+                tau_tree[i] = pin.rnea(model, data, q[i], v[i], a[i], force_vector(forces[i]))
+        if method == "auto" and self.affine_map is not None:
+            tau = tau_tree @ self.selection_matrix()
+        else:
+            tau = np.array([t @ self.selection_matrix(qi) for t, qi in zip(tau_tree, q, strict=True)])
+        return unbatch(tau, single)
+
+    def forward_dynamics(
+        self,
+        theta: ArrayLike,
+        theta_d: ArrayLike,
+        tau: ArrayLike,
+        fext: Sequence[pin.Force] | np.ndarray | None = None,
+        elements: Sequence[ForceElement] = (),
+    ) -> np.ndarray:
+        """Actuated accelerations from actuator torques, by Pinocchio's constrained ABA.
+
+        The actuator torques act on the actuated joints (the passive joints
+        are free); ``fext`` and the elements enter as external body forces.
+        Pinocchio's ``constraintDynamics`` (proximal, see
+        :mod:`rr4rr_pin.chain.closure`) gives the tree accelerations, of which
+        the actuated ones are returned.
+        """
+        th, single = as_samples(theta, "theta", self.n_actuated)
+        thd, taus = self.same_shape(theta_d, "theta_d", th), self.same_shape(tau, "tau", th)
+        q, v, _ = (np.atleast_2d(x) for x in self.tree_state(th, thd))
+        if self._fd is None:
+            self._fd = ConstrainedDynamics(LoopClosure(self.model, self.description.loops))
+        forces = self._forces(q, fext, elements)
+        out = np.empty_like(th)
+        for i in range(len(q)):
+            tau_tree = np.zeros(self.model.nv)
+            tau_tree[self.actuated_v] = taus[i]
+            acc = self._fd.acceleration(
+                q[i], v[i], tau_tree, None if forces is None else force_vector(forces[i])
+            )
+            out[i] = acc[self.actuated_v]
+        return unbatch(out, single)
+
+    def energy(
+        self, theta: ArrayLike, theta_d: ArrayLike, elements: Sequence[ForceElement] = ()
+    ) -> dict[str, np.ndarray]:
+        """Kinetic, gravity and elastic energy [J] of closed-chain states, each (N,) (or scalars).
+
+        The gravity potential is Pinocchio's (``- m g . c``, zero at the world
+        origin); the elastic one the elements' potentials.
+        """
+        th, single = as_samples(theta, "theta", self.n_actuated)
+        thd = self.same_shape(theta_d, "theta_d", th)
+        q, v, _ = (np.atleast_2d(x) for x in self.tree_state(th, thd))
+        model, data = self.model, self.data
+        kinetic = np.array(
+            [pin.computeKineticEnergy(model, data, qi, vi) for qi, vi in zip(q, v, strict=True)]
+        )
+        gravity = np.array([pin.computePotentialEnergy(model, data, qi) for qi in q])
+        elastic = np.zeros(len(q))
+        for element in elements:
+            elastic = elastic + element.potential(model, data, q)
+        out = {
+            "kinetic": kinetic,
+            "gravity": gravity,
+            "elastic": elastic,
+            "total": kinetic + gravity + elastic,
+        }
+        return {k: (float(x[0]) if single else x) for k, x in out.items()}  # type: ignore[misc]
+
+    # ------------------------------------------------------------------ internals
+    def _forces(
+        self, q: np.ndarray, fext: Sequence[pin.Force] | np.ndarray | None, elements: Sequence[ForceElement]
+    ) -> np.ndarray | None:
+        for element in elements:
+            element.check(self.model)
+        return total_wrenches(elements, self.model, self.data, q, self.external_forces(fext, len(q)))
+
+    def same_shape(self, value: ArrayLike, name: str, like: np.ndarray) -> np.ndarray:
+        """``value`` as samples of the shape of ``like``, or a :class:`ShapeError` naming it."""
+        arr, _ = as_samples(value, name, like.shape[1])
+        if arr.shape != like.shape:
+            raise ShapeError(f"{name} must have the shape of theta {like.shape}, got {np.shape(value)}")
+        return arr
+
+    def joint_ranges(self) -> np.ndarray:
+        """Position limits of the actuated coordinates from the model, (na, 2)."""
+        lo = self.model.lowerPositionLimit[self.actuated_q]
+        hi = self.model.upperPositionLimit[self.actuated_q]
+        return np.column_stack((lo, hi))
+
+    def _check_affine_map(self, n_samples: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray] | None:
+        """Verify on sampled configurations that ``q_p = c + G theta``; return ``(c, G)`` or ``None``.
+
+        Each sample is closed by Newton; the map is accepted when the velocity
+        maps ``G`` agree at all samples, the offsets ``q_p - G theta`` agree,
+        and the drift ``gamma`` vanishes at random loop-consistent velocities,
+        all within :data:`AFFINE_TOL`. It requires passive joints with
+        ``nq == nv``.
+        """
+        model = self.model
+        if any(model.nqs[j] != model.nvs[j] for j in self.passive_joints):
+            return None
+        ranges = self.joint_ranges()
+        lo = np.where(np.isfinite(ranges[:, 0]) & (np.abs(ranges[:, 0]) < 1e3), ranges[:, 0], -1.0)
+        hi = np.where(np.isfinite(ranges[:, 1]) & (np.abs(ranges[:, 1]) < 1e3), ranges[:, 1], 1.0)
+        rng = np.random.default_rng(seed)
+        thetas = rng.uniform(lo, hi, size=(n_samples, self.n_actuated))
+        qs, maps = [], []
+        for theta in thetas:
+            q = self.neutral()
+            q[self.actuated_q] = theta
+            q, residual = self.closure.solve_passive(q, self.passive_v)
+            if not residual < CLOSURE_TOL:
+                return None
+            qs.append(q)
+            maps.append(self.closure.passive_velocity_map(q, self.actuated_v, self.passive_v))
+        g = maps[0]
+        if max(np.abs(m - g).max() for m in maps) > AFFINE_TOL:
+            return None
+        offsets = np.array([q[self.passive_v] for q in qs]) - thetas @ g.T
+        c = offsets.mean(axis=0)
+        if np.abs(offsets - c).max() > AFFINE_TOL:
+            return None
+        for q in qs:
+            v = np.zeros(model.nv)
+            v[self.actuated_v] = rng.normal(size=self.n_actuated)
+            v[self.passive_v] = g @ v[self.actuated_v]
+            if np.abs(self.closure.drift(q, v)).max() > AFFINE_TOL:
+                return None
+        return c, g

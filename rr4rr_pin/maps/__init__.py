@@ -1,0 +1,31 @@
+"""Design maps over (T_n, T_vert): one cell's separated evaluation, the sweep over executors (Section 9)."""
+
+from .cell import BaseDynamics, DeviceColumns, base_dynamics, task_trajectory, thresholds
+from .sweep import (
+    DEFAULT_GRID,
+    INDEXES,
+    STOP_RATIOS,
+    grid_from_step,
+    infeasible_summary,
+    load,
+    robot_params,
+    save,
+    sweep,
+)
+
+__all__ = [
+    "DEFAULT_GRID",
+    "INDEXES",
+    "STOP_RATIOS",
+    "BaseDynamics",
+    "DeviceColumns",
+    "base_dynamics",
+    "grid_from_step",
+    "infeasible_summary",
+    "load",
+    "robot_params",
+    "save",
+    "sweep",
+    "task_trajectory",
+    "thresholds",
+]

@@ -1,0 +1,200 @@
+r"""One design-map cell: the robot dynamics of a task once, every device and natural period after (Section 9).
+
+A balancing device changes only the crank torque, through an elastic moment
+that depends on :math:`\theta_3` alone:
+
+.. math::
+
+    \tau_3^{X}(t) = \tau_3^{WB}(t) + \tau_{3el}^{X}(\theta_3(t))
+
+:class:`BaseDynamics` holds the WB dynamics of one task (Pinocchio by
+default, the closed form as cross-check) and evaluates any registered device
+(:data:`rr4rr_pin.balancing.DEVICES`) at any number of natural periods, for
+any registered metric (:data:`rr4rr_pin.tasks.METRICS`). The elastic moment of
+each device is ``moment_basis(theta3) @ moment_coefficients`` (exactly its
+``torque``), so K natural periods cost one (N, m) x (m, K) product. A tuning
+that does not exist (e.g. LS needing ``l_und < 0``) gives NaN with its
+reason. :func:`thresholds` finds where a spring is as good as EB (Fig. 18) by
+Brent's method on that continuous function.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+from scipy.optimize import brentq
+
+from ..balancing.base import Balancing
+from ..balancing.registry import entry
+from ..errors import ParameterError
+from ..robot.closed_form import torques
+from ..robot.model import Robot
+from ..robot.params import RobotParams
+from ..tasks.metrics import metric
+from ..tasks.trajectories import Trajectory, radial_task, sample, square_task
+
+TRAJECTORIES = ("S", "R")
+#: Tolerance of the threshold roots [s].
+THRESHOLD_XTOL = 1e-10
+
+Method = Literal["pinocchio", "closed_form"]
+METHODS = ("pinocchio", "closed_form")
+
+
+@dataclass(frozen=True)
+class DeviceColumns:
+    """The elastic moments of one device at K natural periods.
+
+    Attributes:
+        moment: elastic moment along the task [N m], (N, K); NaN columns where infeasible.
+        feasible: whether each tuning exists, (K,).
+        reasons: why a tuning does not exist ('' where it does), (K,).
+        devices: the device objects (``None`` where infeasible), (K,).
+    """
+
+    moment: np.ndarray
+    feasible: np.ndarray
+    reasons: list[str]
+    devices: list[Balancing | None]
+
+
+@dataclass(frozen=True)
+class BaseDynamics:
+    """The robot dynamics along one task without balancing, reused for every device.
+
+    Attributes:
+        params: robot parameters.
+        t: sample times [s], (N,).
+        tau: WB actuator torques [N m], (N, 4).
+        theta_d: joint velocities [rad/s], (N, 4).
+        theta3: crank angle [rad], (N,).
+        options: per-device factory options, e.g. ``{"LS": {"attachment": ...}}``.
+    """
+
+    params: RobotParams
+    t: np.ndarray
+    tau: np.ndarray
+    theta_d: np.ndarray
+    theta3: np.ndarray
+    options: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
+
+    def devices(
+        self, label: str, T_n: Sequence[float] | np.ndarray
+    ) -> tuple[list[Balancing | None], list[str]]:
+        """The device ``label`` tuned to each ``T_n`` [s] (one for an untuned device), and the failures."""
+        e = entry(label)
+        options = dict(self.options.get(label, {}))
+        grid = np.atleast_1d(np.asarray(T_n, dtype=float)) if e.tuned else np.array([np.nan])
+        out: list[Balancing | None] = []
+        reasons = []
+        for tn in grid:
+            try:
+                device = e.make(self.params, float(tn) if e.tuned else None, **options)
+                device.check_fits(self.params)
+                out.append(device)
+                reasons.append("")
+            except ParameterError as err:
+                out.append(None)
+                reasons.append(str(err))
+        return out, reasons
+
+    def columns(self, label: str, T_n: Sequence[float] | np.ndarray) -> DeviceColumns:
+        """Elastic moments of device ``label`` at each ``T_n`` [s]; one column for an untuned device."""
+        devices, reasons = self.devices(label, T_n)
+        found = [d for d in devices if d is not None]
+        n, k = len(self.t), len(devices)
+        moment = np.full((n, k), np.nan)
+        if found:
+            basis = found[0].moment_basis(self.params, self.theta3)
+            coefficients = np.column_stack(
+                [
+                    np.full(basis.shape[1], np.nan) if d is None else d.moment_coefficients(self.params)
+                    for d in devices
+                ]
+            )
+            moment[:] = 0.0
+            for j in range(basis.shape[1]):  # an explicit sum, not BLAS: the same bits on any thread count
+                moment += basis[:, j : j + 1] * coefficients[j]
+        return DeviceColumns(moment, np.array([d is not None for d in devices]), reasons, devices)
+
+    def indexes(
+        self, label: str, T_n: Sequence[float] | np.ndarray, metrics: Sequence[str] = ("ICE", "tau3_max")
+    ) -> dict[str, np.ndarray]:
+        """``{metric: (K,)}`` of a device for each natural period (NaN where the tuning does not exist)."""
+        cols = self.columns(label, T_n)
+        tau3 = self.tau[:, 2:3] + cols.moment
+        out = {}
+        ok = cols.feasible
+        for name in metrics:
+            values = np.full(len(ok), np.nan)
+            if ok.any():
+                values[ok] = metric(name).evaluate(self.t, self.tau, self.theta_d, tau3[:, ok])
+            out[name] = values
+        return out
+
+
+def task_trajectory(
+    params: RobotParams, trajectory: str, stop_ratio: float, T_vert: float, dt: float
+) -> Trajectory:
+    """The sampled trajectory of a scenario: S or R at ``T_vert`` [s], stops ``stop_ratio * T_vert``."""
+    if trajectory not in TRAJECTORIES:
+        raise ParameterError(f"trajectory must be one of {TRAJECTORIES}, got {trajectory!r}")
+    make = square_task if trajectory == "S" else radial_task
+    return sample(params, make(T_vert, stop_ratio * T_vert), dt=dt, label=trajectory)
+
+
+def base_dynamics(
+    robot: Robot,
+    trajectory: str,
+    stop_ratio: float,
+    T_vert: float,
+    dt: float = 1e-3,
+    method: Method = "pinocchio",
+    options: Mapping[str, Mapping[str, Any]] | None = None,
+) -> BaseDynamics:
+    """WB dynamics of a scenario, through Pinocchio or the closed form."""
+    tr = task_trajectory(robot.params, trajectory, stop_ratio, T_vert, dt)
+    if method == "pinocchio":
+        tau = robot.inverse_dynamics(tr.theta, tr.theta_d, tr.theta_dd)
+    elif method == "closed_form":
+        tau = torques(robot.params, tr.theta, tr.theta_d, tr.theta_dd)
+    else:
+        raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
+    return BaseDynamics(robot.params, tr.t, tau, tr.theta_d, tr.theta[:, 2], dict(options or {}))
+
+
+def thresholds(
+    base: BaseDynamics, spring: str, index: str, T_n: np.ndarray, grid_values: np.ndarray | None = None
+) -> list[float]:
+    """The natural periods [s] where ``spring`` is as good as EB for ``index``, by Brent's method.
+
+    Roots are bracketed by sign changes of ``index_spring - index_EB`` between
+    neighbouring feasible points of the grid ``T_n`` and refined to
+    :data:`THRESHOLD_XTOL` on the continuous function.
+
+    Args:
+        base: the dynamics of the task.
+        spring: a tuned device's label (``"TS"``, ``"LS"``).
+        index: a metric's name (``"ICE"``, ``"tau3_max"``).
+        T_n: the bracketing grid [s].
+        grid_values: the spring's index on ``T_n``, if already computed.
+    """
+    eb = float(base.indexes("EB", [1.0], [index])[index][0])
+
+    def gap(tn: float) -> float:
+        return float(base.indexes(spring, [tn], [index])[index][0]) - eb
+
+    values = (base.indexes(spring, T_n, [index])[index] if grid_values is None else grid_values) - eb
+    roots = []
+    finite = np.isfinite(values)
+    for i in range(len(values) - 1):
+        if not (finite[i] and finite[i + 1]) or np.sign(values[i]) * np.sign(values[i + 1]) > 0:
+            continue
+        if values[i] == 0.0:
+            roots.append(float(T_n[i]))
+        elif values[i + 1] != 0.0:
+            roots.append(float(brentq(gap, T_n[i], T_n[i + 1], xtol=THRESHOLD_XTOL)))
+    return sorted(set(roots))

@@ -1,0 +1,1 @@
+"""The paper's reproduction: printed values, errata, studies, plots, results and the report."""

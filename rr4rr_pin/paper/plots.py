@@ -1,0 +1,261 @@
+"""One function per paper figure: data in, matplotlib figure out.
+
+Nothing here computes physics; the callers (``report``, notebooks) pass the
+data the science modules produced. Every axis is labelled with its unit.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")  # no screen needed; figures are written to files
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import xarray as xr  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from ..balancing.natural_motion import FreeResponse  # noqa: E402
+from ..balancing.registry import DEVICES  # noqa: E402
+from ..robot.workspace import Workspace  # noqa: E402
+from ..tasks.simulate import TaskResult  # noqa: E402
+from ..tasks.trajectories import Trajectory  # noqa: E402
+
+#: Colours by device label, from the registry, plus the linear model of Fig. 5.
+COLORS = {label: e.color for label, e in DEVICES.items()} | {"lin": "k"}
+
+
+def fig3_workspace(plan: Sequence[Workspace], section: Sequence[Workspace]) -> Figure:
+    """Fig. 3: plan view and vertical section of the RR-4R-R and SCARA workspaces."""
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.8))
+    styles = [dict(color="tab:green", ls="-"), dict(color="tab:blue", ls="--")]
+    for ws, style in zip(plan, styles, strict=False):
+        for i, curve in enumerate(ws.boundaries()):
+            ax1.plot(*curve.T, **style, label=f"{ws.label} ({ws.area:.3f} m$^2$)" if i == 0 else None)
+    for ws, style in zip(section, styles, strict=False):
+        for i, curve in enumerate(ws.boundaries()):
+            ax2.plot(*curve.T, **style, label=f"{ws.label} ({ws.area:.4f} m$^2$)" if i == 0 else None)
+    ax1.set(xlabel="x [m]", ylabel="y [m]", title="Plan view")
+    ax2.set(xlabel="horizontal distance from J1 [m]", ylabel="z [m]", title="Vertical section")
+    for ax in (ax1, ax2):
+        ax.set_aspect("equal")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="lower left")
+    fig.tight_layout()
+    return fig
+
+
+def validation_residuals(residuals: Mapping[str, np.ndarray]) -> Figure:
+    """Histogram of |closed form - Pinocchio| per actuator [N m] (log scale)."""
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    floor = 1e-17
+    bins = list(np.logspace(-17, -9, 41))
+    for name, r in residuals.items():
+        ax.hist(np.maximum(np.abs(r), floor), bins=bins, histtype="step", label=name)
+    ax.set_xscale("log")
+    ax.axvline(1e-9, color="k", ls=":", label="tolerance 1e-9 N m")
+    ax.set(
+        xlabel="|tau closed form - tau Pinocchio| [N m]", ylabel="samples", title="Closed form vs Pinocchio"
+    )
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def validation_energy(run: FreeResponse, title: str) -> Figure:
+    """Relative energy drift [-] of a Pinocchio free vibration over time."""
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    if run.energy is None or run.kinetic_peak is None:
+        raise ValueError("the energy is recorded by the 'pinocchio' model only")
+    ax.plot(run.t, (run.energy - run.energy[0]) / run.kinetic_peak, color="k")
+    ax.set(xlabel="t [s]", ylabel="(E - E0) / max T [-]", title=title)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+def fig5_free_vibration(responses: Mapping[float, Mapping[str, FreeResponse]]) -> Figure:
+    """Fig. 5: free responses theta3(t) [deg] of TS, LS and the linear model, one panel per release angle.
+
+    Args:
+        responses: ``{theta3_0_deg: {"TS": FreeResponse, "LS": ..., "lin": ...}}``.
+    """
+    fig, axes = plt.subplots(1, len(responses), figsize=(4.2 * len(responses), 3.6))
+    for ax, (angle, runs) in zip(np.atleast_1d(axes), responses.items(), strict=True):
+        for name, style in (("TS", "-"), ("LS", "--"), ("lin", ":")):
+            r = runs[name]
+            ax.plot(
+                r.t, np.degrees(r.theta3), style, color=COLORS[name], label=f"$\\theta_{{3,{name.lower()}}}$"
+            )
+        ax.set(xlabel="t [s]", ylabel="$\\theta_3$ [deg]", title=f"$\\theta_{{3,0}}$ = {angle:g} deg")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def fig6_period_vs_payload(payload: np.ndarray, period: np.ndarray, reference: float) -> Figure:
+    """Fig. 6: natural period T_n [s] versus payload mass m_p [kg]."""
+    fig, ax = plt.subplots(figsize=(5.5, 3.6))
+    ax.plot(payload, period, color="k")
+    ax.axvline(reference, color="0.6", ls=":", label=f"tuning payload {reference:g} kg")
+    ax.set(xlabel="$m_p$ [kg]", ylabel="$T_n$ [s]", title="Natural period vs payload (Eq. 41)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def fig12_elastic_moments(
+    theta3: np.ndarray, gravity: np.ndarray, moments: Mapping[float, Mapping[str, np.ndarray]]
+) -> Figure:
+    """Fig. 12: elastic moments of TS and LS and the gravity moment [N m] versus theta3 [deg].
+
+    Args:
+        theta3: crank angles [rad].
+        gravity: gravity moment ``tau_3g`` [N m].
+        moments: ``{T_n: {"TS": tau_3el_ts, "LS": tau_3el_ls}}``.
+    """
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    deg = np.degrees(theta3)
+    ax.plot(deg, gravity, color="k", lw=2, label="$\\tau_{3g}$")
+    for (tn, m), ls in zip(moments.items(), ("--", "-", "-."), strict=False):
+        ax.plot(deg, m["TS"], ls, color=COLORS["TS"], label=f"$\\tau_{{3el,ts}}$, $T_n$ = {tn:g} s")
+        ax.plot(deg, m["LS"], ls, color=COLORS["LS"], label=f"$\\tau_{{3el,ls}}$, $T_n$ = {tn:g} s")
+    ax.set(xlabel="$\\theta_3$ [deg]", ylabel="moment [N m]", title="Elastic and gravity moments on J3")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    return fig
+
+
+def trajectory_figure(tr: Trajectory, title: str) -> Figure:
+    """Figs. 7 and 13: the path in 3-D and plan view, external and internal coordinates versus time."""
+    fig = plt.figure(figsize=(13, 3.8))
+    ax3 = fig.add_subplot(1, 4, 1, projection="3d")
+    ax3.plot(tr.x[:, 0], tr.x[:, 1], tr.x[:, 2], color="k")
+    ax3.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title="path")
+    ax2 = fig.add_subplot(1, 4, 2)
+    ax2.plot(tr.x[:, 0], tr.x[:, 1], color="k")
+    ax2.set(xlabel="x [m]", ylabel="y [m]", title="plan view", aspect="equal")
+    axx = fig.add_subplot(1, 4, 3)
+    for j, name in enumerate(("x [m]", "y [m]", "z [m]")):
+        axx.plot(tr.t, tr.x[:, j], label=name)
+    axx.set(xlabel="t [s]", ylabel="external coordinates [m]", title="external coordinates")
+    axx.legend(fontsize=8)
+    axq = fig.add_subplot(1, 4, 4)
+    for j in range(4):
+        axq.plot(tr.t, np.degrees(tr.theta[:, j]), label=f"$\\theta_{j + 1}$")
+    axq.set(xlabel="t [s]", ylabel="joint angles [deg]", title="internal coordinates")
+    axq.legend(fontsize=8)
+    for ax in (ax2, axx, axq):
+        ax.grid(alpha=0.3)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def fig8_torques(results: Mapping[str, TaskResult], title: str) -> Figure:
+    """Fig. 8: tau1..tau4 [N m] over the cycle; tau3 for every balancing case."""
+    fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex=True)
+    any_result = next(iter(results.values()))
+    t = any_result.trajectory.t
+    for j, ax in enumerate(axes.flat):
+        if j == 2:
+            for label, r in results.items():
+                ax.plot(t, r.tau[:, 2], color=COLORS[label], label=label)
+            ax.legend(fontsize=8)
+        else:
+            ax.plot(t, any_result.tau[:, j], color="k")
+        ax.set(ylabel=f"$\\tau_{j + 1}$ [N m]")
+        ax.grid(alpha=0.3)
+    for ax in axes[1]:
+        ax.set(xlabel="t [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def tau3_comparison(curves: Mapping[str, tuple[np.ndarray, np.ndarray, str, str]], title: str) -> Figure:
+    """Figs. 9, 10, 11, 20: tau3 [N m] versus time, one curve per entry.
+
+    Args:
+        curves: ``{legend: (t, tau3, color, linestyle)}``.
+        title: the figure title.
+    """
+    fig, ax = plt.subplots(figsize=(9, 4))
+    for legend, (t, tau3, color, style) in curves.items():
+        ax.plot(t, tau3, style, color=color, label=legend, lw=1.3)
+    ax.set(xlabel="t [s]", ylabel="$\\tau_3$ [N m]", title=title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=3)
+    fig.tight_layout()
+    return fig
+
+
+def design_map(ds: xr.Dataset, trajectory: str, stop_ratio: float) -> Figure:
+    """Figs. 14-17: ICE and tau3,max [% of WB] over (T_n, T_vert) for TS (red), LS (blue), EB (green)."""
+    fig = plt.figure(figsize=(12, 5))
+    tn, tv = np.meshgrid(ds["T_n"].values, ds["T_vert"].values)
+    for k, index in enumerate(ds["index"].values[:2]):
+        ax = fig.add_subplot(1, 2, k + 1, projection="3d")
+        for label in [d for d in ds["balancing"].values if d != "WB"]:
+            z = ds["pct_of_wb"].sel(
+                trajectory=trajectory, stop_ratio=stop_ratio, balancing=label, index=index
+            )
+            ax.plot_surface(tn, tv, z.values, color=COLORS[label], alpha=0.55, linewidth=0, label=label)
+        name = "ICE" if index == "ICE" else "$\\tau_{3,max}$"
+        ax.set(xlabel="$T_n$ [s]", ylabel="$T_{vert}$ [s]", zlabel=f"{name} [% of WB]", title=name)
+        ax.view_init(elev=25, azim=-130)
+        ax.legend(fontsize=8)
+    stops = "0 s" if stop_ratio == 0 else f"{stop_ratio:g} T_vert"
+    fig.suptitle(f"Trajectory {trajectory}, T_stop = {stops} (TS red, LS blue, EB green)")
+    fig.tight_layout()
+    return fig
+
+
+_SCENARIO_STYLES = {("S", 0.0): "-", ("S", 0.2): "--", ("R", 0.0): "-.", ("R", 0.2): ":"}
+
+
+def _scenario_curves(ax: plt.Axes, data: xr.DataArray, index: str, legend: str) -> None:
+    """One curve over T_vert per scenario and spring of ``data`` (a threshold or resonance array)."""
+    tv = data["T_vert"].values
+    for (traj, stop), style in _SCENARIO_STYLES.items():
+        for spring in data["spring"].values:
+            curve = data.sel(trajectory=traj, stop_ratio=stop, spring=spring, index=index)
+            ax.plot(
+                tv,
+                curve,
+                style,
+                color=COLORS[spring],
+                label=legend.format(spring=spring, traj=traj, stop=stop),
+            )
+    ax.grid(alpha=0.3)
+
+
+def fig18_thresholds(ds: xr.Dataset) -> Figure:
+    """Fig. 18: thresholds of convenience T_n(T_vert) between TS/LS and EB, for ICE and tau3,max."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6), sharey=True)
+    tv = ds["T_vert"].values
+    for ax, index in zip(axes, ("ICE", "tau3_max"), strict=True):
+        _scenario_curves(ax, ds["threshold"], index, "{spring}, {traj}, stop {stop:g} T_vert")
+        ax.plot(tv, tv, color="0.6", lw=0.8, label="$T_n = T_{vert}$")
+        ax.set(xlabel="$T_{vert}$ [s]", title=f"threshold of convenience, {index}")
+    axes[0].set(ylabel="$T_n$ [s]")
+    axes[1].legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    return fig
+
+
+def fig19_resonance(ds: xr.Dataset) -> Figure:
+    """Fig. 19: (TS - EB) and (LS - EB) at T_n = T_vert [percentage points of WB] versus T_vert."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    for ax, index in zip(axes, ("ICE", "tau3_max"), strict=True):
+        _scenario_curves(ax, ds["resonance"], index, "{spring} - EB, {traj}, stop {stop:g} T_vert")
+        ax.axhline(0, color="k", lw=0.8)
+        ax.set(xlabel="$T_{vert}$ [s]", ylabel="difference [% of WB]", title=f"{index} at resonance")
+    axes[1].legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    return fig

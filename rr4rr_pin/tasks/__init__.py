@@ -1,0 +1,28 @@
+"""Pick-and-place tasks: trajectories, task simulation, indexes and metrics (Sections 6-10)."""
+
+from .indexes import change_pct, ice, ice_integral, mechanical_power, percent_of, tau3_max
+from .metrics import METRICS, Metric, metric, register_metric
+from .simulate import TaskResult, simplified_tau3, simulate
+from .trajectories import Move, Trajectory, radial_task, sample, square_task, waypoint_task
+
+__all__ = [
+    "METRICS",
+    "Metric",
+    "Move",
+    "TaskResult",
+    "Trajectory",
+    "change_pct",
+    "ice",
+    "ice_integral",
+    "mechanical_power",
+    "metric",
+    "percent_of",
+    "radial_task",
+    "register_metric",
+    "sample",
+    "simplified_tau3",
+    "simulate",
+    "square_task",
+    "tau3_max",
+    "waypoint_task",
+]

@@ -1,0 +1,105 @@
+"""Actuator torques, power and indexes of a robot performing a task (Sections 6-10).
+
+:func:`simulate` runs the inverse dynamics along a sampled
+:class:`~rr4rr_pin.tasks.trajectories.Trajectory` with a balancing device:
+through Pinocchio (the default; RNEA on the tree, the device as force elements
+on the model, projection on the closed loop) or through the closed form of
+Section 4 (the cross-check). A payload that changes along the task is handled
+by evaluating each stretch of constant payload with the robot carrying it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from ..balancing.base import Balancing
+from ..errors import ParameterError
+from ..robot.closed_form import tau3_simplified, torques
+from ..robot.model import Robot
+from .indexes import ice, mechanical_power, tau3_max
+from .trajectories import Trajectory
+
+Method = Literal["pinocchio", "closed_form"]
+METHODS = ("pinocchio", "closed_form")
+
+
+@dataclass(frozen=True)
+class TaskResult:
+    """Torques of a task with one balancing device.
+
+    Attributes:
+        trajectory: the task.
+        device: the balancing device that produced the torques.
+        tau: actuator torques [N m], (N, 4).
+        power: mechanical power of each actuator [W], (N, 4).
+        ice: Integral Control Effort, Eq. (48) [N^2 m^2 s].
+        tau3_max: peak |tau3| [N m].
+        method: ``"pinocchio"`` or ``"closed_form"``.
+    """
+
+    trajectory: Trajectory
+    device: Balancing
+    tau: np.ndarray
+    power: np.ndarray
+    ice: float
+    tau3_max: float
+    method: str = "pinocchio"
+
+    @property
+    def label(self) -> str:
+        """The device's label (WB, EB, TS, LS)."""
+        return self.device.label
+
+
+def simulate(
+    robot: Robot, trajectory: Trajectory, balancing: Balancing, method: Method = "pinocchio"
+) -> TaskResult:
+    """Actuator torques along a trajectory with a balancing device.
+
+    Args:
+        robot: the robot (its payload is replaced by the trajectory's).
+        trajectory: the sampled task.
+        balancing: a balancing device (checked to fit the robot).
+        method: ``"pinocchio"`` or ``"closed_form"``.
+
+    Raises:
+        ParameterError: an unknown method, or a device that does not fit the robot.
+    """
+    if method not in METHODS:
+        raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
+    tr = trajectory
+    tau = np.empty_like(tr.theta)
+    for mass in np.unique(tr.payload):
+        rows = tr.payload == mass
+        carrying = robot.with_payload(float(mass))
+        balancing.check_fits(carrying.params)
+        theta, theta_d, theta_dd = tr.theta[rows], tr.theta_d[rows], tr.theta_dd[rows]
+        if method == "pinocchio":
+            tau[rows] = carrying.inverse_dynamics(theta, theta_d, theta_dd, balancing=balancing)
+        else:
+            p = carrying.params
+            tau[rows] = torques(p, theta, theta_d, theta_dd, balancing.torque(p, theta[:, 2]))
+    return TaskResult(
+        tr,
+        balancing,
+        tau,
+        mechanical_power(tau, tr.theta_d),
+        ice(tr.t, tau, tr.theta_d),
+        tau3_max(tau),
+        method,
+    )
+
+
+def simplified_tau3(robot: Robot, trajectory: Trajectory, balancing: Balancing) -> np.ndarray:
+    """tau3 of the simplified Eqs. (33)/(37), the inertial effects of J1, J2 left out (Fig. 10) [N m]."""
+    tr = trajectory
+    out = np.empty(len(tr.t))
+    for mass in np.unique(tr.payload):
+        rows = tr.payload == mass
+        p = robot.with_payload(float(mass)).params
+        theta3 = tr.theta[rows, 2]
+        out[rows] = tau3_simplified(p, theta3, tr.theta_dd[rows, 2], balancing.torque(p, theta3))
+    return out

@@ -1,0 +1,331 @@
+r"""Pick-and-place trajectories: square S, radial R, any waypoint sequence (Sections 6, 9, 10).
+
+A task is a sequence of elementary :class:`Move` s. In a move of duration
+:math:`T` from :math:`P_a` to :math:`P_b` the end effector follows
+
+.. math::
+
+    x(\tau) = P_a + (P_b - P_a)\,u(\tau) + h_t\, w(\tau)\, e_z,\qquad
+    u = \tfrac12\left(1 - \cos\frac{\pi\tau}{T}\right),\quad
+    w = \tfrac12\left(1 - \cos\frac{2\pi\tau}{T}\right)
+
+so the horizontal motion is a half cosine (a sinusoid of period :math:`2T`)
+and the vertical one a full cosine of period :math:`T` rising by
+:math:`h_t` in the middle. Since :math:`w = 4u(1 - u)`, each move is a
+parabola in a vertical plane (Fig. 7); velocities vanish at both ends, so a
+payload can be grasped or released there, and a stop phase may follow.
+
+The joint trajectory is computed analytically from the Cartesian law: Eq. (2)
+for positions, :math:`\dot\theta = J^{-1}\dot x` and
+:math:`\ddot\theta = J^{-1}(\ddot x - \dot J\dot\theta)` (Eq. 3), with no
+numerical differentiation.
+
+Conventions: the payload of a move is carried from its start until the start
+of the next move (through the stop after it); the trajectory S of the paper
+starts at A1, and the R directions start along +x.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..errors import JointLimitError, ParameterError, UnreachableError
+from ..robot.kinematics import ik, jacobian_derivative, solve_jacobian
+from ..robot.params import RobotParams
+
+#: Defaults of the paper's tasks (Section 6).
+SQUARE_HALF_SIDE = 0.2  # d [m]
+CENTRE = (0.707, 0.0, 0.300)  # C [m]
+RISE = 0.2  # h_t [m]
+RADIAL_DIRECTIONS = 12
+#: Velocity [m/s] below which a payload may change.
+REST_TOL = 1e-9
+
+
+@dataclass(frozen=True)
+class Move:
+    """An elementary movement and the stop after it.
+
+    Attributes:
+        start: ``[x, y, z, theta]`` at the start [m, m, m, rad].
+        end: ``[x, y, z, theta]`` at the end.
+        T: duration [s] (the ``T_vert`` of the move).
+        rise: height of the vertical rise ``h_t`` [m].
+        stop: stop time after the move [s].
+        payload: payload mass during the move and its stop [kg], ``None``
+            for the robot's own ``m_p``.
+    """
+
+    start: tuple[float, float, float, float]
+    end: tuple[float, float, float, float]
+    T: float
+    rise: float = RISE
+    stop: float = 0.0
+    payload: float | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("T", "rise", "stop"):
+            value = getattr(self, name)
+            if not math.isfinite(value) or value < 0 or (name == "T" and value == 0):
+                bound = "> 0" if name == "T" else ">= 0"
+                raise ParameterError(f"{name} must be finite and {bound}, got {value!r}")
+        if self.payload is not None and not (math.isfinite(self.payload) and self.payload >= 0):
+            raise ParameterError(f"payload must be >= 0 kg, got {self.payload!r}")
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A sampled task: time, Cartesian and joint motion, payload per sample.
+
+    Attributes:
+        t: time [s], (N,), non-decreasing: segment boundaries appear twice
+            (left and right limits, see :func:`sample`).
+        x, xd, xdd: Cartesian ``[x, y, z, theta]`` and its derivatives, (N, 4).
+        theta, theta_d, theta_dd: joint angles [rad], velocities [rad/s], accelerations [rad/s^2], (N, 4).
+        payload: payload mass [kg], (N,).
+        phase: index of the move each sample belongs to (its stop included), (N,).
+        moving: whether the sample is inside a move (not a stop), (N,).
+        label: a name for plots.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    xd: np.ndarray
+    xdd: np.ndarray
+    theta: np.ndarray
+    theta_d: np.ndarray
+    theta_dd: np.ndarray
+    payload: np.ndarray
+    phase: np.ndarray
+    moving: np.ndarray
+    label: str = ""
+
+    @property
+    def duration(self) -> float:
+        """Cycle time [s]."""
+        return float(self.t[-1] - self.t[0])
+
+    @property
+    def dt(self) -> float:
+        """Largest sampling step [s] (segments are sampled at about the requested step)."""
+        return float(np.diff(self.t).max())
+
+    def with_payload_schedule(self, times: Sequence[float], masses: Sequence[float]) -> Trajectory:
+        """A copy whose payload becomes ``masses[k]`` [kg] from ``times[k]`` [s] on.
+
+        Raises:
+            ParameterError: a change is not at an instant of rest (end-effector
+                speed above :data:`REST_TOL` at the nearest sample).
+        """
+        if len(times) != len(masses):
+            raise ParameterError(f"times and masses differ in length: {len(times)} != {len(masses)}")
+        payload = self.payload.copy()
+        for when, mass in sorted(zip(times, masses, strict=True)):
+            i = int(np.argmin(np.abs(self.t - when)))
+            while i + 1 < len(self.t) and self.t[i + 1] == self.t[i]:
+                i += 1  # at a segment boundary, change from the right limit on
+            speed = float(np.linalg.norm(self.xd[i, :3]))
+            if speed > REST_TOL:
+                raise ParameterError(
+                    f"payload change at t = {when:.6g} s: the end effector moves at {speed:.6g} m/s there; "
+                    "payloads change only at rest (the ends of moves or stop phases)"
+                )
+            if not (math.isfinite(mass) and mass >= 0):
+                raise ParameterError(f"payload must be >= 0 kg, got {mass!r}")
+            payload[i:] = mass
+        return replace(self, payload=payload)
+
+
+def _as_list(value: float | Sequence[float], n: int, name: str) -> list[float]:
+    if isinstance(value, (int, float)):
+        return [float(value)] * n
+    values = [float(v) for v in value]
+    if len(values) != n:
+        raise ParameterError(f"{name} needs 1 or {n} values, got {len(values)}")
+    return values
+
+
+def _payloads(value: float | Sequence[float] | None, n: int) -> list[float | None]:
+    if value is None:
+        return [None] * n
+    return list(_as_list(value, n, "payload"))
+
+
+def square_task(
+    T_vert: float | Sequence[float] = 1.0,
+    T_stop: float | Sequence[float] = 0.0,
+    payload: float | Sequence[float] | None = None,
+    d: float = SQUARE_HALF_SIDE,
+    centre: tuple[float, float, float] = CENTRE,
+    rise: float = RISE,
+) -> list[Move]:
+    """The square trajectory S of Fig. 7: A1 -> A2 -> A3 -> A4 -> A1.
+
+    Args:
+        T_vert: duration of each move [s], one value or four (Fig. 20b).
+        T_stop: stop after each move [s], one value or four.
+        payload: payload during each move [kg], one value or four (Section 10); ``None`` keeps ``m_p``.
+        d: half side of the square [m].
+        centre: the centre C ``(xC, yC, zC)`` [m]; ``zC`` is the height of the vertices.
+        rise: the vertical rise ``h_t`` [m].
+    """
+    xc, yc, zc = centre
+    corners = [(xc + d, yc + d), (xc - d, yc + d), (xc - d, yc - d), (xc + d, yc - d)]
+    points = [(x, y, zc, 0.0) for x, y in corners]
+    return waypoint_task([*points, points[0]], T_vert, T_stop, payload, rise)
+
+
+def radial_task(
+    T_vert: float = 1.0,
+    T_stop: float = 0.0,
+    payload: float | None = None,
+    d: float = SQUARE_HALF_SIDE,
+    centre: tuple[float, float, float] = CENTRE,
+    rise: float = RISE,
+    directions: int = RADIAL_DIRECTIONS,
+) -> list[Move]:
+    """The radial trajectory R of Fig. 13: C -> B_i -> C in ``directions`` equally spaced directions.
+
+    Each movement C B_i C lasts ``2 T_vert`` with two vertical rises; the stop
+    ``T_stop`` follows the return to C.
+    """
+    if directions < 1:
+        raise ParameterError(f"directions must be >= 1, got {directions!r}")
+    xc, yc, zc = centre
+    c = (xc, yc, zc, 0.0)
+    moves = []
+    for i in range(directions):
+        phi = 2 * math.pi * i / directions
+        b = (xc + d * math.cos(phi), yc + d * math.sin(phi), zc, 0.0)
+        moves.append(Move(c, b, T_vert, rise, 0.0, payload))
+        moves.append(Move(b, c, T_vert, rise, T_stop, payload))
+    return moves
+
+
+def waypoint_task(
+    points: Sequence[Sequence[float]],
+    T_vert: float | Sequence[float] = 1.0,
+    T_stop: float | Sequence[float] = 0.0,
+    payload: float | Sequence[float] | None = None,
+    rise: float = RISE,
+) -> list[Move]:
+    """Moves through user waypoints ``[x, y, z, theta]`` (or ``[x, y, z]``) with the law of the module.
+
+    Args:
+        points: K >= 2 waypoints [m, m, m, rad].
+        T_vert: duration of each move [s], one value or K - 1.
+        T_stop: stop after each move [s], one value or K - 1.
+        payload: payload during each move [kg], one value or K - 1; ``None`` keeps ``m_p``.
+        rise: vertical rise of each move [m].
+    """
+    pts = [tuple(float(v) for v in (list(p) + [0.0])[:4]) for p in points]
+    if len(pts) < 2:
+        raise ParameterError(f"a task needs at least 2 waypoints, got {len(pts)}")
+    n = len(pts) - 1
+    durations, stops, masses = (
+        _as_list(T_vert, n, "T_vert"),
+        _as_list(T_stop, n, "T_stop"),
+        _payloads(payload, n),
+    )
+    return [
+        Move(pts[i], pts[i + 1], durations[i], rise, stops[i], masses[i])  # type: ignore[arg-type]
+        for i in range(n)
+    ]
+
+
+def check_reachable(params: RobotParams, moves: Sequence[Move], elbow: int = 1) -> None:
+    """Reject unreachable waypoints (and rises) before anything is computed.
+
+    Raises:
+        UnreachableError: naming the waypoint (or the move's highest point) and why.
+    """
+    points = [moves[0].start] + [m.end for m in moves]
+    tops = [np.add(np.add(m.start, m.end) / 2, (0, 0, m.rise, 0)) for m in moves]
+    try:  # one batched solve; only on failure look for the culprit
+        ik(params, np.array(points + tops, dtype=float), elbow=elbow)
+        return
+    except (UnreachableError, JointLimitError):
+        pass
+    for i, point in enumerate(points):
+        _reach(params, point, elbow, f"waypoint {i} {list(point[:3])}")
+    for i, top in enumerate(tops):
+        _reach(params, tuple(top), elbow, f"the top of move {i} {top[:3].round(6).tolist()}")
+
+
+def _reach(params: RobotParams, point: tuple[float, ...] | ArrayLike, elbow: int, what: str) -> None:
+    try:
+        ik(params, np.asarray(point, dtype=float), elbow=elbow)
+    except (UnreachableError, JointLimitError) as err:
+        raise UnreachableError(f"{what} is unreachable: {err}") from None
+
+
+def sample(
+    params: RobotParams, moves: Sequence[Move], dt: float = 1e-3, elbow: int = 1, label: str = ""
+) -> Trajectory:
+    """Sample a task over one cycle at a step close to ``dt`` [s].
+
+    Every segment (a move, or the stop after it) is sampled on its own closed
+    interval, so the instants where the acceleration jumps (the ends of
+    moves) appear twice, with the left and the right limit: integrals over the
+    cycle (ICE) then see no spurious trapezoid across a jump.
+
+    Args:
+        params: robot parameters (kinematics; ``m_p`` for moves without payload).
+        moves: the task.
+        dt: time step [s]; each segment gets ``round(length / dt)`` steps.
+        elbow: IK branch, +1 or -1 (Eq. 2).
+        label: a name for the trajectory.
+
+    Raises:
+        UnreachableError: a waypoint or a point of the path is out of reach.
+        ParameterError: a bad step.
+    """
+    if not moves:
+        raise ParameterError("a task needs at least one move")
+    if not (math.isfinite(dt) and dt > 0):
+        raise ParameterError(f"dt must be > 0 s, got {dt!r}")
+    check_reachable(params, moves, elbow)
+    times, phases, moving_parts, local = [], [], [], []
+    start = 0.0
+    for k, m in enumerate(moves):
+        for duration, is_move in ((m.T, True), (m.stop, False)):
+            if duration == 0.0:
+                continue
+            n = max(int(round(duration / dt)), 1)
+            grid = np.linspace(0.0, duration, n + 1)
+            times.append(start + grid)
+            local.append(grid if is_move else np.full(n + 1, m.T))
+            phases.append(np.full(n + 1, k))
+            moving_parts.append(np.full(n + 1, is_move))
+            start += duration
+    t, phase, moving, tau = (np.concatenate(a) for a in (times, phases, moving_parts, local))
+    period = np.array([m.T for m in moves])[phase]
+    s = tau / period  # normalised time in the move, 1 during its stop
+    a = np.array([m.start for m in moves])[phase]
+    delta = np.array([m.end for m in moves])[phase] - a
+    rise = np.array([m.rise for m in moves])[phase]
+    pi = math.pi
+    u = 0.5 * (1 - np.cos(pi * s))
+    ud = np.where(moving, 0.5 * pi / period * np.sin(pi * s), 0.0)
+    udd = np.where(moving, 0.5 * (pi / period) ** 2 * np.cos(pi * s), 0.0)
+    w = 0.5 * (1 - np.cos(2 * pi * s))
+    wd = np.where(moving, pi / period * np.sin(2 * pi * s), 0.0)
+    wdd = np.where(moving, 2 * (pi / period) ** 2 * np.cos(2 * pi * s), 0.0)
+    ez = np.array([0.0, 0.0, 1.0, 0.0])
+    x = a + delta * u[:, None] + (rise * w)[:, None] * ez
+    xd = delta * ud[:, None] + (rise * wd)[:, None] * ez
+    xdd = delta * udd[:, None] + (rise * wdd)[:, None] * ez
+    try:
+        theta = ik(params, x, elbow=elbow)
+    except (UnreachableError, JointLimitError) as err:
+        raise UnreachableError(f"the path leaves the workspace: {err}") from None
+    theta_d = solve_jacobian(params, theta, xd)
+    jd = jacobian_derivative(params, theta, theta_d)
+    theta_dd = solve_jacobian(params, theta, xdd - np.einsum("nij,nj->ni", jd, theta_d))
+    payloads = np.array([params.m_p if m.payload is None else m.payload for m in moves])[phase]
+    return Trajectory(t, x, xd, xdd, theta, theta_d, theta_dd, payloads, phase, moving, label)
