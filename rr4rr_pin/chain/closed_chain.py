@@ -46,10 +46,10 @@ from .loops import LoopDescription
 AFFINE_TOL = 1e-11
 #: Closure residual [m] above which a Newton solve counts as failed.
 CLOSURE_TOL = 1e-12
-#: Largest change of the actuated coordinates [rad or m] between two samples of a batch for which
-#: the Newton solve starts from the previous solution (continuation along a trajectory, so it stays
-#: on one assembly branch); farther samples start from ``pin.neutral``.
-WARM_START_STEP = 0.1
+#: Largest step of the actuated coordinates [rad or m] of the continuation (predictor-corrector)
+#: that carries a closed configuration to the next sample, so that the solve stays on one
+#: assembly branch and the passive angles stay continuous (no jumps by whole turns).
+CONTINUATION_STEP = 0.1
 
 Method = Literal["auto", "newton"]
 METHODS = ("auto", "newton")
@@ -63,6 +63,8 @@ class ClosedChain:
         description: loops and actuated joints.
         gravity: gravity vector [m/s^2] in world axes; ``None`` keeps ``model.gravity``.
         affine_samples: configurations sampled for the affine-map check (0 skips it).
+        reference: a tree configuration on the wanted assembly branch (closed by
+            Newton at load time); ``None`` closes ``pin.neutral``.
 
     Attributes:
         model, data: the Pinocchio model (with ``gravity`` set) and its data.
@@ -70,6 +72,8 @@ class ClosedChain:
         actuated_v, passive_v: indices of actuated / passive coordinates in the velocity space.
         actuated_q: indices of the actuated coordinates in the configuration (1-DoF joints).
         affine_map: ``(c, G)`` with ``q_p = c + G theta`` if verified, else ``None``.
+        reference: the closed configuration that fixes the assembly branch: every
+            batch is reached from it by continuation.
     """
 
     def __init__(
@@ -78,6 +82,7 @@ class ClosedChain:
         description: LoopDescription,
         gravity: ArrayLike | None = None,
         affine_samples: int = 6,
+        reference: ArrayLike | None = None,
     ) -> None:
         self.model = model
         if gravity is not None:
@@ -100,6 +105,7 @@ class ClosedChain:
         self.passive_v = np.array(sorted(set(range(model.nv)) - set(self.actuated_v.tolist())), dtype=int)
         self.passive_joints = [j for j in range(1, model.njoints) if j not in ids and model.nvs[j] > 0]
         self._fd: ConstrainedDynamics | None = None
+        self.reference = self._reference(reference)
         self.affine_map = self._check_affine_map(affine_samples) if affine_samples else None
 
     @classmethod
@@ -132,47 +138,78 @@ class ClosedChain:
         return pin.neutral(self.model)
 
     def closed_configuration(self, theta: ArrayLike, guess: ArrayLike | None = None) -> np.ndarray:
-        """Tree configurations that close the loops, by Newton iterations (the general solve).
+        """Tree configurations that close the loops (the general solve).
+
+        Without a ``guess``, sample 0 is reached from :attr:`reference` and every
+        later sample from the previous one by continuation: the actuated
+        coordinates move in steps of at most :data:`CONTINUATION_STEP`, each
+        step predicted along the loop's tangent (``v_p = G theta_d``) and
+        corrected by Newton. So a batch stays on the reference's assembly
+        branch and the passive angles stay continuous.
 
         Args:
             theta: actuated coordinates [rad or m], (na,) or (N, na).
             guess: tree configuration(s) (nq,) or (N, nq) whose passive entries
-                start the iteration; ``None`` starts from the previous sample's
-                solution when the actuated coordinates moved by at most
-                :data:`WARM_START_STEP` (continuation along a trajectory), else
-                from ``pin.neutral``.
+                start a direct Newton solve (no continuation).
 
         Raises:
-            Rr4rrError: the iteration does not close the loops (an actuated
-                configuration the mechanism cannot assemble in).
+            Rr4rrError: the loops cannot be closed (an actuated configuration the
+                mechanism cannot assemble in, or a singularity on the way).
         """
         th, single = as_samples(theta, "theta", self.n_actuated)
         n, nq = th.shape[0], self.model.nq
-        if guess is None:
-            start = None
-        else:
+        out = np.empty((n, nq))
+        if guess is not None:
             g = np.asarray(guess, dtype=float)
             if g.shape not in ((nq,), (n, nq)):
                 raise ShapeError(f"guess must have shape ({nq},) or ({n}, {nq}), got {g.shape}")
             start = np.broadcast_to(g, (n, nq))
-        out = np.empty((n, nq))
-        neutral = previous = self.neutral()
-        for i in range(n):
-            if start is not None:
+            for i in range(n):
                 q = np.array(start[i])
-            elif i > 0 and np.abs(th[i] - th[i - 1]).max() <= WARM_START_STEP:
-                q = np.array(previous)
-            else:
-                q = np.array(neutral)
-            q[self.actuated_q] = th[i]
-            q, norm = self.closure.solve_passive(q, self.passive_v)
-            if not norm < CLOSURE_TOL:
-                raise Rr4rrError(
-                    f"loop closure failed at sample {i} (theta = {th[i].tolist()}): residual {norm:.3g}; "
-                    "the mechanism cannot assemble there"
-                )
-            out[i] = previous = q
+                q[self.actuated_q] = th[i]
+                out[i] = self._newton(q, i, th[i])
+            return unbatch(out, single)
+        previous = self.reference
+        for i in range(n):
+            out[i] = previous = self._continue(previous, th[i], i)
         return unbatch(out, single)
+
+    def _newton(self, q: np.ndarray, i: int, theta: np.ndarray) -> np.ndarray:
+        q, norm = self.closure.solve_passive(q, self.passive_v)
+        if not norm < CLOSURE_TOL:
+            raise Rr4rrError(
+                f"loop closure failed at sample {i} (theta = {theta.tolist()}): residual {norm:.3g}; "
+                "the mechanism cannot assemble there"
+            )
+        return q
+
+    def _continue(self, q: np.ndarray, theta: np.ndarray, i: int) -> np.ndarray:
+        """Carry the closed configuration ``q`` to actuated coordinates ``theta`` (predictor-corrector)."""
+        start = q[self.actuated_q]
+        steps = max(1, int(np.ceil(np.abs(theta - start).max() / CONTINUATION_STEP)))
+        for k in range(1, steps + 1):
+            target = start + (theta - start) * (k / steps)
+            step = np.zeros(self.model.nv)
+            delta = target - q[self.actuated_q]
+            step[self.passive_v] = (
+                self.closure.passive_velocity_map(q, self.actuated_v, self.passive_v) @ delta
+            )
+            q = pin.integrate(self.model, q, step)
+            q[self.actuated_q] = target
+            q = self._newton(q, i, target)
+        return q
+
+    def _reference(self, reference: ArrayLike | None) -> np.ndarray:
+        q = self.neutral() if reference is None else np.array(reference, dtype=float)
+        if q.shape != (self.model.nq,):
+            raise ShapeError(f"reference must have shape ({self.model.nq},), got {q.shape}")
+        closed, norm = self.closure.solve_passive(q, self.passive_v)
+        if not norm < CLOSURE_TOL:
+            raise ParameterError(
+                f"model {self.model.name!r} does not assemble at its reference configuration "
+                f"(closure residual {norm:.3g}): give a reference= configuration on the wanted branch"
+            )
+        return closed
 
     def actuated_coordinates(self, q: ArrayLike) -> np.ndarray:
         """The actuated coordinates ``theta`` of tree configurations (nq,) or (N, nq)."""
@@ -407,10 +444,9 @@ class ClosedChain:
         thetas = rng.uniform(lo, hi, size=(n_samples, self.n_actuated))
         qs, maps = [], []
         for theta in thetas:
-            q = self.neutral()
-            q[self.actuated_q] = theta
-            q, residual = self.closure.solve_passive(q, self.passive_v)
-            if not residual < CLOSURE_TOL:
+            try:
+                q = self._continue(self.reference, theta, 0)
+            except Rr4rrError:
                 return None
             qs.append(q)
             maps.append(self.closure.passive_velocity_map(q, self.actuated_v, self.passive_v))

@@ -40,6 +40,8 @@ RCOND = 1e-10
 #: Closure residual [m, rad] at which the Newton solve of the passive joints stops.
 NEWTON_TOL = 1e-14
 NEWTON_MAX_ITER = 50
+#: Step halvings of the Newton line search before the solve gives up.
+LINE_SEARCH_HALVINGS = 30
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 _CONTACT = {"point": pin.ContactType.CONTACT_3D, "weld": pin.ContactType.CONTACT_6D}
@@ -172,17 +174,25 @@ class LoopClosure:
         q = np.array(q, dtype=float)
         if not np.all(np.isfinite(q)):
             raise ParameterError(f"the configuration guess must be finite, got {q.tolist()}")
-        norm = np.inf
         step = np.zeros(self.model.nv)
+        r = self.residual(q)
+        norm = float(np.linalg.norm(r))
         for _ in range(NEWTON_MAX_ITER):
-            r = self.residual(q)
-            norm = float(np.linalg.norm(r))
             if norm < NEWTON_TOL:
                 break
             jp = self.jacobian(q)[:, passive_v]
             step[:] = 0.0
             step[passive_v] = -np.linalg.lstsq(jp, r, rcond=RCOND)[0]
-            q = pin.integrate(self.model, q, step)
+            for _ in range(LINE_SEARCH_HALVINGS):  # backtracking: the residual must decrease
+                trial = pin.integrate(self.model, q, step)
+                r_trial = self.residual(trial)
+                if np.linalg.norm(r_trial) < norm:
+                    break
+                step *= 0.5
+            else:
+                break  # no descent: a singular or unassemblable configuration
+            q, r = trial, r_trial
+            norm = float(np.linalg.norm(r))
         return q, norm
 
     def passive_velocity_map(

@@ -23,6 +23,20 @@ Symbols (Fig. 2 and Fig. 4 of the paper):
   reads it (``model.gravity``) as the closed form does;
 * ``theta*_range``: joint ranges [rad] (Section 3); the paper gives none for
   J4, and the default lets any end-effector orientation be reached.
+
+Which fields are independent. Every field is an independent number to the
+equations of motion: the model uses them as given, as a CAD export gives
+them. Physically they are not: the mass properties of a link follow its
+geometry. Changing ``l3`` alone keeps the masses, COMs (``lG3 = lG4``) and
+inertias of the old bars, i.e. describes a different bar; to change a link's
+geometry with its mass properties following, use
+:func:`rr4rr_pin.robot.links.stretch_links` (an explicit scaling rule) or
+:func:`rr4rr_pin.robot.links.with_bars` (bars from length, section and
+material). ``m6`` is derived (``m_ee + m_p``). ``l2`` and the joint ranges do
+not enter the equations of motion (``l2`` places the lower pivot and the
+spring's S2; the ranges bound IK, workspaces and spring checks). The spring
+attachment points are not robot fields: they belong to the spring
+(:class:`rr4rr_pin.balancing.Attachment`).
 """
 
 from __future__ import annotations
