@@ -84,8 +84,8 @@ def test_table1(natural):
 
 
 def test_fig6_payload_range(natural):
-    assert natural["fig6.Tn_min_pct"].computed == pytest.approx(paper_value("fig6.Tn_min_pct"), abs=0.05)
-    assert natural["fig6.Tn_max_pct"].computed == pytest.approx(9.75, abs=0.005)  # erratum: at 2 kg
+    assert natural["fig6.T_n_min_pct"].computed == pytest.approx(paper_value("fig6.T_n_min_pct"), abs=0.05)
+    assert natural["fig6.T_n_max_pct"].computed == pytest.approx(9.75, abs=0.005)  # erratum: at 2 kg
     assert natural["fig6.payload_for_27pct"].computed == pytest.approx(4.99, abs=0.01)
 
 

@@ -127,7 +127,7 @@ def _cmd_tune(args: argparse.Namespace) -> int:
         data["ts"] = {
             "k_ts": ts.k_ts,
             "theta3n": ts.theta3n,
-            "Tn_check": natural_period(params, ts),
+            "T_n_check": natural_period(params, ts),
             "T_n0": t0,
         }
         lines += [
@@ -145,7 +145,7 @@ def _cmd_tune(args: argparse.Namespace) -> int:
             "l_o": ls.l_o,
             "k_ls_eq": ls.equivalent_stiffness(),
             "attachment": dataclasses.asdict(ls.attachment),
-            "Tn_check": natural_period(params, ls),
+            "T_n_check": natural_period(params, ls),
             "T_n0": t0,
         }
         lines += [

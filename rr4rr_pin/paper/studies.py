@@ -150,9 +150,9 @@ def natural_motion_study(robot: Robot) -> StudyResult:
     period = period_vs_payload(p, ls, payload)
     ref = float(period_vs_payload(p, ls, [p.m_p])[0])
     out.entries += [
-        compared("fig6.Tn_min_pct", 100 * (period_vs_payload(p, ls, [0.0])[0] / ref - 1)),
+        compared("fig6.T_n_min_pct", 100 * (period_vs_payload(p, ls, [0.0])[0] / ref - 1)),
         compared(
-            "fig6.Tn_max_pct",
+            "fig6.T_n_max_pct",
             100 * (period_vs_payload(p, ls, [2.0])[0] / ref - 1),
             "at m_p = 2 kg; +27.0 % is reached at m_p = 4.99 kg (docs/errata.md, Fig. 6)",
         ),

@@ -85,8 +85,8 @@ _VALUES = [
         for s, a, v in (("ts", 5, 0.03), ("ts", 20, 0.74), ("ls", 5, 0.09), ("ls", 20, 1.29))
     ),
     # Fig. 6: natural period versus payload, m_p in [0, 2] kg, relative to m_p = 0.5 kg
-    PaperValue("fig6.Tn_min_pct", "T_n change at m_p = 0 vs 0.5 kg", "%", -3.5, "Sec. 5.3, Fig. 6"),
-    PaperValue("fig6.Tn_max_pct", "T_n change at m_p = 2 kg vs 0.5 kg", "%", 27.0, "Sec. 5.3, Fig. 6"),
+    PaperValue("fig6.T_n_min_pct", "T_n change at m_p = 0 vs 0.5 kg", "%", -3.5, "Sec. 5.3, Fig. 6"),
+    PaperValue("fig6.T_n_max_pct", "T_n change at m_p = 2 kg vs 0.5 kg", "%", 27.0, "Sec. 5.3, Fig. 6"),
     # Section 9 / Fig. 19, at T_vert = 0.4 s and resonance
     PaperValue(
         "fig19.ice.R.nostop.0.4", "ICE natural - EB, R, no stops, T_vert = 0.4 s", "% of WB", -51.0, "Sec. 9"
