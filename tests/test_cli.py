@@ -124,6 +124,23 @@ def test_map_writes_netcdf(tmp_path):
     assert json.loads(run.stdout)["out"] == str(out)
 
 
+def test_map_reports_infeasible_cells_and_keeps_the_rest(tmp_path):
+    """No LS with l_und >= 0 reaches T_n = 2.8 s: the map is written, the CLI says how many cells and why."""
+    out = tmp_path / "map.nc"
+    args = ("map", "--min", "0.4", "--max", "2.8", "--step", "1.2", "--trajectory", "S", "--stop-ratio", "0")
+    run = rr4rr(*args, "--method", "closed_form", "--serial", "--out", str(out))
+    assert run.returncode == 0, run.stderr
+    assert (
+        "LS: 1 of 3 T_n infeasible (NaN in the map): no linear spring at these attachment points"
+        in run.stdout
+    )
+    from rr4rr_pin.maps.sweep import load
+
+    ds = load(out)
+    assert bool(ds["value"].sel(balancing="LS", T_n=2.8).isnull().all())
+    assert bool(ds["value"].sel(balancing="TS", T_n=2.8).notnull().all())
+
+
 def test_view_writes_static_html(tmp_path):
     out = tmp_path / "robot.html"
     run = rr4rr("view", "--html", str(out), "--trajectory", "S", "--t-vert", "1.0")
