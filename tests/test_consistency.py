@@ -38,12 +38,13 @@ WB and EB have no natural motion, so (c) and (d) are for TS and LS.
 * ICE, a period: ``|a - b| <= REL * |b|`` (both are > 0);
 * ``tau3_max``: ``|a - b| <= REL * max(1 N m, b)``.
 
-Both paths are exact formulations evaluated in double precision: their
-round-off is ~1e-14 relative (observed), so 1e-9 leaves five orders of margin
-and is still far below any physical disagreement (a field read from a stale
-copy changes the result by ~1e-2 here). The two numerical paths, (c) and (d),
-are accurate to ~1e-12 and ~1e-11 themselves (see :func:`check_natural_period`
-and :func:`check_free_vibration`).
+Both paths of (a) and (b) are exact formulations evaluated in double
+precision: the worst observed differences are 8e-15 (a) and 1.5e-13 (b), so
+1e-9 leaves four orders of margin, and it is still far below what a stale copy
+of a field costs (the smallest perturbation drawn moves the torques by 1.4e-6,
+and every one is checked to move them by more than 1e-8). (c) and (d) involve
+numerics of their own, accurate to ~1e-11 (observed 3e-12 and 3e-14; see
+:func:`check_natural_period`, :func:`check_free_vibration`).
 
 **Fields the closed form ignores** are named (:data:`IGNORED_BY_CLOSED_FORM`,
 :data:`IGNORED_BY_EQUATIONS_OF_MOTION`): for them the paths must still agree,
@@ -81,7 +82,7 @@ from rr4rr_pin import (
     square_task,
     torques,
 )
-from rr4rr_pin.balancing import DEVICES, SPRINGS
+from rr4rr_pin.balancing import DEVICES, SPRINGS, gravity_moment
 
 #: Relative agreement of the two paths (module docstring: how it is measured, why 1e-9).
 REL = 1e-9
@@ -122,18 +123,24 @@ FACTORS, MIN_CHANGE = (0.7, 1.4), 5e-3
 gravities = st.floats(0.5, 20.0)  # [m/s^2]
 MOON = 1.62  # [m/s^2]
 tasks = st.tuples(st.floats(0.4, 1.2), st.floats(0.0, 0.3))  # (T_vert, T_stop) [s]
-#: Smallest ``C`` [m^2] of a random attachment, 1/5 of the paper's 0.245 m^2. Below ~0.04 m^2
-#: the tuned spring becomes a stiff, nearly undeformed rod (k_ls up to 1e10 N/m, l_und -> l_o,
-#: against the paper's 1e3 N/m) and two numerical limits of the Pinocchio-only period, which
-#: have nothing to do with owners, show: the truncation of its 6th-order difference (~h^6,
-#: up to 1.5e-9 at h = 1e-2) and a second equilibrium within a grid step of theta3 = 0.
-C_MIN = 0.05
+#: Random attachments are kept within reach of the paper's (C = 0.245 m^2, l_o = 0.42 m):
+#: C >= 0.05 m^2 and l_o >= 0.2 m. Beyond, the tuned spring degenerates, into a stiff, nearly
+#: undeformed rod (small C: k_ls up to 1e10 N/m against the paper's 1e3 N/m) or a very short,
+#: very nonlinear one (small l_o), and the Pinocchio-only period of (c) meets limits of its
+#: numerics, not of ownership (the corner cases found here are regression tests in
+#: tests/test_natural_motion.py: a 0.05 m spring, two equilibria within one grid cell, two in
+#: the first bracket). Inside, the worst of 4000 random and corner attachments is 4e-11.
+C_MIN, LO_MIN = 0.05, 0.2
+#: Half-width [rad] around theta3 = 0 in which a tuned spring's equilibrium must be the only
+#: one: ``LockedFourBar.natural_period`` brackets its root in +-0.05 rad around the closed
+#: form's, and ``static_equilibrium`` searches a grid of step 1.7e-3 rad.
+ISOLATION = 0.1
 release = st.floats(0.02, 0.4)  # |theta3_0| [rad]: clear of rest, within the paper's J3 range
 
 
 @st.composite
 def attachments(draw: st.DrawFn) -> Attachment:
-    """Attachment points on the paper robot: S4 on L4 (0 <= xS4 <= l3) and C > 0 (else assumed away)."""
+    """Attachment points that fit the paper robot (0 <= xS4 <= l3), C >= C_MIN and l_o >= LO_MIN."""
     xS2 = draw(st.floats(-0.15, 0.15))
     zS2 = draw(st.floats(-0.2, 0.6))
     xS4 = draw(st.floats(0.0, P.l3))
@@ -143,7 +150,7 @@ def attachments(draw: st.DrawFn) -> Attachment:
     except ParameterError:  # C <= 0: the spring cannot lift the arm
         assume(False)
         raise
-    assume(attachment.C >= C_MIN)
+    assume(attachment.C >= C_MIN and attachment.l_o >= LO_MIN)
     return attachment
 
 
@@ -162,7 +169,8 @@ def factor_window(field: str) -> tuple[float, float]:
     Every constraint of :class:`RobotParams` on one field is an interval (a COM on its link,
     a principal moment below the sum of the other two), so the valid factors are an interval
     around 1, found by bisection: the bars' moments ``IP3yy .. IP4zz`` of the paper, thin rods
-    with ``I_yy ~ I_zz``, move by 1.5 % at most, a factor drawn in [0.7, 1.4] would be rejected.
+    with ``I_yy ~ I_zz``, move by 1.5 % at most: a factor drawn in [0.7, 1.4] would almost
+    always be rejected.
     """
     value = getattr(P, field)
     ends = []
@@ -209,6 +217,10 @@ def device(label: str, params: RobotParams, T_n: float, **options: object) -> Ba
     except ParameterError:  # no tuned spring with l_und >= 0, or one that does not fit this robot
         assume(False)
         raise
+    if label in SPRINGS:  # the natural motion of (c), (d) is about one isolated equilibrium
+        theta3 = np.linspace(-ISOLATION, ISOLATION, 2001)
+        net = made.torque(params, theta3) - gravity_moment(params) * np.cos(theta3)
+        assume(np.count_nonzero(np.diff(net > 0)) == 1)
     return made
 
 
@@ -260,10 +272,11 @@ def check_task(robot: Robot, balancing: Balancing, trajectory: Trajectory) -> Ta
 def check_natural_period(robot: Robot, spring: Balancing, T_n: float) -> float:
     """(c): Eqs. (41)/(44) equal the Pinocchio-only linearization; returns the closed form [s].
 
-    ``LockedFourBar.natural_period`` is accurate to ~1e-12 relative (its 6th-order
-    difference of the static torque: truncation and round-off both ~1e-13 of the
-    stiffness), so 1e-9 judges the paths, not the difference formula. A tuned
-    spring's period is also its ``T_n``: the tuning reads the same owners.
+    ``LockedFourBar.natural_period`` differentiates the static torque by a 6th-order
+    difference of step 1e-2 rad: on the springs drawn here (:data:`C_MIN`) its
+    truncation stays below 4e-11 of the stiffness, so 1e-9 judges the paths, not the
+    difference formula. A tuned spring's period is also its ``T_n`` (Eqs. 41, 46-47
+    evaluated from the same owners).
     """
     T_cf = natural_period(robot.params, spring)
     T_pin = LockedFourBar(robot, spring).natural_period()
@@ -359,7 +372,7 @@ def test_every_field_is_read_by_both_paths(field, data, T_n, seed, times):
             tau, task_tau, *indexes = mine[label]
             np.testing.assert_array_equal(tau, paper[label][0])
             np.testing.assert_array_equal(task_tau, paper[label][1])
-            assert indexes == paper[label][2:], (label, indexes, paper[label][2:])
+            assert tuple(indexes) == paper[label][2:], (label, indexes, paper[label][2:])
     elif field in IGNORED_BY_EQUATIONS_OF_MOTION:  # the torques at given states do not move
         paper = closed_form_outputs(P, T_n, seed, states_of=p)
         for label in DEVICES:

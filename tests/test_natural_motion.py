@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from rr4rr_pin import ParameterError, RobotParams
-from rr4rr_pin.balancing import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
+from rr4rr_pin.balancing import Attachment, ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
 from rr4rr_pin.balancing.natural_motion import (
     LockedFourBar,
     free_vibration,
@@ -94,3 +94,19 @@ def test_free_vibration_refuses_endless_runs():
     for bad in (math.nan, math.inf, 0.0, -1.0, 1e9):
         with pytest.raises(ParameterError, match="periods must be a number in"):
             free_vibration(P, LS, 0.1, periods=bad, model="nonlinear")
+
+
+@pytest.mark.parametrize(
+    ("attachment", "tn"),
+    [
+        ((0.118, 0.089, 0.152, 0.053), 0.5),  # a 0.05 m spring: strongly nonlinear, the FD step matters
+        ((0.0, 0.5, 0.00390625, -0.125), 1.0),  # k_ls ~ 1e10 N/m, a second equilibrium within a grid cell
+        ((0.0, 0.5, 0.03125, -0.125), 2.0),  # two roots in the first +-0.05 rad bracket
+    ],
+)
+def test_natural_period_of_degenerate_springs(robot, attachment, tn):
+    """Corner cases found by the property tests: the tuned period, on both paths."""
+    spring = LinearSpring.tuned(P, tn, Attachment(*attachment))
+    assert natural_period(P, spring) == pytest.approx(tn, rel=1e-9)  # the tuning's own root at theta3 = 0
+    # the Pinocchio path: its 6th-order difference on a k_ls ~ 1e10 N/m spring loses ~1e-10 to round-off
+    assert LockedFourBar(robot, spring).natural_period() == pytest.approx(tn, rel=1e-9)

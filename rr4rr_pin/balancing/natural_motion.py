@@ -68,10 +68,15 @@ def static_equilibrium(params: RobotParams, balancing: Balancing) -> float:
 
     lo, hi = params.theta3_range
     grid = np.linspace(lo, hi, 721)
+    if lo < 0.0 < hi:  # theta3 = 0, where tuned springs balance, is always a grid point
+        grid = np.union1d(grid, [0.0])
     values = np.array([net(t) for t in grid])
+    # a grid point at round-off from zero is a root (a tuned spring at theta3 = 0, where a second
+    # root within one grid cell would cancel the sign change)
+    exact = np.nonzero(np.abs(values) <= 1e-12 * max(moment, 1.0))[0]
+    if len(exact):
+        return float(grid[exact[np.argmin(np.abs(grid[exact]))]])
     sign_change = np.nonzero(np.sign(values[:-1]) != np.sign(values[1:]))[0]
-    if values[0] == 0.0:
-        return float(lo)
     if len(sign_change) == 0:
         raise ParameterError(
             f"{balancing.label} has no static equilibrium in the J3 range "
@@ -196,20 +201,20 @@ class LockedFourBar:
         s = self.chain.selection_matrix()
         return float((s.T @ m @ s)[0, 0])
 
-    def natural_period(self, step: float = 1e-2) -> float:
+    def natural_period(self, step: float = 2.5e-3) -> float:
         """Linearized natural period [s] from the Pinocchio model alone (compare Eqs. 41/44).
 
-        The equilibrium is the root of :meth:`static_torque` (Brent, near the
-        closed form's); the stiffness its slope there by a 6th-order central
-        difference (step ``h``: truncation ~ h^6 |f^(7)| ~ 1e-12, round-off
-        ~ eps |f| / h ~ 1e-13, relative to k ~ 10-100 N m/rad); the inertia
-        :meth:`inertia`.
+        The equilibrium is the root of :meth:`static_torque` nearest the closed
+        form's (Brent, on a bracket shrunk until it holds one sign change); the
+        stiffness its slope there by a 6th-order central difference of step
+        ``h`` (truncation ~ h^6 |f^(7)| / 140, below 1e-12 relative for springs
+        as short as 0.05 m at h = 2.5e-3 rad; round-off ~ eps |f| / h ~ 1e-13 N m/rad);
+        the inertia :meth:`inertia`.
+
+        Raises:
+            ParameterError: no equilibrium near the closed form's, or an unstable one.
         """
-        lo, hi = self.params.theta3_range
-        guess = static_equilibrium(self.params, self.balancing)
-        half = 0.05
-        a, b = max(lo, guess - half), min(hi, guess + half)
-        theta_e = float(brentq(self.static_torque, a, b, xtol=1e-15, rtol=4 * np.finfo(float).eps))
+        theta_e = self._equilibrium(static_equilibrium(self.params, self.balancing))
         h = step
         f = [self.static_torque(theta_e + k * h) for k in (-3, -2, -1, 1, 2, 3)]
         slope = (-f[0] + 9 * f[1] - 45 * f[2] + 45 * f[3] - 9 * f[4] + f[5]) / (60 * h)
@@ -218,6 +223,23 @@ class LockedFourBar:
                 f"{self.balancing.label}: the equilibrium is unstable (stiffness {slope:.6g} N m/rad)"
             )
         return 2.0 * math.pi * math.sqrt(self.inertia(theta_e) / slope)
+
+    def _equilibrium(self, guess: float) -> float:
+        """The root of :meth:`static_torque` nearest ``guess`` [rad]."""
+        if self.static_torque(guess) == 0.0:
+            return guess
+        lo, hi = self.params.theta3_range
+        half = 0.05
+        while half > 1e-9:
+            a, b = max(lo, guess - half), min(hi, guess + half)
+            fa, fb = self.static_torque(a), self.static_torque(b)
+            if fa * fb < 0:
+                return float(brentq(self.static_torque, a, b, xtol=1e-15, rtol=4 * np.finfo(float).eps))
+            half *= 0.5
+        raise ParameterError(
+            f"{self.balancing.label}: the Pinocchio model has no static equilibrium "
+            f"near theta3 = {guess:.6g} rad"
+        )
 
 
 def free_vibration(
