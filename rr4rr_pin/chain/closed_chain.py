@@ -38,6 +38,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import ParameterError, Rr4rrError, ShapeError
 from ..samples import as_samples, unbatch
+from .batched import BatchedTree
 from .closure import ConstrainedDynamics, LoopClosure, force_vector
 from .forces import ForceElement, joint_id, total_wrenches
 from .loops import LoopDescription
@@ -50,6 +51,9 @@ CLOSURE_TOL = 1e-12
 #: that carries a closed configuration to the next sample, so that the solve stays on one
 #: assembly branch and the passive angles stay continuous (no jumps by whole turns).
 CONTINUATION_STEP = 0.1
+
+#: Fewer samples than this run ``pin.rnea`` one by one (cheaper than building a ``pin.ModelPool``).
+BATCH_MIN = 8
 
 Method = Literal["auto", "newton"]
 METHODS = ("auto", "newton")
@@ -332,18 +336,47 @@ class ClosedChain:
         thd, thdd = self.same_shape(theta_d, "theta_d", th), self.same_shape(theta_dd, "theta_dd", th)
         q, v, a = (np.atleast_2d(x) for x in self.tree_state(th, thd, thdd, method))
         forces = self._forces(q, fext, elements)
-        model, data = self.model, self.data
-        tau_tree = np.empty_like(v)
-        for i in range(len(q)):
-            if forces is None:
-                tau_tree[i] = pin.rnea(model, data, q[i], v[i], a[i])
-            else:
-                tau_tree[i] = pin.rnea(model, data, q[i], v[i], a[i], force_vector(forces[i]))
+        tau_tree = self.tree_torques(q, v, a, forces)
         if method == "auto" and self.affine_map is not None:
             tau = tau_tree @ self.selection_matrix()
         else:
             tau = np.array([t @ self.selection_matrix(qi) for t, qi in zip(tau_tree, q, strict=True)])
         return unbatch(tau, single)
+
+    def tree_torques(
+        self, q: np.ndarray, v: np.ndarray, a: np.ndarray, forces: np.ndarray | None = None
+    ) -> np.ndarray:
+        """RNEA of the open tree for N states at once, (N, nv) [N m or N].
+
+        Without body forces: Pinocchio's batched ``rneaInParallel`` on one thread
+        (the same C++ RNEA as ``pin.rnea``, bitwise). Body forces ``forces``
+        (N, njoints, 6), local joint frames, enter linearly: ``rnea(q, v, a, f) =
+        rnea(q, v, a) - sum_j J_j^T f_j``, the sum computed for all samples at
+        once by :class:`~rr4rr_pin.chain.batched.BatchedTree` (a model with
+        other than 1-DoF revolute or prismatic joints falls back to ``pin.rnea``
+        with ``fext`` sample by sample).
+
+        Args:
+            q: tree configurations (N, nq).
+            v: tree velocities (N, nv).
+            a: tree accelerations (N, nv).
+            forces: external body forces [N, N m], or ``None``.
+        """
+        model, data = self.model, self.data
+        n = len(q)
+        if n < BATCH_MIN:
+            tau = np.array([pin.rnea(model, data, q[i], v[i], a[i]) for i in range(n)]).reshape(n, model.nv)
+        else:  # the pool copies the model now, so a model changed since is read afresh
+            pool = pin.ModelPool(model, 1)
+            tau = np.array(pin.rneaInParallel(1, pool, q.T, v.T, a.T).T)
+        if forces is None:
+            return tau
+        tree = BatchedTree(model)  # built per call, like the pool: never stale
+        if tree.supported:
+            return tau - tree.generalized_forces(q, forces)
+        for i in range(n):
+            tau[i] = pin.rnea(model, data, q[i], v[i], a[i], force_vector(forces[i]))
+        return tau
 
     def forward_dynamics(
         self,

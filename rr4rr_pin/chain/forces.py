@@ -36,6 +36,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from ..errors import ParameterError
+from .batched import joint_placements
 from .closure import frame_id
 
 
@@ -100,12 +101,8 @@ class PointToPointSpring(ForceElement):
     def endpoints(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """World positions of the two ends [m], each (N, 3)."""
         (ja, la), (jb, lb) = self._anchors(model)
-        qs = np.atleast_2d(q)
-        pa, pb = np.empty((len(qs), 3)), np.empty((len(qs), 3))
-        for i, qi in enumerate(qs):
-            pin.forwardKinematics(model, data, qi)
-            pa[i], pb[i] = data.oMi[ja].act(la), data.oMi[jb].act(lb)
-        return pa, pb
+        rot, pos = joint_placements(model, data, q)
+        return pos[:, ja] + rot[:, ja] @ la, pos[:, jb] + rot[:, jb] @ lb
 
     def length(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> np.ndarray:
         """Spring length ``d`` [m], (N,)."""
@@ -115,14 +112,9 @@ class PointToPointSpring(ForceElement):
     def wrenches(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> np.ndarray:
         """``F (p_a - p_b)/d`` on body b at its end, the reaction on body a."""
         (ja, la), (jb, lb) = self._anchors(model)
-        qs = np.atleast_2d(q)
-        n = len(qs)
-        rot_a, rot_b = np.empty((n, 3, 3)), np.empty((n, 3, 3))
-        pos_a, pos_b = np.empty((n, 3)), np.empty((n, 3))
-        for i, qi in enumerate(qs):
-            pin.forwardKinematics(model, data, qi)
-            rot_a[i], pos_a[i] = data.oMi[ja].rotation, data.oMi[ja].translation
-            rot_b[i], pos_b[i] = data.oMi[jb].rotation, data.oMi[jb].translation
+        rot, pos = joint_placements(model, data, q)
+        n = len(rot)
+        rot_a, rot_b, pos_a, pos_b = rot[:, ja], rot[:, jb], pos[:, ja], pos[:, jb]
         pa = pos_a + rot_a @ la
         pb = pos_b + rot_b @ lb
         d = np.linalg.norm(pa - pb, axis=1, keepdims=True)

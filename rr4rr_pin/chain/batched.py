@@ -1,0 +1,141 @@
+r"""Batched kinematics and generalized forces of a tree of 1-DoF joints: no Python loop over samples.
+
+Pinocchio's Python API works one configuration at a time. For models whose
+joints are all 1-DoF revolute or prismatic (any axis; the RR-4R-R and most
+closed chains), :class:`BatchedTree` computes the joint placements of N
+configurations at once in numpy, with the same recursion Pinocchio runs,
+
+.. math::
+
+    {}^oM_j = {}^oM_{\lambda(j)}\; {}^{\lambda(j)}M_{j,0}\; M_j(q_j),
+
+and the generalized forces of external body forces (the term RNEA subtracts),
+
+.. math::
+
+    Q = \sum_j J_j^T f_j, \qquad
+    Q_k = a_k \cdot (n^{(k)} - o_k \times f^{(k)}) \ \text{(revolute)}, \quad
+    Q_k = a_k \cdot f^{(k)} \ \text{(prismatic)},
+
+where :math:`(f^{(k)}, n^{(k)})` is the world wrench (at the world origin) of
+all forces on the subtree of joint :math:`k`, :math:`a_k` its world axis and
+:math:`o_k` its world origin. Pinocchio's ``rnea(q, v, a, fext)`` equals
+``rnea(q, v, a) - Q``; ``tests/test_batched.py`` checks both against
+Pinocchio to 1e-12.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+
+def _rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Rotations (N, 3, 3) about a unit ``axis`` by ``angle`` [rad] (Rodrigues)."""
+    c, s = np.cos(angle), np.sin(angle)
+    x, y, z = axis
+    k = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    return np.eye(3) + s[:, None, None] * k + (1.0 - c)[:, None, None] * (k @ k)
+
+
+class BatchedTree:
+    """The joint placements and body-force generalized forces of a model, for N configurations at once.
+
+    Args:
+        model: a Pinocchio model; :attr:`supported` tells whether all its joints
+            are 1-DoF revolute or prismatic (else the batched paths must not be used).
+
+    Attributes:
+        supported: every joint is 1-DoF (nq = nv = 1) revolute or prismatic.
+    """
+
+    def __init__(self, model: pin.Model) -> None:
+        self.model = model
+        self.njoints = int(model.njoints)
+        self.parents = [int(p) for p in model.parents]
+        self.idx_q = [int(i) for i in model.idx_qs]
+        self.idx_v = [int(i) for i in model.idx_vs]
+        self.placement_rot = [np.array(m.rotation) for m in model.jointPlacements]
+        self.placement_pos = [np.array(m.translation) for m in model.jointPlacements]
+        self.axes: list[np.ndarray] = [np.zeros(3)]
+        self.revolute: list[bool] = [False]
+        self.supported = True
+        data = model.createData()
+        pin.forwardKinematics(model, data, pin.neutral(model))
+        for j in range(1, self.njoints):
+            if model.nqs[j] != 1 or model.nvs[j] != 1:
+                self.supported = False
+                self.axes.append(np.zeros(3))
+                self.revolute.append(False)
+                continue
+            s = np.asarray(data.joints[j].S).reshape(6, -1)[:, 0]
+            lin, ang = s[:3], s[3:]
+            is_rev = bool(np.linalg.norm(ang) > 0.5 and np.linalg.norm(lin) < 1e-14)
+            is_pri = bool(np.linalg.norm(lin) > 0.5 and np.linalg.norm(ang) < 1e-14)
+            self.supported &= is_rev or is_pri
+            self.axes.append(ang if is_rev else lin)
+            self.revolute.append(is_rev)
+
+    def placements(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World rotations (N, njoints, 3, 3) and origins (N, njoints, 3) [m] of the joint frames.
+
+        Args:
+            q: tree configurations (N, nq).
+        """
+        n = len(q)
+        rot = np.empty((n, self.njoints, 3, 3))
+        pos = np.empty((n, self.njoints, 3))
+        rot[:, 0], pos[:, 0] = np.eye(3), 0.0
+        for j in range(1, self.njoints):
+            p = self.parents[j]
+            r0 = rot[:, p] @ self.placement_rot[j]  # parent * joint placement
+            p0 = pos[:, p] + rot[:, p] @ self.placement_pos[j]
+            qj = q[:, self.idx_q[j]]
+            if self.revolute[j]:
+                rot[:, j] = r0 @ _rotation(self.axes[j], qj)
+                pos[:, j] = p0
+            else:
+                rot[:, j] = r0
+                pos[:, j] = p0 + (r0 @ self.axes[j]) * qj[:, None]
+        return rot, pos
+
+    def generalized_forces(self, q: np.ndarray, fext: np.ndarray) -> np.ndarray:
+        """``Q = sum_j J_j^T f_j`` (N, nv) [N m or N] of body forces ``fext`` (N, njoints, 6), local frames.
+
+        ``fext[:, 0]`` (the ground) is ignored, as in Pinocchio.
+        """
+        rot, pos = self.placements(q)
+        force = np.einsum("njab,njb->nja", rot, fext[..., :3])  # world axes
+        moment = np.einsum("njab,njb->nja", rot, fext[..., 3:]) + np.cross(pos, force)  # at world origin
+        out = np.zeros((len(q), self.model.nv))
+        for j in range(self.njoints - 1, 0, -1):  # children come after their parents
+            p = self.parents[j]
+            axis = rot[:, j] @ self.axes[j]
+            if self.revolute[j]:
+                arm = moment[:, j] - np.cross(pos[:, j], force[:, j])
+                out[:, self.idx_v[j]] = np.einsum("na,na->n", axis, arm)
+            else:
+                out[:, self.idx_v[j]] = np.einsum("na,na->n", axis, force[:, j])
+            if p != 0:
+                force[:, p] += force[:, j]
+                moment[:, p] += moment[:, j]
+        return out
+
+
+def joint_placements(model: pin.Model, data: pin.Data, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """World rotations (N, njoints, 3, 3) and origins (N, njoints, 3) [m] of the joints at ``q`` (N, nq).
+
+    Batched (:class:`BatchedTree`) when the model allows it, else Pinocchio's
+    ``forwardKinematics`` sample by sample (``data`` is used as scratch).
+    """
+    qs = np.atleast_2d(q)
+    tree = BatchedTree(model)
+    if tree.supported:
+        return tree.placements(qs)
+    n, nj = len(qs), model.njoints
+    rot, pos = np.empty((n, nj, 3, 3)), np.empty((n, nj, 3))
+    for i, qi in enumerate(qs):
+        pin.forwardKinematics(model, data, qi)
+        for j in range(nj):
+            rot[i, j], pos[i, j] = data.oMi[j].rotation, data.oMi[j].translation
+    return rot, pos
