@@ -2,6 +2,8 @@ import numpy as np
 import pytest
 
 from rr4rr_pin.balancing import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
+from rr4rr_pin.balancing.registry import DEVICES
+from rr4rr_pin.errors import ParameterError
 from rr4rr_pin.tasks.simulate import simplified_tau3, simulate
 from rr4rr_pin.tasks.trajectories import radial_task, sample, square_task
 
@@ -25,9 +27,28 @@ def test_pinocchio_equals_closed_form_along_the_tasks(robot, trajectories, name)
         TorsionalSpring.tuned(p, 0.7),
         LinearSpring.tuned(p, 1.2),
     ):
-        a = simulate(robot, trajectories[name], device)
         b = simulate(robot, trajectories[name], device, "closed_form")
-        assert np.abs(a.tau - b.tau).max() < 1e-9
+        for method in ("pinocchio", "pinocchio_forces"):
+            a = simulate(robot, trajectories[name], device, method)
+            assert np.abs(a.tau - b.tau).max() < 1e-9
+
+
+@pytest.mark.parametrize("name", ["S", "S-payload"])
+@pytest.mark.parametrize("label", list(DEVICES))
+def test_elastic_moment_by_virtual_work_equals_the_body_forces(robot, trajectories, name, label):
+    """The fast path (WB by RNEA + tau_3el on tau3) is the same computation as the device's body forces."""
+    device = DEVICES[label].make(robot.params, 0.9)
+    fast = simulate(robot, trajectories[name], device)
+    forces = simulate(robot, trajectories[name], device, "pinocchio_forces")
+    # one potential V_e(theta3), two evaluations of its generalized force: rounding only, ~1e-15
+    # relative per operation over a few dozen operations; 1e-12 of the largest torque is ample.
+    assert np.abs(fast.tau - forces.tau).max() < 1e-12 * np.abs(forces.tau).max()
+    assert fast.method == "pinocchio" and forces.method == "pinocchio_forces"
+
+
+def test_fast_path_still_checks_that_the_device_fits(robot, trajectories):
+    with pytest.raises(ParameterError, match="l_und"):
+        simulate(robot, trajectories["S"], LinearSpring(800.0, 0.7))
 
 
 def test_balancing_changes_tau3_only(robot, trajectories):

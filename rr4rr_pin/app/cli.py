@@ -338,7 +338,12 @@ def build_parser() -> argparse.ArgumentParser:
     sim = add("simulate", "torques, power, ICE and tau3,max of a pick-and-place task", _cmd_simulate)
     task_options(sim)
     sim.add_argument("--balancing", choices=LABELS, default="LS", help="balancing device (default LS)")
-    sim.add_argument("--method", choices=("pinocchio", "closed_form"), default="pinocchio", help="dynamics")
+    sim.add_argument(
+        "--method",
+        choices=("pinocchio", "pinocchio_forces", "closed_form"),
+        default="pinocchio",
+        help="dynamics (pinocchio_forces: the device as body forces, the cross-check)",
+    )
     sim.add_argument("--csv", type=Path, help="write the time series to this CSV file")
     sim.add_argument("--json", action="store_true", help="print JSON")
 

@@ -1,11 +1,26 @@
-"""Actuator torques, power and indexes of a robot performing a task (Sections 6-10).
+r"""Actuator torques, power and indexes of a robot performing a task (Sections 6-10).
 
 :func:`simulate` runs the inverse dynamics along a sampled
 :class:`~rr4rr_pin.tasks.trajectories.Trajectory` with a balancing device:
-through Pinocchio (the default; RNEA on the tree, the device as force elements
-on the model, projection on the closed loop) or through the closed form of
-Section 4 (the cross-check). A payload that changes along the task is handled
-by evaluating each stretch of constant payload with the robot carrying it.
+through Pinocchio or through the closed form of Section 4 (the cross-check).
+
+The Pinocchio path (``"pinocchio"``, the default) runs the batched RNEA of the
+unbalanced robot and adds the device's elastic moment on the crank torque,
+
+.. math::
+
+    \tau = \tau^{WB}(\theta, \dot\theta, \ddot\theta) + \tau_{3el}(\theta_3)\,e_3,
+
+which is exact by virtual work: the device's potential depends on
+:math:`\theta_3` alone, so its generalized force on the closed chain is
+:math:`-dV_e/d\theta_3` on J3 and nothing else. ``"pinocchio_forces"`` puts the
+device on the model as body forces (springs between frames, couples on
+joints) instead: the cross-check of the device's geometry, equal to 1e-12
+relative in ``tests/test_simulate.py``.
+
+A payload that changes along the task is handled by evaluating each stretch
+of constant payload with the robot carrying it (and the device checked to fit
+it).
 """
 
 from __future__ import annotations
@@ -22,8 +37,8 @@ from ..robot.model import Robot
 from .indexes import ice, mechanical_power, tau3_max
 from .trajectories import Trajectory
 
-Method = Literal["pinocchio", "closed_form"]
-METHODS = ("pinocchio", "closed_form")
+Method = Literal["pinocchio", "pinocchio_forces", "closed_form"]
+METHODS = ("pinocchio", "pinocchio_forces", "closed_form")
 
 
 @dataclass(frozen=True)
@@ -37,7 +52,7 @@ class TaskResult:
         power: mechanical power of each actuator [W], (N, 4).
         ice: Integral Control Effort, Eq. (48) [N^2 m^2 s].
         tau3_max: peak |tau3| [N m].
-        method: ``"pinocchio"`` or ``"closed_form"``.
+        method: ``"pinocchio"``, ``"pinocchio_forces"`` or ``"closed_form"``.
     """
 
     trajectory: Trajectory
@@ -63,7 +78,9 @@ def simulate(
         robot: the robot (its payload is replaced by the trajectory's).
         trajectory: the sampled task.
         balancing: a balancing device (checked to fit the robot).
-        method: ``"pinocchio"`` or ``"closed_form"``.
+        method: ``"pinocchio"`` (WB dynamics by RNEA plus the elastic moment on
+            tau3, by virtual work), ``"pinocchio_forces"`` (the device as body
+            forces on the model) or ``"closed_form"``.
 
     Raises:
         ParameterError: an unknown method, or a device that does not fit the robot.
@@ -78,6 +95,9 @@ def simulate(
         balancing.check_fits(carrying.params)
         theta, theta_d, theta_dd = tr.theta[rows], tr.theta_d[rows], tr.theta_dd[rows]
         if method == "pinocchio":
+            tau[rows] = carrying.inverse_dynamics(theta, theta_d, theta_dd)
+            tau[rows, 2] += balancing.torque(carrying.params, theta[:, 2])
+        elif method == "pinocchio_forces":
             tau[rows] = carrying.inverse_dynamics(theta, theta_d, theta_dd, balancing=balancing)
         else:
             p = carrying.params
