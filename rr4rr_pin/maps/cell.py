@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any, Literal
 
 import numpy as np
@@ -80,6 +81,7 @@ class BaseDynamics:
     theta_d: np.ndarray
     theta3: np.ndarray
     options: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
+    _bases: dict[str, np.ndarray] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def devices(
         self, label: str, T_n: Sequence[float] | np.ndarray
@@ -88,33 +90,54 @@ class BaseDynamics:
         e = entry(label)
         options = dict(self.options.get(label, {}))
         grid = np.atleast_1d(np.asarray(T_n, dtype=float)) if e.tuned else np.array([np.nan])
+        try:
+            key: tuple[Any, ...] | None = (label, self.params, tuple(sorted(options.items())))
+            hash(key)
+        except TypeError:  # options that cannot be hashed: tune afresh
+            key = None
         out: list[Balancing | None] = []
         reasons = []
         for tn in grid:
-            try:
-                device = e.make(self.params, float(tn) if e.tuned else None, **options)
-                device.check_fits(self.params)
-                out.append(device)
-                reasons.append("")
-            except ParameterError as err:
-                out.append(None)
-                reasons.append(str(err))
+            tn_key = float(tn) if e.tuned else None
+            if key is not None:
+                device, reason = _tuned(key, tn_key)
+            else:
+                device, reason = _tune(label, self.params, tn_key, options)
+            out.append(device)
+            reasons.append(reason)
         return out, reasons
+
+    def moments(
+        self, label: str, T_n: Sequence[float] | np.ndarray
+    ) -> tuple[np.ndarray | None, np.ndarray, list[str], list[Balancing | None]]:
+        """The elastic moments of device ``label`` at each ``T_n`` [s] as a basis product.
+
+        Returns:
+            ``basis`` (N, m) (``None`` when no tuning exists), ``coefficients``
+            (m, K) (NaN columns where infeasible), the reasons ('' where
+            feasible) and the devices (``None`` where infeasible).
+        """
+        devices, reasons = self.devices(label, T_n)
+        found = [d for d in devices if d is not None]
+        if not found:
+            return None, np.full((0, len(devices)), np.nan), reasons, devices
+        if label not in self._bases:  # every tuning of a device shares its basis (its options fix it)
+            self._bases[label] = found[0].moment_basis(self.params, self.theta3)
+        basis = self._bases[label]
+        coefficients = np.column_stack(
+            [
+                np.full(basis.shape[1], np.nan) if d is None else d.moment_coefficients(self.params)
+                for d in devices
+            ]
+        )
+        return basis, coefficients, reasons, devices
 
     def columns(self, label: str, T_n: Sequence[float] | np.ndarray) -> DeviceColumns:
         """Elastic moments of device ``label`` at each ``T_n`` [s]; one column for an untuned device."""
-        devices, reasons = self.devices(label, T_n)
-        found = [d for d in devices if d is not None]
+        basis, coefficients, reasons, devices = self.moments(label, T_n)
         n, k = len(self.t), len(devices)
         moment = np.full((n, k), np.nan)
-        if found:
-            basis = found[0].moment_basis(self.params, self.theta3)
-            coefficients = np.column_stack(
-                [
-                    np.full(basis.shape[1], np.nan) if d is None else d.moment_coefficients(self.params)
-                    for d in devices
-                ]
-            )
+        if basis is not None:
             moment[:] = 0.0
             for j in range(basis.shape[1]):  # an explicit sum, not BLAS: the same bits on any thread count
                 moment += basis[:, j : j + 1] * coefficients[j]
@@ -123,17 +146,47 @@ class BaseDynamics:
     def indexes(
         self, label: str, T_n: Sequence[float] | np.ndarray, metrics: Sequence[str] = ("ICE", "tau3_max")
     ) -> dict[str, np.ndarray]:
-        """``{metric: (K,)}`` of a device for each natural period (NaN where the tuning does not exist)."""
-        cols = self.columns(label, T_n)
-        tau3 = self.tau[:, 2:3] + cols.moment
+        """``{metric: (K,)}`` of a device for each natural period (NaN where the tuning does not exist).
+
+        Metrics with an ``evaluate_moments`` kernel (ICE, tau3,max) never
+        write out the (N, K) crank torques; others get them written out.
+        """
+        basis, coefficients, _, devices = self.moments(label, T_n)
+        ok = np.array([d is not None for d in devices])
         out = {}
-        ok = cols.feasible
+        tau3 = None
         for name in metrics:
+            m = metric(name)
             values = np.full(len(ok), np.nan)
-            if ok.any():
-                values[ok] = metric(name).evaluate(self.t, self.tau, self.theta_d, tau3[:, ok])
+            if basis is not None:
+                if m.evaluate_moments is not None:
+                    c = coefficients[:, ok]
+                    values[ok] = m.evaluate_moments(self.t, self.tau, self.theta_d, basis, c)
+                else:
+                    if tau3 is None:
+                        tau3 = self.tau[:, 2:3] + self.columns(label, T_n).moment[:, ok]
+                    values[ok] = m.evaluate(self.t, self.tau, self.theta_d, tau3)
             out[name] = values
         return out
+
+
+def _tune(
+    label: str, params: RobotParams, T_n: float | None, options: Mapping[str, Any]
+) -> tuple[Balancing | None, str]:
+    """The device ``label`` tuned to ``T_n`` [s] and checked to fit, or ``None`` and why not."""
+    try:
+        device = entry(label).make(params, T_n, **options)
+        device.check_fits(params)
+    except ParameterError as err:
+        return None, str(err)
+    return device, ""
+
+
+@lru_cache(maxsize=1 << 14)
+def _tuned(key: tuple[Any, ...], T_n: float | None) -> tuple[Balancing | None, str]:
+    """:func:`_tune` memoized per process: every T_vert of a map reuses the tunings (frozen devices)."""
+    label, params, options = key
+    return _tune(label, params, T_n, dict(options))
 
 
 def task_trajectory(

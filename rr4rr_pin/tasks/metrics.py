@@ -11,6 +11,12 @@ the task (the WB torques of J1, J2, J4, the velocities, the time):
 The design maps (:mod:`rr4rr_pin.maps`) and any optimizer of the springs
 read :data:`METRICS`; a new index (an energy model, say) is one
 :class:`Metric` registered with :func:`register_metric`.
+
+Candidates given as a basis product (``tau3 = tau[:, 2] + basis @ coefficients``,
+how every device's moment is built) go to a metric's ``evaluate_moments``
+when it has one: the kernels of :mod:`rr4rr_pin.tasks.kernels` never hold the
+N x K torques, so the cost of K candidates is O(N K m) flops in O(N + K)
+memory. A metric without it is evaluated on the written-out torques.
 """
 
 from __future__ import annotations
@@ -22,9 +28,12 @@ import numpy as np
 
 from ..errors import ParameterError
 from .indexes import ice_integral
+from .kernels import ice_columns, peak_columns
 
 #: ``(t (N,), tau (N, 4), theta_d (N, 4), tau3 (N, K)) -> (K,)``
 Evaluator = Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray], np.ndarray]
+#: ``(t (N,), tau (N, 4), theta_d (N, 4), basis (N, m), coefficients (m, K)) -> (K,)``
+MomentEvaluator = Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 
 
 @dataclass(frozen=True)
@@ -38,17 +47,36 @@ class Metric:
         evaluate: ``(t, tau, theta_d, tau3) -> (K,)``: ``tau`` (N, 4) are the
             torques of the task (only J1, J2, J4 are read), ``tau3`` (N, K) the
             candidate crank torques [N m].
+        evaluate_moments: the same index for ``tau3 = tau[:, 2] + basis @
+            coefficients`` without writing the (N, K) torques out (optional;
+            equal to ``evaluate`` to 1e-12, ``tests/test_kernels.py``).
     """
 
     name: str
     unit: str
     title: str
     evaluate: Evaluator
+    evaluate_moments: MomentEvaluator | None = None
 
 
 def _ice(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, tau3: np.ndarray) -> np.ndarray:
-    fixed = float(ice_integral(t, tau[:, [0, 1, 3]], theta_d[:, [0, 1, 3]]).sum())
-    return fixed + ice_integral(t, tau3, theta_d[:, 2:3])
+    return _fixed_ice(t, tau, theta_d) + ice_integral(t, tau3, theta_d[:, 2:3])
+
+
+def _fixed_ice(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> float:
+    return float(ice_integral(t, tau[:, [0, 1, 3]], theta_d[:, [0, 1, 3]]).sum())
+
+
+def _ice_moments(
+    t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
+) -> np.ndarray:
+    return _fixed_ice(t, tau, theta_d) + ice_columns(t, tau[:, 2], theta_d[:, 2], basis, coefficients)
+
+
+def _tau3_max_moments(
+    t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
+) -> np.ndarray:
+    return peak_columns(tau[:, 2], basis, coefficients)
 
 
 def _tau3_max(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, tau3: np.ndarray) -> np.ndarray:
@@ -58,8 +86,8 @@ def _tau3_max(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, tau3: np.ndar
 METRICS: dict[str, Metric] = {
     m.name: m
     for m in (
-        Metric("ICE", "N^2 m^2 s", "Integral Control Effort, Eq. (48)", _ice),
-        Metric("tau3_max", "N m", "peak |tau3|", _tau3_max),
+        Metric("ICE", "N^2 m^2 s", "Integral Control Effort, Eq. (48)", _ice, _ice_moments),
+        Metric("tau3_max", "N m", "peak |tau3|", _tau3_max, _tau3_max_moments),
     )
 }
 

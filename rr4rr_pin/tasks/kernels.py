@@ -1,0 +1,103 @@
+r"""Index kernels for K candidate crank torques given as a basis product, in O(N + K) memory.
+
+A balancing device adds to the WB crank torque an elastic moment that is a
+fixed basis of time series times the device's coefficients
+(:meth:`~rr4rr_pin.balancing.base.Balancing.moment_basis`), so K candidates are
+
+.. math::
+
+    \tau_3^{(k)}(t_i) = \tau_3^{WB}(t_i) + \sum_j B_{ij} c_{jk}.
+
+:func:`ice_columns` is :func:`~rr4rr_pin.tasks.indexes.ice_integral` (Eq. 48:
+trapezoids, jumps, the sign-change correction) and :func:`peak_columns` the
+peak :math:`\max_i |\tau_3^{(k)}|` of every candidate, without the N x K
+matrix of torques. With numba (see :mod:`rr4rr_pin.jit`) the kernels are
+compiled loops over the samples of each candidate. The numpy path runs the reference on chunks of at most
+:data:`CHUNK` candidate columns. ``tests/test_kernels.py`` checks both paths
+against the reference to 1e-12 relative.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..jit import kernel
+from .indexes import ice_integral
+
+_MODULE = "rr4rr_pin.tasks._compiled"
+#: Largest number of samples x candidates the numpy path holds at once (about 8 MB per temporary).
+CHUNK = 1 << 20
+
+
+def _chunks(n: int, k: int) -> list[slice]:
+    width = max(1, CHUNK // max(n, 1))
+    return [slice(s, min(s + width, k)) for s in range(0, k, width)]
+
+
+def _candidates(tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+    """``tau3_wb + basis @ coefficients`` (N, K) written out (no BLAS: the same bits on any thread count)."""
+    moment = np.zeros((len(tau3_wb), coefficients.shape[1]))
+    for j in range(basis.shape[1]):
+        moment += basis[:, j : j + 1] * coefficients[j]
+    return tau3_wb[:, None] + moment
+
+
+def _prepare(
+    t: np.ndarray, tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
+) -> tuple[np.ndarray, ...]:
+    return (
+        np.ascontiguousarray(t, dtype=float),
+        np.ascontiguousarray(tau3_wb, dtype=float),
+        np.ascontiguousarray(basis, dtype=float),
+        np.ascontiguousarray(coefficients, dtype=float),
+    )
+
+
+def ice_columns(
+    t: np.ndarray,
+    tau3_wb: np.ndarray,
+    theta_d3: np.ndarray,
+    basis: np.ndarray,
+    coefficients: np.ndarray,
+    use_numba: bool | None = None,
+) -> np.ndarray:
+    """The ICE integral of each candidate crank torque (K,) [N^2 m^2 s] (:func:`ice_integral`).
+
+    Args:
+        t: sample times [s], (N,); an instant may appear twice (a jump).
+        tau3_wb: crank torque without balancing [N m], (N,).
+        theta_d3: crank velocity [rad/s], (N,).
+        basis: the elastic moment's basis [N m per coefficient unit], (N, m).
+        coefficients: one column of coefficients per candidate, (m, K).
+        use_numba: force the compiled (``True``) or numpy (``False``) path; ``None`` picks
+            (see :func:`rr4rr_pin.jit.kernel`).
+
+    Raises:
+        ImportError: ``use_numba=True`` without numba.
+    """
+    t, tau3_wb, basis, coefficients = _prepare(t, tau3_wb, basis, coefficients)
+    thd = np.ascontiguousarray(theta_d3, dtype=float)
+    compiled = kernel(_MODULE, "ice", use_numba)
+    if compiled is not None:
+        return np.asarray(compiled(t, tau3_wb, thd, basis, coefficients))
+    k = coefficients.shape[1]
+    out = np.empty(k)
+    for s in _chunks(len(t), k):
+        out[s] = ice_integral(t, _candidates(tau3_wb, basis, coefficients[:, s]), thd[:, None])
+    return out
+
+
+def peak_columns(
+    tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray, use_numba: bool | None = None
+) -> np.ndarray:
+    """``max_i |tau3^(k)(t_i)|`` of each candidate (K,) [N m]; arguments as :func:`ice_columns`."""
+    _, tau3_wb, basis, coefficients = _prepare(np.zeros(0), tau3_wb, basis, coefficients)
+    compiled = kernel(_MODULE, "peak", use_numba)
+    if compiled is not None:
+        return np.asarray(compiled(tau3_wb, basis, coefficients))
+    k = coefficients.shape[1]
+    out = np.empty(k)
+    for s in _chunks(len(tau3_wb), k):
+        tau3 = _candidates(tau3_wb, basis, coefficients[:, s])
+        out[s] = np.maximum(tau3.max(axis=0), -tau3.min(axis=0))
+    return out

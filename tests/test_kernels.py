@@ -1,0 +1,92 @@
+"""The index kernels (compiled and numpy) equal the reference ice_integral and peak, in flat memory."""
+
+import tracemalloc
+
+import numpy as np
+import pytest
+
+from rr4rr_pin import jit
+from rr4rr_pin.maps.cell import base_dynamics
+from rr4rr_pin.tasks import kernels
+from rr4rr_pin.tasks.indexes import ice_integral
+from rr4rr_pin.tasks.metrics import METRICS
+
+# The kernels sum the same terms as the reference in another order (per column instead of einsum over
+# the whole matrix): rounding only, ~N ulps at worst on sums of positive terms; 1e-12 relative is ample.
+REL = 1e-12
+PATHS = [False, True]
+
+
+def relative(a, b):
+    return np.abs(a - b).max() / np.abs(b).max()
+
+
+def synthetic(n=3000, k=40, seed=0):
+    """A task with jumps (instants sampled twice), stops (zero velocity) and many power sign changes."""
+    rng = np.random.default_rng(seed)
+    t = np.sort(np.concatenate([np.linspace(0.0, 2.0, n - 10), rng.choice(np.linspace(0, 2, n - 10), 10)]))
+    theta_d3 = np.sin(7.0 * t) * (np.abs(np.sin(2.0 * t)) > 0.2)
+    tau3_wb = 20.0 * np.cos(5.0 * t) + rng.normal(scale=0.5, size=n)
+    basis = np.column_stack([np.ones(n), np.sin(3.0 * t), np.cos(t) ** 2])
+    coefficients = rng.normal(scale=15.0, size=(3, k))
+    tau3 = tau3_wb[:, None] + sum(basis[:, j : j + 1] * coefficients[j] for j in range(3))
+    return t, tau3_wb, theta_d3, basis, coefficients, tau3
+
+
+@pytest.mark.parametrize("use_numba", PATHS)
+def test_kernels_equal_the_reference(use_numba):
+    t, tau3_wb, theta_d3, basis, coefficients, tau3 = synthetic()
+    ref = ice_integral(t, tau3, theta_d3[:, None])
+    sign_changes = ((tau3 * theta_d3[:, None] >= 0)[1:] != (tau3 * theta_d3[:, None] >= 0)[:-1]).sum()
+    assert sign_changes > 100  # the correction is exercised
+    got = kernels.ice_columns(t, tau3_wb, theta_d3, basis, coefficients, use_numba=use_numba)
+    assert relative(got, ref) < REL
+    peak = kernels.peak_columns(tau3_wb, basis, coefficients, use_numba=use_numba)
+    assert relative(peak, np.abs(tau3).max(axis=0)) < REL
+
+
+def test_numpy_path_in_chunks_equals_one_pass(monkeypatch):
+    t, tau3_wb, theta_d3, basis, coefficients, tau3 = synthetic(k=25)
+    whole = kernels.ice_columns(t, tau3_wb, theta_d3, basis, coefficients, use_numba=False)
+    monkeypatch.setattr(kernels, "CHUNK", 3 * len(t))  # 3 columns at a time, a ragged last chunk
+    assert len(kernels._chunks(len(t), 25)) == 9
+    chunked = kernels.ice_columns(t, tau3_wb, theta_d3, basis, coefficients, use_numba=False)
+    assert relative(chunked, whole) < REL  # einsum's summation order depends on the width: rounding only
+    assert np.array_equal(
+        kernels.peak_columns(tau3_wb, basis, coefficients, use_numba=False), np.abs(tau3).max(axis=0)
+    )
+
+
+def test_numpy_path_memory_is_flat_in_the_number_of_candidates(monkeypatch):
+    monkeypatch.setattr(kernels, "CHUNK", 1 << 16)  # 0.5 MB per temporary
+    t, tau3_wb, theta_d3, basis, _, _ = synthetic(n=2000)
+    coefficients = np.random.default_rng(1).normal(size=(3, 4000))  # N x K x 8 B = 64 MB if written out
+    tracemalloc.start()
+    kernels.ice_columns(t, tau3_wb, theta_d3, basis, coefficients, use_numba=False)
+    kernels.peak_columns(tau3_wb, basis, coefficients, use_numba=False)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert peak < 8e6  # a dozen chunk temporaries of 0.5 MB, far below the 64 MB of one N x K array
+
+
+def test_cell_indexes_equal_the_registry_reference(robot):
+    base = base_dynamics(robot, "S", 0.2, 0.9, method="closed_form")
+    periods = np.linspace(0.4, 2.2, 19)
+    for label in ("WB", "EB", "TS", "LS"):
+        got = base.indexes(label, periods)
+        cols = base.columns(label, periods)
+        tau3 = base.tau[:, 2:3] + cols.moment[:, cols.feasible]
+        for name, m in METRICS.items():
+            ref = m.evaluate(base.t, base.tau, base.theta_d, tau3)
+            assert relative(got[name][cols.feasible], ref) < REL
+            assert np.all(np.isnan(got[name][~cols.feasible]))
+
+
+def test_the_switch_selects_the_numpy_path(monkeypatch):
+    monkeypatch.setenv("RR4RR_NUMBA", "0")
+    assert jit.kernel("rr4rr_pin.tasks._compiled", "ice") is None
+    assert jit.kernel("rr4rr_pin.tasks._compiled", "ice", use_numba=False) is None
+    monkeypatch.setenv("RR4RR_NUMBA", "1")
+    assert callable(jit.kernel("rr4rr_pin.tasks._compiled", "ice"))
+    with pytest.raises(ImportError, match="pip install numba"):
+        jit.kernel("rr4rr_pin.no_such_module", "ice", use_numba=True)
