@@ -6,6 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rr4rr_pin import RobotParams, constants, gravity_torque, tau3_simplified, torques
+from rr4rr_pin.robot.closed_form import COMPILED_MIN
 
 TOL = 1e-9  # N m; observed ~3e-14: both sides are exact, only round-off differs
 
@@ -117,3 +118,22 @@ def test_gravity_torque_is_pinocchio_static_torque(robot):
     static = robot.inverse_dynamics(q, zero, zero)
     assert np.abs(static[:, [0, 1, 3]]).max() < 1e-12
     assert np.abs(static[:, 2] + gravity_torque(robot.params, q[:, 2])).max() < 1e-12
+
+
+@pytest.mark.parametrize("n", [1, COMPILED_MIN - 1, COMPILED_MIN, 3000])
+def test_compiled_closed_form_equals_numpy(robot, n):
+    q, qd, qdd = random_states(robot.params, n, seed=70 + n)
+    elastic = np.random.default_rng(n).normal(scale=30.0, size=n)
+    ref = torques(robot.params, q, qd, qdd, elastic, use_numba=False)
+    # the same expressions (torque_terms) compiled: only sin/cos of libm vs numpy may differ, by an ulp
+    for use_numba in (True, None):
+        assert (
+            np.abs(torques(robot.params, q, qd, qdd, elastic, use_numba=use_numba) - ref).max()
+            <= 1e-12 * np.abs(ref).max()
+        )
+    scalar = torques(robot.params, q, qd, qdd, 2.5, use_numba=True)
+    assert (
+        np.abs(scalar - torques(robot.params, q, qd, qdd, 2.5, use_numba=False)).max()
+        <= 1e-12 * np.abs(ref).max()
+    )
+    assert torques(robot.params, q[0], qd[0], qdd[0], use_numba=True).shape == (4,)

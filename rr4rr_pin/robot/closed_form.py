@@ -30,12 +30,18 @@ balancing).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..jit import kernel
 from ..samples import as_samples, same_shape, unbatch
 from .params import RobotParams
+
+_MODULE = "rr4rr_pin.robot._compiled"
+#: Fewer samples than this take the numpy path by default (the compiled call's fixed cost).
+COMPILED_MIN = 64
 
 
 @dataclass(frozen=True)
@@ -103,12 +109,77 @@ def gravity_torque(params: RobotParams, theta3: ArrayLike) -> np.ndarray:
     return constants(params).m_eq * params.g * params.l3 * np.cos(theta3)
 
 
+def constants_vector(params: RobotParams) -> np.ndarray:
+    """``[k_T1 .. k_T7, m_eq, g l3]`` as one array (9,) [kg m^2, kg, m^2/s^2], for the compiled kernel."""
+    k = constants(params)
+    return np.array([k.kT1, k.kT2, k.kT3, k.kT4, k.kT5, k.kT6, k.kT7, k.m_eq, params.g * params.l3])
+
+
+def torque_terms(
+    c: Any, t2: Any, t3: Any, d1: Any, d2: Any, d3: Any, a1: Any, a2: Any, a3: Any, a4: Any, el: Any
+) -> tuple[Any, Any, Any, Any]:
+    """The four torques of the module docstring from the joint state, written once.
+
+    Plain arithmetic on scalars or arrays alike: :func:`torques` runs it on
+    numpy arrays of samples, the compiled kernel (``robot/_compiled.py``) on
+    one sample at a time; the same expressions in the same order.
+
+    Args:
+        c: :func:`constants_vector`.
+        t2: theta2 [rad].
+        t3: theta3 [rad].
+        d1: theta1_d [rad/s].
+        d2: theta2_d [rad/s].
+        d3: theta3_d [rad/s].
+        a1: theta1_dd [rad/s^2].
+        a2: theta2_dd [rad/s^2].
+        a3: theta3_dd [rad/s^2].
+        a4: theta4_dd [rad/s^2].
+        el: elastic moment on J3 [N m].
+
+    Returns:
+        ``(tau1, tau2, tau3, tau4)`` [N m].
+    """
+    kT1, kT2, kT3, kT4, kT5, kT6, kT7, m_eq, gl3 = c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]
+    s2, c2, s3, c3 = np.sin(t2), np.cos(t2), np.sin(t3), np.cos(t3)
+    w = d1 + d2
+    horiz = kT5 * c3**2 + kT6 * s3**2
+    cross = 0.5 * kT7 * c2 * c3
+    coupling = 2.0 * (kT6 - kT5) * s3 * c3 * d3 * w
+    tau1 = (
+        (kT1 + kT2 + kT3 + horiz + 2.0 * cross) * a1
+        + (kT2 + kT3 + horiz + cross) * a2
+        + kT3 * a4
+        - 0.5 * kT7 * s2 * s3 * a3
+        + coupling
+        - 0.5 * kT7 * (s2 * c3 * d2 * (2.0 * d1 + d2) + 2.0 * c2 * s3 * d3 * w + s2 * c3 * d3**2)
+    )
+    tau2 = (
+        (kT2 + kT3 + horiz + cross) * a1
+        + (kT2 + kT3 + horiz) * a2
+        + kT3 * a4
+        + coupling
+        + 0.5 * kT7 * s2 * c3 * d1**2
+    )
+    tau3 = (
+        kT4 * a3
+        - m_eq * gl3 * c3
+        + el
+        - 0.5 * kT7 * s2 * s3 * a1
+        + 0.5 * kT7 * c2 * s3 * d1**2
+        + (kT5 - kT6) * s3 * c3 * w**2
+    )
+    tau4 = kT3 * (a1 + a2 + a4)
+    return tau1, tau2, tau3, tau4
+
+
 def torques(
     params: RobotParams,
     theta: ArrayLike,
     theta_d: ArrayLike,
     theta_dd: ArrayLike,
     tau3_elastic: ArrayLike | float = 0.0,
+    use_numba: bool | None = None,
 ) -> np.ndarray:
     """Actuator torques tau1..tau4 of Eqs. (29), (30), (24)/(28), (31) (module docstring).
 
@@ -119,48 +190,31 @@ def torques(
         theta_dd: joint accelerations [rad/s^2], same shape.
         tau3_elastic: elastic moment of the balancing device on J3 [N m],
             scalar or shape (N,); it enters ``tau3`` with a plus sign.
+        use_numba: the compiled kernel (``True``), numpy (``False``), or
+            either (``None``: compiled for at least :data:`COMPILED_MIN` samples
+            when numba is available, see :mod:`rr4rr_pin.jit`).
 
     Returns:
         Torques [N m], same shape as ``q``.
 
+    Raises:
+        ImportError: ``use_numba=True`` without numba.
     """
     qs, single = as_samples(theta, "theta")
     qds = same_shape(theta_d, "theta_d", qs)
     qdds = same_shape(theta_dd, "theta_dd", qs)
-    k = constants(params)
+    c = constants_vector(params)
+    compiled = None if use_numba is None and len(qs) < COMPILED_MIN else kernel(_MODULE, "torques", use_numba)
+    if compiled is not None:
+        el = np.ascontiguousarray(np.broadcast_to(np.asarray(tau3_elastic, dtype=float), (len(qs),)))
+        return unbatch(compiled(c, qs, qds, qdds, el), single)
     _, t2, t3, _ = qs.T
     d1, d2, d3, _ = qds.T
     a1, a2, a3, a4 = qdds.T
-    s2, c2, s3, c3 = np.sin(t2), np.cos(t2), np.sin(t3), np.cos(t3)
-    w = d1 + d2
-    horiz = k.kT5 * c3**2 + k.kT6 * s3**2
-    cross = 0.5 * k.kT7 * c2 * c3
-    coupling = 2.0 * (k.kT6 - k.kT5) * s3 * c3 * d3 * w
     tau = np.empty_like(qs)
-    tau[:, 0] = (
-        (k.kT1 + k.kT2 + k.kT3 + horiz + 2.0 * cross) * a1
-        + (k.kT2 + k.kT3 + horiz + cross) * a2
-        + k.kT3 * a4
-        - 0.5 * k.kT7 * s2 * s3 * a3
-        + coupling
-        - 0.5 * k.kT7 * (s2 * c3 * d2 * (2.0 * d1 + d2) + 2.0 * c2 * s3 * d3 * w + s2 * c3 * d3**2)
+    tau[:, 0], tau[:, 1], tau[:, 2], tau[:, 3] = torque_terms(
+        c, t2, t3, d1, d2, d3, a1, a2, a3, a4, tau3_elastic
     )
-    tau[:, 1] = (
-        (k.kT2 + k.kT3 + horiz + cross) * a1
-        + (k.kT2 + k.kT3 + horiz) * a2
-        + k.kT3 * a4
-        + coupling
-        + 0.5 * k.kT7 * s2 * c3 * d1**2
-    )
-    tau[:, 2] = (
-        k.I_eq * a3
-        - k.m_eq * params.g * params.l3 * c3
-        + tau3_elastic
-        - 0.5 * k.kT7 * s2 * s3 * a1
-        + 0.5 * k.kT7 * c2 * s3 * d1**2
-        + (k.kT5 - k.kT6) * s3 * c3 * w**2
-    )
-    tau[:, 3] = k.kT3 * (a1 + a2 + a4)
     return unbatch(tau, single)
 
 
