@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 
 from rr4rr_pin import jit
+from rr4rr_pin.errors import ParameterError
 from rr4rr_pin.maps.cell import base_dynamics
 from rr4rr_pin.tasks import kernels
 from rr4rr_pin.tasks.indexes import ice_integral
-from rr4rr_pin.tasks.metrics import METRICS
+from rr4rr_pin.tasks.metrics import METRICS, Metric
 
 # The kernels sum the same terms as the reference in another order (per column instead of einsum over
 # the whole matrix): rounding only, ~N ulps at worst on sums of positive terms; 1e-12 relative is ample.
@@ -90,3 +91,21 @@ def test_the_switch_selects_the_numpy_path(monkeypatch):
     assert callable(jit.kernel("rr4rr_pin.tasks._compiled", "ice"))
     with pytest.raises(ImportError, match="pip install numba"):
         jit.kernel("rr4rr_pin.no_such_module", "ice", use_numba=True)
+
+
+def test_a_metric_without_kernel_gets_the_written_out_torques(robot, monkeypatch):
+    base = base_dynamics(robot, "R", 0.0, 0.8, method="closed_form")
+    mean_square = Metric(
+        "ms3", "N^2 m^2", "mean square tau3", lambda t, tau, thd, tau3: (tau3**2).mean(axis=0)
+    )
+    monkeypatch.setitem(METRICS, "ms3", mean_square)
+    cols = base.columns("LS", [0.8, 1.2])
+    got = base.indexes("LS", [0.8, 1.2], ["ms3", "ICE"])
+    assert relative(got["ms3"], ((base.tau[:, 2:3] + cols.moment) ** 2).mean(axis=0)) < REL  # mean's order
+
+
+def test_a_metric_needs_both_parts_of_its_kernel():
+    with pytest.raises(
+        ParameterError, match="metric 'x': give both prepare and evaluate_moments, or neither"
+    ):
+        Metric("x", "-", "x", lambda *a: a[0], prepare=lambda *a: None)

@@ -82,6 +82,7 @@ class BaseDynamics:
     theta3: np.ndarray
     options: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
     _bases: dict[str, np.ndarray] = field(default_factory=dict, init=False, repr=False, compare=False)
+    _prepared: dict[str, Any] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def devices(
         self, label: str, T_n: Sequence[float] | np.ndarray
@@ -159,9 +160,10 @@ class BaseDynamics:
             m = metric(name)
             values = np.full(len(ok), np.nan)
             if basis is not None:
-                if m.evaluate_moments is not None:
-                    c = coefficients[:, ok]
-                    values[ok] = m.evaluate_moments(self.t, self.tau, self.theta_d, basis, c)
+                if m.evaluate_moments is not None and m.prepare is not None:
+                    if name not in self._prepared:  # once per task: Brent's many calls reuse it
+                        self._prepared[name] = m.prepare(self.t, self.tau, self.theta_d)
+                    values[ok] = m.evaluate_moments(self._prepared[name], basis, coefficients[:, ok])
                 else:
                     if tau3 is None:
                         tau3 = self.tau[:, 2:3] + self.columns(label, T_n).moment[:, ok]

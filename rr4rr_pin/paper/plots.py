@@ -7,6 +7,7 @@ data the science modules produced. Every axis is labelled with its unit.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import Literal
 
 import matplotlib
 
@@ -25,6 +26,19 @@ from ..tasks.trajectories import Trajectory  # noqa: E402
 
 #: Colours by device label, from the registry, plus the linear model of Fig. 5.
 COLORS = {label: e.color for label, e in DEVICES.items()} | {"lin": "k"}
+
+#: A legend's fixed corner (never ``"best"``: its search costs more than drawing the figure).
+LegendLoc = Literal[
+    "upper right",
+    "upper left",
+    "lower left",
+    "lower right",
+    "center left",
+    "center right",
+    "lower center",
+    "upper center",
+    "center",
+]
 
 
 def fig3_workspace(plan: Sequence[Workspace], section: Sequence[Workspace]) -> Figure:
@@ -59,7 +73,7 @@ def validation_residuals(residuals: Mapping[str, np.ndarray]) -> Figure:
     ax.set(
         xlabel="|tau closed form - tau Pinocchio| [N m]", ylabel="samples", title="Closed form vs Pinocchio"
     )
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper center")
     fig.tight_layout()
     return fig
 
@@ -91,7 +105,7 @@ def fig5_free_vibration(responses: Mapping[float, Mapping[str, FreeResponse]]) -
             )
         ax.set(xlabel="t [s]", ylabel="$\\theta_3$ [deg]", title=f"$\\theta_{{3,0}}$ = {angle:g} deg")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, loc="lower center")
     fig.tight_layout()
     return fig
 
@@ -103,7 +117,7 @@ def fig6_period_vs_payload(payload: np.ndarray, period: np.ndarray, reference: f
     ax.axvline(reference, color="0.6", ls=":", label=f"tuning payload {reference:g} kg")
     ax.set(xlabel="$m_p$ [kg]", ylabel="$T_n$ [s]", title="Natural period vs payload (Eq. 41)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     return fig
 
@@ -126,13 +140,22 @@ def fig12_elastic_moments(
         ax.plot(deg, m["LS"], ls, color=COLORS["LS"], label=f"$\\tau_{{3el,ls}}$, $T_n$ = {tn:g} s")
     ax.set(xlabel="$\\theta_3$ [deg]", ylabel="moment [N m]", title="Elastic and gravity moments on J3")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, ncol=2)
+    ax.legend(fontsize=7, ncol=2, loc="upper left")
     fig.tight_layout()
     return fig
 
 
-def trajectory_figure(tr: Trajectory, title: str) -> Figure:
-    """Figs. 7 and 13: the path in 3-D and plan view, external and internal coordinates versus time."""
+def trajectory_figure(
+    tr: Trajectory, title: str, legend_locs: tuple[LegendLoc, LegendLoc] = ("lower left", "upper right")
+) -> Figure:
+    """Figs. 7 and 13: the path in 3-D and plan view, external and internal coordinates versus time.
+
+    Args:
+        tr: the sampled trajectory.
+        title: the figure title.
+        legend_locs: the corners of the legends of the external and internal coordinates (fixed:
+            matplotlib's ``"best"`` search costs more than the rest of the figure).
+    """
     fig = plt.figure(figsize=(13, 3.8))
     ax3 = fig.add_subplot(1, 4, 1, projection="3d")
     ax3.plot(tr.x[:, 0], tr.x[:, 1], tr.x[:, 2], color="k")
@@ -144,12 +167,12 @@ def trajectory_figure(tr: Trajectory, title: str) -> Figure:
     for j, name in enumerate(("x [m]", "y [m]", "z [m]")):
         axx.plot(tr.t, tr.x[:, j], label=name)
     axx.set(xlabel="t [s]", ylabel="external coordinates [m]", title="external coordinates")
-    axx.legend(fontsize=8)
+    axx.legend(fontsize=8, loc=legend_locs[0])
     axq = fig.add_subplot(1, 4, 4)
     for j in range(4):
         axq.plot(tr.t, np.degrees(tr.theta[:, j]), label=f"$\\theta_{j + 1}$")
     axq.set(xlabel="t [s]", ylabel="joint angles [deg]", title="internal coordinates")
-    axq.legend(fontsize=8)
+    axq.legend(fontsize=8, loc=legend_locs[1])
     for ax in (ax2, axx, axq):
         ax.grid(alpha=0.3)
     fig.suptitle(title)
@@ -166,7 +189,7 @@ def fig8_torques(results: Mapping[str, TaskResult], title: str) -> Figure:
         if j == 2:
             for label, r in results.items():
                 ax.plot(t, r.tau[:, 2], color=COLORS[label], label=label)
-            ax.legend(fontsize=8)
+            ax.legend(fontsize=8, loc="lower right")
         else:
             ax.plot(t, any_result.tau[:, j], color="k")
         ax.set(ylabel=f"$\\tau_{j + 1}$ [N m]")
@@ -178,19 +201,24 @@ def fig8_torques(results: Mapping[str, TaskResult], title: str) -> Figure:
     return fig
 
 
-def tau3_comparison(curves: Mapping[str, tuple[np.ndarray, np.ndarray, str, str]], title: str) -> Figure:
+def tau3_comparison(
+    curves: Mapping[str, tuple[np.ndarray, np.ndarray, str, str]],
+    title: str,
+    legend_loc: LegendLoc = "upper left",
+) -> Figure:
     """Figs. 9, 10, 11, 20: tau3 [N m] versus time, one curve per entry.
 
     Args:
         curves: ``{legend: (t, tau3, color, linestyle)}``.
         title: the figure title.
+        legend_loc: the legend's corner (fixed: the ``"best"`` search over thousands of samples is slow).
     """
     fig, ax = plt.subplots(figsize=(9, 4))
     for legend, (t, tau3, color, style) in curves.items():
         ax.plot(t, tau3, style, color=color, label=legend, lw=1.3)
     ax.set(xlabel="t [s]", ylabel="$\\tau_3$ [N m]", title=title)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, ncol=3)
+    ax.legend(fontsize=7, ncol=3, loc=legend_loc)
     fig.tight_layout()
     return fig
 
@@ -209,7 +237,7 @@ def design_map(ds: xr.Dataset, trajectory: str, stop_ratio: float) -> Figure:
         name = "ICE" if index == "ICE" else "$\\tau_{3,max}$"
         ax.set(xlabel="$T_n$ [s]", ylabel="$T_{vert}$ [s]", zlabel=f"{name} [% of WB]", title=name)
         ax.view_init(elev=25, azim=-130)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, loc="upper right")
     stops = "0 s" if stop_ratio == 0 else f"{stop_ratio:g} T_vert"
     fig.suptitle(f"Trajectory {trajectory}, T_stop = {stops} (TS red, LS blue, EB green)")
     fig.tight_layout()
@@ -244,7 +272,7 @@ def fig18_thresholds(ds: xr.Dataset) -> Figure:
         ax.plot(tv, tv, color="0.6", lw=0.8, label="$T_n = T_{vert}$")
         ax.set(xlabel="$T_{vert}$ [s]", title=f"threshold of convenience, {index}")
     axes[0].set(ylabel="$T_n$ [s]")
-    axes[1].legend(fontsize=6, ncol=2)
+    axes[1].legend(fontsize=6, ncol=2, loc="upper left")
     fig.tight_layout()
     return fig
 
@@ -256,6 +284,6 @@ def fig19_resonance(ds: xr.Dataset) -> Figure:
         _scenario_curves(ax, ds["resonance"], index, "{spring} - EB, {traj}, stop {stop:g} T_vert")
         ax.axhline(0, color="k", lw=0.8)
         ax.set(xlabel="$T_{vert}$ [s]", ylabel="difference [% of WB]", title=f"{index} at resonance")
-    axes[1].legend(fontsize=6, ncol=2)
+    axes[1].legend(fontsize=6, ncol=2, loc="lower right")
     fig.tight_layout()
     return fig

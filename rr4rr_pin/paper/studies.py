@@ -190,7 +190,9 @@ def tasks_study(robot: Robot) -> StudyResult:
     square = sample(p, square_task(1.0), label="S")
     radial = sample(p, radial_task(1.0), label="R")
     out.figures["fig07_trajectory_S"] = plots.trajectory_figure(square, "Trajectory S, T_vert = 1 s")
-    out.figures["fig13_trajectory_R"] = plots.trajectory_figure(radial, "Trajectory R, T_vert = 1 s")
+    out.figures["fig13_trajectory_R"] = plots.trajectory_figure(
+        radial, "Trajectory R, T_vert = 1 s", ("upper center", "center right")
+    )
     worst = 0.0
     devices = [make_device(label, p, 1.0) for label in DEVICES]
     for tr in (square, radial):
@@ -233,7 +235,9 @@ def tasks_study(robot: Robot) -> StudyResult:
             )
         )
         title = f"tau3, trajectory S, T_vert = 1 s, T_stop = {stop:g} s"
-        out.figures[f"{name}_tau3_T_stop_{stop:g}"] = plots.tau3_comparison(curves, title)
+        out.figures[f"{name}_tau3_T_stop_{stop:g}"] = plots.tau3_comparison(
+            curves, title, "upper center" if stop == 0 else "upper left"
+        )
 
     curves = {}
     for k, spring in _springs(p, 0.7).items():
@@ -250,7 +254,7 @@ def tasks_study(robot: Robot) -> StudyResult:
             )
         )
     out.figures["fig10_complete_vs_simplified"] = plots.tau3_comparison(
-        curves, "tau3, T_n = 0.7 s, T_vert = 1 s"
+        curves, "tau3, T_n = 0.7 s, T_vert = 1 s", "upper right"
     )
     return out
 
@@ -295,7 +299,7 @@ def payload_study(robot: Robot) -> StudyResult:
         curves = {k: (tr.t, r.tau[:, 2], COLORS[k], "-") for k, r in res.items()}
         label = f"T_vert = {t_mean:.4f} s" if name == "fig20a" else "T_vert by phase"
         out.figures[f"{name}_variable_payload"] = plots.tau3_comparison(
-            curves, f"tau3, S, variable payload, {label}"
+            curves, f"tau3, S, variable payload, {label}", "upper left" if name == "fig20a" else "lower left"
         )
     return out
 

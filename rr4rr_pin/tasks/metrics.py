@@ -23,6 +23,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -32,8 +33,10 @@ from .kernels import ice_columns, peak_columns
 
 #: ``(t (N,), tau (N, 4), theta_d (N, 4), tau3 (N, K)) -> (K,)``
 Evaluator = Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray], np.ndarray]
-#: ``(t (N,), tau (N, 4), theta_d (N, 4), basis (N, m), coefficients (m, K)) -> (K,)``
-MomentEvaluator = Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray], np.ndarray]
+#: ``(t (N,), tau (N, 4), theta_d (N, 4)) -> state``: what does not depend on the candidates
+Preparer = Callable[[np.ndarray, np.ndarray, np.ndarray], Any]
+#: ``(state, basis (N, m), coefficients (m, K)) -> (K,)``
+MomentEvaluator = Callable[[Any, np.ndarray, np.ndarray], np.ndarray]
 
 
 @dataclass(frozen=True)
@@ -47,16 +50,25 @@ class Metric:
         evaluate: ``(t, tau, theta_d, tau3) -> (K,)``: ``tau`` (N, 4) are the
             torques of the task (only J1, J2, J4 are read), ``tau3`` (N, K) the
             candidate crank torques [N m].
-        evaluate_moments: the same index for ``tau3 = tau[:, 2] + basis @
-            coefficients`` without writing the (N, K) torques out (optional;
-            equal to ``evaluate`` to 1e-12, ``tests/test_kernels.py``).
+        prepare: ``(t, tau, theta_d) -> state``, the part of the index that
+            does not depend on the candidates, computed once per task (optional,
+            with ``evaluate_moments``).
+        evaluate_moments: ``(state, basis, coefficients) -> (K,)``, the same
+            index for ``tau3 = tau[:, 2] + basis @ coefficients`` without
+            writing the (N, K) torques out (equal to ``evaluate`` to 1e-12,
+            ``tests/test_kernels.py``).
     """
 
     name: str
     unit: str
     title: str
     evaluate: Evaluator
+    prepare: Preparer | None = None
     evaluate_moments: MomentEvaluator | None = None
+
+    def __post_init__(self) -> None:
+        if (self.prepare is None) != (self.evaluate_moments is None):
+            raise ParameterError(f"metric {self.name!r}: give both prepare and evaluate_moments, or neither")
 
 
 def _ice(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, tau3: np.ndarray) -> np.ndarray:
@@ -67,16 +79,22 @@ def _fixed_ice(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> float:
     return float(ice_integral(t, tau[:, [0, 1, 3]], theta_d[:, [0, 1, 3]]).sum())
 
 
-def _ice_moments(
-    t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
-) -> np.ndarray:
-    return _fixed_ice(t, tau, theta_d) + ice_columns(t, tau[:, 2], theta_d[:, 2], basis, coefficients)
+def _ice_prepare(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> tuple[Any, ...]:
+    crank = (np.ascontiguousarray(x, dtype=float) for x in (t, tau[:, 2], theta_d[:, 2]))
+    return (_fixed_ice(t, tau, theta_d), *crank)
 
 
-def _tau3_max_moments(
-    t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
-) -> np.ndarray:
-    return peak_columns(tau[:, 2], basis, coefficients)
+def _ice_moments(state: tuple[Any, ...], basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+    fixed, t, tau3_wb, theta_d3 = state
+    return fixed + ice_columns(t, tau3_wb, theta_d3, basis, coefficients)
+
+
+def _tau3_max_prepare(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(tau[:, 2], dtype=float)
+
+
+def _tau3_max_moments(state: np.ndarray, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+    return peak_columns(state, basis, coefficients)
 
 
 def _tau3_max(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, tau3: np.ndarray) -> np.ndarray:
@@ -86,8 +104,8 @@ def _tau3_max(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, tau3: np.ndar
 METRICS: dict[str, Metric] = {
     m.name: m
     for m in (
-        Metric("ICE", "N^2 m^2 s", "Integral Control Effort, Eq. (48)", _ice, _ice_moments),
-        Metric("tau3_max", "N m", "peak |tau3|", _tau3_max, _tau3_max_moments),
+        Metric("ICE", "N^2 m^2 s", "Integral Control Effort, Eq. (48)", _ice, _ice_prepare, _ice_moments),
+        Metric("tau3_max", "N m", "peak |tau3|", _tau3_max, _tau3_max_prepare, _tau3_max_moments),
     )
 }
 
