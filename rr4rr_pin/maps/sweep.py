@@ -37,6 +37,7 @@ from typing import Any, Literal
 
 import numpy as np
 import xarray as xr
+from threadpoolctl import threadpool_limits
 from tqdm.auto import tqdm
 
 from ..balancing.registry import LABELS, SPRINGS
@@ -52,6 +53,16 @@ STOP_RATIOS = (0.0, 0.2)
 INDEXES = ("ICE", "tau3_max")
 
 _LOCAL = threading.local()
+
+
+def single_threaded_blas() -> None:
+    """Limit BLAS to one thread in this process (a pool worker's initializer).
+
+    The products of a map cell are thin ((N, 4) by (4, k)); threaded by
+    OpenBLAS while other processes hold the cores they run up to 60x slower
+    (``benchmarks/bench_blas.py``); on one thread these are never slower.
+    """
+    threadpool_limits(1, user_api="blas")
 
 
 def _robot(params: RobotParams) -> Robot:
@@ -210,7 +221,7 @@ def sweep(
     if executor == "serial":
         pool = None
     elif own_pool:
-        pool = ProcessPoolExecutor(max_workers=os.cpu_count() or 1)
+        pool = ProcessPoolExecutor(max_workers=os.cpu_count() or 1, initializer=single_threaded_blas)
     elif isinstance(executor, Executor):
         pool = executor
     else:
@@ -226,9 +237,10 @@ def sweep(
     )
     try:
         if pool is None:
-            for job in jobs:
-                results.append(_task(p, *job, tn, dt, method, labels, names, opts))
-                bar.update()
+            with threadpool_limits(1, user_api="blas"):
+                for job in jobs:
+                    results.append(_task(p, *job, tn, dt, method, labels, names, opts))
+                    bar.update()
         else:
             futures = [pool.submit(_task, p, *job, tn, dt, method, labels, names, opts) for job in jobs]
             for future in as_completed(futures):

@@ -16,6 +16,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import matplotlib.pyplot as plt
+from threadpoolctl import threadpool_limits
 from tqdm.auto import tqdm
 
 from .. import __version__
@@ -63,7 +64,8 @@ def reproduce(out: str | Path = "results", progress: bool | None = None, robot: 
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}-", dir=out.parent))
     try:
-        done = run_studies(robot, progress=progress)
+        with threadpool_limits(1, user_api="blas"):  # thin products only: see maps.sweep.single_threaded_blas
+            done = run_studies(robot, progress=progress)
         entries: list[Entry] = []
         figures: list[tuple[str, str]] = []
         validation: dict[str, float] = {}
