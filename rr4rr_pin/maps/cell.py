@@ -88,25 +88,22 @@ class BaseDynamics:
         self, label: str, T_n: Sequence[float] | np.ndarray
     ) -> tuple[list[Balancing | None], list[str]]:
         """The device ``label`` tuned to each ``T_n`` [s] (one for an untuned device), and the failures."""
+        devices, reasons, _ = self._tunings(label, T_n)
+        return list(devices), list(reasons)
+
+    def _tunings(
+        self, label: str, T_n: Sequence[float] | np.ndarray
+    ) -> tuple[tuple[Balancing | None, ...], tuple[str, ...], np.ndarray | None]:
+        """Devices, reasons and coefficients (m, K) of ``label`` on a grid, memoized per process."""
         e = entry(label)
         options = dict(self.options.get(label, {}))
-        grid = np.atleast_1d(np.asarray(T_n, dtype=float)) if e.tuned else np.array([np.nan])
+        grid = tuple(float(x) for x in np.atleast_1d(np.asarray(T_n, dtype=float))) if e.tuned else (None,)
+        key = (label, self.params, tuple(sorted(options.items())))
         try:
-            key: tuple[Any, ...] | None = (label, self.params, tuple(sorted(options.items())))
             hash(key)
         except TypeError:  # options that cannot be hashed: tune afresh
-            key = None
-        out: list[Balancing | None] = []
-        reasons = []
-        for tn in grid:
-            tn_key = float(tn) if e.tuned else None
-            if key is not None:
-                device, reason = _tuned(key, tn_key)
-            else:
-                device, reason = _tune(label, self.params, tn_key, options)
-            out.append(device)
-            reasons.append(reason)
-        return out, reasons
+            return _tune_grid(label, self.params, grid, options)
+        return _tuned_grid(key, grid)
 
     def moments(
         self, label: str, T_n: Sequence[float] | np.ndarray
@@ -118,20 +115,13 @@ class BaseDynamics:
             (m, K) (NaN columns where infeasible), the reasons ('' where
             feasible) and the devices (``None`` where infeasible).
         """
-        devices, reasons = self.devices(label, T_n)
+        devices, reasons, coefficients = self._tunings(label, T_n)
         found = [d for d in devices if d is not None]
-        if not found:
-            return None, np.full((0, len(devices)), np.nan), reasons, devices
+        if coefficients is None:
+            return None, np.full((0, len(devices)), np.nan), list(reasons), list(devices)
         if label not in self._bases:  # every tuning of a device shares its basis (its options fix it)
             self._bases[label] = found[0].moment_basis(self.params, self.theta3)
-        basis = self._bases[label]
-        coefficients = np.column_stack(
-            [
-                np.full(basis.shape[1], np.nan) if d is None else d.moment_coefficients(self.params)
-                for d in devices
-            ]
-        )
-        return basis, coefficients, reasons, devices
+        return self._bases[label], coefficients, list(reasons), list(devices)
 
     def columns(self, label: str, T_n: Sequence[float] | np.ndarray) -> DeviceColumns:
         """Elastic moments of device ``label`` at each ``T_n`` [s]; one column for an untuned device."""
@@ -184,11 +174,30 @@ def _tune(
     return device, ""
 
 
-@lru_cache(maxsize=1 << 14)
-def _tuned(key: tuple[Any, ...], T_n: float | None) -> tuple[Balancing | None, str]:
-    """:func:`_tune` memoized per process: every T_vert of a map reuses the tunings (frozen devices)."""
+def _tune_grid(
+    label: str, params: RobotParams, grid: tuple[float | None, ...], options: Mapping[str, Any]
+) -> tuple[tuple[Balancing | None, ...], tuple[str, ...], np.ndarray | None]:
+    """:func:`_tune` on a grid, with the coefficients (m, K) (NaN where infeasible; ``None`` if none is)."""
+    tuned = [_tune(label, params, tn, options) for tn in grid]
+    devices = tuple(d for d, _ in tuned)
+    found = [d for d in devices if d is not None]
+    coefficients = None
+    if found:
+        m = len(found[0].moment_coefficients(params))
+        coefficients = np.column_stack(
+            [np.full(m, np.nan) if d is None else d.moment_coefficients(params) for d in devices]
+        )
+        coefficients.setflags(write=False)  # shared by every caller of the memo
+    return devices, tuple(r for _, r in tuned), coefficients
+
+
+@lru_cache(maxsize=1 << 12)
+def _tuned_grid(
+    key: tuple[Any, ...], grid: tuple[float | None, ...]
+) -> tuple[tuple[Balancing | None, ...], tuple[str, ...], np.ndarray | None]:
+    """:func:`_tune_grid` memoized per process: every T_vert of a map reuses the tunings (frozen devices)."""
     label, params, options = key
-    return _tune(label, params, T_n, dict(options))
+    return _tune_grid(label, params, grid, dict(options))
 
 
 def task_trajectory(
