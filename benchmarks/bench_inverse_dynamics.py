@@ -1,9 +1,9 @@
 """Cost per sample of the inverse-dynamics paths, measured side by side in one run.
 
-Prints: Robot.inverse_dynamics (constrained, batched), raw pin.rnea on the open
-tree (the floor of any Pinocchio path), the per-sample general path
+Prints: Robot.inverse_dynamics (constrained, batched through pin.rneaInParallel),
+a raw Python loop of pin.rnea on the open tree, the per-sample general path
 (method="newton"), Robot.inverse_dynamics called once per sample, and the
-vectorized closed form; then their ratios.
+closed form (numpy and compiled); then their ratios.
 Run: python benchmarks/bench_inverse_dynamics.py [N]
 """
 
@@ -43,7 +43,9 @@ def main(n: int = 20000) -> None:
     t_constrained = best_of(lambda: robot.inverse_dynamics(q, qd, qdd)) / n
     t_raw = best_of(raw) / n
     t_newton = best_of(lambda: robot.inverse_dynamics(q[:m], qd[:m], qdd[:m], method="newton"), 2) / m
-    t_closed = best_of(lambda: torques(robot.params, q, qd, qdd)) / n
+    t_closed = best_of(lambda: torques(robot.params, q, qd, qdd, use_numba=False)) / n
+    torques(robot.params, q, qd, qdd)  # compile (or load the cache) outside the timing
+    t_compiled = best_of(lambda: torques(robot.params, q, qd, qdd)) / n
 
     def per_sample():
         for i in range(m):
@@ -58,7 +60,9 @@ def main(n: int = 20000) -> None:
     print(f"{'Robot.inverse_dynamics(method=newton)':44s} {t_newton * 1e6:10.3f}")
     print(f"{'Robot.inverse_dynamics called per sample':44s} {t_single * 1e6:10.3f}")
     print(f"{'closed form (vectorized numpy)':44s} {t_closed * 1e6:10.3f}")
-    print(f"constrained / raw rnea           : {t_constrained / t_raw:6.2f}x  (aim <= 2)")
+    print(f"{'closed form (compiled, the default)':44s} {t_compiled * 1e6:10.3f}")
+    print(f"constrained / raw rnea loop      : {t_constrained / t_raw:6.2f}x  (goal <= 1.0)")
+    print(f"raw rnea loop / compiled closed form: {t_raw / t_compiled:6.1f}x  (goal >= 25)")
     print(f"per-sample Pinocchio / closed form: {t_single / t_closed:6.1f}x  (aim >= 50)")
     print(f"batched Pinocchio / closed form   : {t_constrained / t_closed:6.1f}x")
     print(f"newton (general) / constrained   : {t_newton / t_constrained:6.1f}x")

@@ -5,7 +5,8 @@ T_vert x 37 T_n x TS/LS/EB/WB, 1 ms step, a process pool over the cores)
 with the separated Pinocchio path and with the closed form; the naive cost
 (full Pinocchio inverse dynamics with the spring as body forces recomputed at
 every (T_n, T_vert) point) timed on a subset and scaled by sample count; their
-ratios; and how the separated sweep scales with the grid size.
+ratios; and how the separated sweep scales with the grid size, against the
+linear-in-T_vert cost that a T_n axis nearly free would give.
 Run: python benchmarks/bench_sweep.py
 """
 
@@ -64,12 +65,16 @@ def main() -> None:
     )
     print(f"  naive / separated Pinocchio        : {t_naive / t_pin:8.0f}x  (aim >= 30)")
     print(f"  Pinocchio / closed form            : {t_pin / t_cf:8.2f}x")
-    print("scaling of the separated Pinocchio sweep with the grid (n x n):")
+    print("scaling of the separated Pinocchio sweep with the grid (n x n), against linear in T_vert:")
     for step in (0.3, 0.15, 0.1):
         grid = grid_from_step(step)
         _, seconds = timed(lambda grid=grid: sweep(T_n=grid, T_vert=grid, progress=False))
-        print(f"  {len(grid):3d} x {len(grid):3d}: {seconds:6.2f} s")
-    print(f"  {n_tn:3d} x {n_tn:3d}: {t_pin:6.2f} s  (cost ~ T_vert cells x samples; T_n adds little)")
+        ratio, linear = t_pin / seconds, n_tn / len(grid)
+        print(
+            f"  {len(grid):3d} x {len(grid):3d}: {seconds:6.2f} s; {n_tn} x {n_tn} costs {ratio:5.2f}x "
+            f"(linear in T_vert, free in T_n: {linear:5.2f}x)"
+        )
+    print(f"  {n_tn:3d} x {n_tn:3d}: {t_pin:6.2f} s  (finer grids: benchmarks/bench_goals.py)")
     assert np.isfinite(ds["pct_of_wb"]).all()
 
 
