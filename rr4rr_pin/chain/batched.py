@@ -81,22 +81,30 @@ class BatchedTree:
 
         Args:
             q: tree configurations (N, nq).
+
+        Returns:
+            Views of arrays stored joint-major, so that ``rot[:, j]`` is contiguous.
         """
+        rot, pos = self._placements(q)
+        return rot.transpose(1, 0, 2, 3), pos.transpose(1, 0, 2)
+
+    def _placements(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Rotations (njoints, N, 3, 3) and origins (njoints, N, 3), joint-major."""
         n = len(q)
-        rot = np.empty((n, self.njoints, 3, 3))
-        pos = np.empty((n, self.njoints, 3))
-        rot[:, 0], pos[:, 0] = np.eye(3), 0.0
+        rot = np.empty((self.njoints, n, 3, 3))
+        pos = np.empty((self.njoints, n, 3))
+        rot[0], pos[0] = np.eye(3), 0.0
         for j in range(1, self.njoints):
             p = self.parents[j]
-            r0 = rot[:, p] @ self.placement_rot[j]  # parent * joint placement
-            p0 = pos[:, p] + rot[:, p] @ self.placement_pos[j]
+            r0 = rot[p] @ self.placement_rot[j]  # parent * joint placement
+            p0 = pos[p] + rotate(rot[p], self.placement_pos[j])
             qj = q[:, self.idx_q[j]]
             if self.revolute[j]:
-                rot[:, j] = r0 @ _rotation(self.axes[j], qj)
-                pos[:, j] = p0
+                rot[j] = r0 @ _rotation(self.axes[j], qj)
+                pos[j] = p0
             else:
-                rot[:, j] = r0
-                pos[:, j] = p0 + (r0 @ self.axes[j]) * qj[:, None]
+                rot[j] = r0
+                pos[j] = p0 + rotate(r0, self.axes[j]) * qj[:, None]
         return rot, pos
 
     def generalized_forces(self, q: np.ndarray, fext: np.ndarray) -> np.ndarray:
@@ -104,22 +112,40 @@ class BatchedTree:
 
         ``fext[:, 0]`` (the ground) is ignored, as in Pinocchio.
         """
-        rot, pos = self.placements(q)
-        force = np.einsum("njab,njb->nja", rot, fext[..., :3])  # world axes
-        moment = np.einsum("njab,njb->nja", rot, fext[..., 3:]) + np.cross(pos, force)  # at world origin
+        rot, pos = self._placements(q)
+        force = np.empty((self.njoints, len(q), 3))
+        moment = np.empty((self.njoints, len(q), 3))
+        for j in range(1, self.njoints):
+            force[j] = np.einsum("nab,nb->na", rot[j], fext[:, j, :3])  # world axes
+            local_moment = np.einsum("nab,nb->na", rot[j], fext[:, j, 3:])
+            moment[j] = local_moment + cross_rows(pos[j], force[j])  # about the world origin
         out = np.zeros((len(q), self.model.nv))
         for j in range(self.njoints - 1, 0, -1):  # children come after their parents
             p = self.parents[j]
-            axis = rot[:, j] @ self.axes[j]
+            axis = rotate(rot[j], self.axes[j])
             if self.revolute[j]:
-                arm = moment[:, j] - np.cross(pos[:, j], force[:, j])
+                arm = moment[j] - cross_rows(pos[j], force[j])
                 out[:, self.idx_v[j]] = np.einsum("na,na->n", axis, arm)
             else:
-                out[:, self.idx_v[j]] = np.einsum("na,na->n", axis, force[:, j])
+                out[:, self.idx_v[j]] = np.einsum("na,na->n", axis, force[j])
             if p != 0:
-                force[:, p] += force[:, j]
-                moment[:, p] += moment[:, j]
+                force[p] += force[j]
+                moment[p] += moment[j]
         return out
+
+
+def rotate(rot: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``rot @ v`` for rotations (N, 3, 3) and one vector (3,), (N, 3)."""
+    return np.einsum("nab,b->na", rot, v)
+
+
+def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross products of (N, 3) arrays, written out (``np.cross`` costs more for short rows)."""
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
 
 
 def joint_placements(model: pin.Model, data: pin.Data, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

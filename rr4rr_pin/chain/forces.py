@@ -36,7 +36,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from ..errors import ParameterError
-from .batched import joint_placements
+from .batched import cross_rows, joint_placements, rotate
 from .closure import frame_id
 
 
@@ -102,7 +102,7 @@ class PointToPointSpring(ForceElement):
         """World positions of the two ends [m], each (N, 3)."""
         (ja, la), (jb, lb) = self._anchors(model)
         rot, pos = joint_placements(model, data, q)
-        return pos[:, ja] + rot[:, ja] @ la, pos[:, jb] + rot[:, jb] @ lb
+        return pos[:, ja] + rotate(rot[:, ja], la), pos[:, jb] + rotate(rot[:, jb], lb)
 
     def length(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> np.ndarray:
         """Spring length ``d`` [m], (N,)."""
@@ -115,17 +115,17 @@ class PointToPointSpring(ForceElement):
         rot, pos = joint_placements(model, data, q)
         n = len(rot)
         rot_a, rot_b, pos_a, pos_b = rot[:, ja], rot[:, jb], pos[:, ja], pos[:, jb]
-        pa = pos_a + rot_a @ la
-        pb = pos_b + rot_b @ lb
+        pa = pos_a + rotate(rot_a, la)
+        pb = pos_b + rotate(rot_b, lb)
         d = np.linalg.norm(pa - pb, axis=1, keepdims=True)
         force = self.stiffness * (d - self.free_length) * (pa - pb) / d  # on b [N], world axes
         out = np.zeros((n, model.njoints, 6))
         fb = np.einsum("nji,nj->ni", rot_b, force)  # into the local frames
         fa = -np.einsum("nji,nj->ni", rot_a, force)
         out[:, jb, :3] += fb
-        out[:, jb, 3:] += np.cross(lb, fb)
+        out[:, jb, 3:] += cross_rows(lb, fb)
         out[:, ja, :3] += fa
-        out[:, ja, 3:] += np.cross(la, fa)
+        out[:, ja, 3:] += cross_rows(la, fa)
         out[:, 0] = 0.0  # the ground takes no force
         return out
 
