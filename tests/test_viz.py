@@ -1,5 +1,6 @@
 """The meshcat viewer: static HTML, the spring geometry, a real headless browser, the live server."""
 
+import os
 import re
 import shutil
 import signal
@@ -54,11 +55,25 @@ def test_spring_cylinder_spans_the_attachment_points():
     assert np.allclose(r.T @ r, np.eye(3), atol=1e-12)
 
 
+#: What enables the browser test on a machine without Chromium (README, "Set-up").
+CHROMIUM_HINT = "apt-get install chromium (or set RR4RR_CHROMIUM=/path/to/chromium)"
+
+
 def find_chromium():
-    for name in ("chromium", "chromium-browser", "google-chrome"):
+    """The headless browser: $RR4RR_CHROMIUM, else chromium on the PATH.
+
+    CI (env CI=true) installs Chromium (.ci/run), so there a missing browser fails the test;
+    elsewhere the test is reported as skipped with the command that enables it.
+    """
+    explicit = os.environ.get("RR4RR_CHROMIUM")
+    candidates = [explicit] if explicit else ["chromium", "chromium-browser", "google-chrome"]
+    for name in candidates:
         if shutil.which(name):
             return shutil.which(name)
-    pytest.fail("headless Chromium is needed for the browser test: apt-get install chromium (see .ci/run)")
+    message = f"headless Chromium is needed for the browser test: {CHROMIUM_HINT}"
+    if os.environ.get("CI", "").lower() in ("1", "true", "yes"):
+        pytest.fail(message)
+    pytest.skip(message)
 
 
 def test_browser_draws_the_robot(html_file, tmp_path):
