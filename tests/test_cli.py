@@ -24,23 +24,37 @@ def reproduced(tmp_path_factory):
 
 
 def test_reproduce_writes_report_json_and_figures(reproduced):
-    entries = json.loads((reproduced / "results.json").read_text())
-    assert isinstance(entries, list)
-    for e in entries:
-        assert set(e) >= {"id", "quantity", "unit", "paper", "computed", "rel_diff"}
-    ids = {e["id"] for e in entries}
+    data = json.loads((reproduced / "results.json").read_text())
+    assert set(data) >= {"version", "date", "parameters", "summary", "entries"}
+    for e in data["entries"]:
+        assert set(e) >= {
+            "id",
+            "quantity",
+            "unit",
+            "paper",
+            "computed",
+            "rel_diff",
+            "tolerance",
+            "ok",
+            "status",
+        }
+    ids = {e["id"] for e in data["entries"]}
     assert "sec6.theta3C_deg" in ids
     assert "<table>" in (reproduced / "report.html").read_text()
     pngs = list(reproduced.glob("*.png"))
     assert len(pngs) >= 2
     for png in pngs:
-        data = png.read_bytes()
-        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000  # a real picture, not an empty canvas
+        raw = png.read_bytes()
+        assert raw[:8] == b"\x89PNG\r\n\x1a\n" and len(raw) > 10_000  # a real picture, not an empty canvas
 
 
-def test_help_on_every_command():
-    assert rr4rr("--help").returncode == 0
-    assert "--out" in rr4rr("reproduce", "--help").stdout
+def test_every_value_outside_tolerance_has_its_reason(reproduced):
+    data = json.loads((reproduced / "results.json").read_text())
+    off = [e for e in data["entries"] if e["ok"] is False]
+    assert off and all(e["note"] for e in off), [e["id"] for e in off if not e["note"]]
+    counts = data["summary"]
+    assert counts["compared"] == counts["ok"] + counts["explained"] + counts["unexplained"]
+    assert counts["ok"] + len(off) == counts["compared"]
 
 
 def test_unwritable_output_is_a_user_error(tmp_path):
@@ -55,7 +69,7 @@ def test_unwritable_output_is_a_user_error(tmp_path):
 def test_reproduce_covers_every_printed_number(reproduced):
     from rr4rr_pin.paper.values import PAPER
 
-    entries = {e["id"]: e for e in json.loads((reproduced / "results.json").read_text())}
+    entries = {e["id"]: e for e in json.loads((reproduced / "results.json").read_text())["entries"]}
     missing = sorted(set(PAPER) - set(entries))
     assert not missing, f"printed values without a computed entry: {missing}"
     for key, printed in PAPER.items():
@@ -181,6 +195,8 @@ def test_bad_params_file_names_the_field(tmp_path):
 
 
 def test_every_command_has_help():
+    assert rr4rr("--help").returncode == 0
+    assert "--out" in rr4rr("reproduce", "--help").stdout
     for command in ("reproduce", "tune", "simulate", "map", "view"):
         run = rr4rr(command, "--help")
         assert run.returncode == 0 and "--params" in run.stdout

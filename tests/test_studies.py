@@ -34,10 +34,14 @@ def test_validation_study_reports_the_residual():
     assert "validation_closed_form" in result.figures
 
 
-def test_entry_ids_of_printed_values_are_known(kinematics):
-    for e in kinematics.values():
-        if e.paper is not None:
-            assert e.id in PAPER and e.paper == PAPER[e.id].value
+def test_printed_values_are_judged_by_their_tolerance(kinematics):
+    """theta3C agrees with print; theta1C, theta2C differ by more than 0.5 % and say why (errata)."""
+    theta3 = kinematics["sec6.theta3C_deg"]
+    assert theta3.ok and abs(theta3.computed - PAPER["sec6.theta3C_deg"].value) <= theta3.tolerance
+    for key in ("sec6.theta1C_deg", "sec6.theta2C_deg"):
+        e = kinematics[key]
+        assert abs(e.computed - PAPER[key].value) > 1.0  # 1.15 deg: far outside 0.5 % of 45 or 90 deg
+        assert e.status == "explained" and "docs/errata.md" in e.note
 
 
 @pytest.fixture(scope="module")
@@ -103,8 +107,15 @@ def test_section10_tuning(payload):
 
 
 def test_fig20_variable_payload(payload):
-    for key in ("fig20a.ts_vs_eb_pct", "fig20a.ls_vs_eb_pct", "fig20b.ts_vs_eb_pct", "fig20b.ls_vs_eb_pct"):
-        assert payload[key].computed == pytest.approx(paper_value(key), abs=0.3), key
+    for key in ("fig20a.ts_vs_eb_pct", "fig20a.ls_vs_eb_pct", "fig20b.ts_vs_eb_pct"):
+        # printed to 0.1 point: agreement within 0.1 point (the report's rule, results.tolerance)
+        assert payload[key].computed == pytest.approx(paper_value(key), abs=0.1), key
+        assert payload[key].ok, key
+    # fig20b LS: 0.13 point below print (-66.47 vs -66.6), investigated, cause unknown: pinned to
+    # 0.01 point so that a change of the model shows here, and reported as unexplained
+    ls = payload["fig20b.ls_vs_eb_pct"]
+    assert ls.computed == pytest.approx(-66.47, abs=0.01)
+    assert ls.status == "unexplained" and "cause not found" in ls.note
     assert payload["fig20a.T_vert"].computed == pytest.approx(paper_value("fig20a.T_vert"), abs=5e-5)
     assert payload["fig20a.cycle"].computed == pytest.approx(paper_value("fig20a.cycle"), abs=5e-4)
     assert payload["fig20b.cycle"].computed == pytest.approx(

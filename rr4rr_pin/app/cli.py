@@ -107,7 +107,8 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     from ..robot.model import Robot
 
     robot = Robot(_robot_params(args)) if args.params is not None else None
-    report = reproduce(args.out, progress=False if args.quiet else None, robot=robot)
+    name = f"the robot of {args.params.name}" if args.params is not None else None
+    report = reproduce(args.out, progress=False if args.quiet else None, robot=robot, name=name)
     print(f"wrote {report}")
     return 0
 

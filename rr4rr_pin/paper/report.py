@@ -1,5 +1,13 @@
 """``rr4rr reproduce``: run every study, write figures, ``results.json`` and ``report.html``.
 
+The report reads as a paper comparison: a summary (values compared, within
+tolerance, explained, unexplained), one section per study in the paper's
+order with its table and its figures (full width, captioned), the validation
+in its own section, the parameters, errata, package version and date. For
+another robot than the paper's the printed values are shown as a reference
+only: nothing is flagged against them and the notes written for the paper's
+robot are left out.
+
 The output folder is written atomically: everything goes to a temporary
 folder beside it, which replaces the target only when the run has finished,
 so an interrupted run leaves nothing half-written.
@@ -7,13 +15,15 @@ so an interrupted run leaves nothing half-written.
 
 from __future__ import annotations
 
-import html
+import datetime
 import json
 import shutil
 import tempfile
 import time
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import matplotlib.pyplot as plt
 from tqdm.auto import tqdm
@@ -21,9 +31,63 @@ from tqdm.auto import tqdm
 from .. import __version__
 from ..maps.sweep import save
 from ..robot.model import Robot
-from .errata import ERRATA
-from .results import Entry, StudyResult
+from ..robot.params import RobotParams
+from .captions import caption, is_validation
+from .html import render
+from .results import Entry, StudyResult, summary
 from .studies import STUDIES
+
+#: Title of the report of the paper's robot.
+PAPER_TITLE = "Reproduction of Bruzzone, Verotti, Fanghella: natural motion of the RR-4R-R"
+
+#: Title of the validation section.
+VALIDATION_TITLE = "Validation: Pinocchio against the closed form and conservation checks"
+
+
+@dataclass(frozen=True)
+class Section:
+    """One section of the report: a study's entries and figures ``(name, file, caption)``."""
+
+    title: str
+    entries: list[Entry]
+    figures: list[tuple[str, str, str]]
+    seconds: float
+
+
+@dataclass(frozen=True)
+class Report:
+    """Everything the report and ``results.json`` hold."""
+
+    title: str
+    paper_robot: bool
+    params: RobotParams
+    sections: list[Section]
+    validation: Section
+    date: str
+    version: str = __version__
+
+    @property
+    def entries(self) -> list[Entry]:
+        """Every entry, sections first, then validation."""
+        return [e for s in self.sections for e in s.entries] + self.validation.entries
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON form of ``results.json``."""
+        return {
+            "title": self.title,
+            "package": "rr4rr_pin",
+            "version": self.version,
+            "date": self.date,
+            "robot": "paper" if self.paper_robot else "custom",
+            "parameters": self.params.to_dict(),
+            "summary": summary(self.entries),
+            "entries": [e.to_dict() | {"section": s.title} for s in self.all_sections for e in s.entries],
+        }
+
+    @property
+    def all_sections(self) -> list[Section]:
+        """The paper's sections and the validation section."""
+        return [*self.sections, self.validation]
 
 
 def run_studies(
@@ -51,35 +115,81 @@ def run_studies(
     return done
 
 
-def reproduce(out: str | Path = "results", progress: bool | None = None, robot: Robot | None = None) -> Path:
+def build_report(
+    done: Sequence[tuple[str, StudyResult, float]],
+    folder: Path,
+    params: RobotParams | None = None,
+    name: str | None = None,
+) -> Report:
+    """Write the studies' figures and data into ``folder`` and assemble the :class:`Report`.
+
+    Args:
+        done: ``(title, result, seconds)`` of each study, as :func:`run_studies` returns.
+        folder: where the figures (``.png``) and data sets (``.nc``) go [path].
+        params: the robot's parameters; ``None`` or the paper's gives the paper comparison.
+        name: what to call another robot in the title (e.g. its parameters file).
+    """
+    params = params if params is not None else RobotParams()
+    paper_robot = params == RobotParams()
+    sections: list[Section] = []
+    val_entries: list[Entry] = []
+    val_figures: list[tuple[str, str, str]] = []
+    val_seconds = 0.0
+    for title, result, seconds in done:
+        figures: list[tuple[str, str, str]] = []
+        for fig_name, fig in result.figures.items():
+            fig.savefig(folder / f"{fig_name}.png", dpi=110)
+            plt.close(fig)
+            item = (fig_name, f"{fig_name}.png", caption(fig_name))
+            (val_figures if is_validation(fig_name) else figures).append(item)
+        for data_name, dataset in result.data.items():
+            save(dataset, folder / f"{data_name}.nc")
+        val_entries += [
+            Entry(f"validation.{k}", k.replace("_", " "), _validation_unit(k), v)
+            for k, v in result.validation.items()
+        ]
+        entries = result.entries if paper_robot else [e.as_reference() for e in result.entries]
+        if entries or figures:
+            sections.append(Section(title, entries, figures, seconds))
+        else:
+            val_seconds += seconds
+    title = PAPER_TITLE if paper_robot else f"rr4rr_pin report: {name or 'a custom RR-4R-R robot'}"
+    validation = Section(VALIDATION_TITLE, val_entries, val_figures, val_seconds)
+    date = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+    return Report(title, paper_robot, params, sections, validation, date)
+
+
+def _validation_unit(key: str) -> str:
+    for suffix, unit in (("_Nm", "N m"), ("_m", "m"), ("_samples", "-"), ("_max", "-")):
+        if key.endswith(suffix):
+            return unit
+    return ""
+
+
+def reproduce(
+    out: str | Path = "results",
+    progress: bool | None = None,
+    robot: Robot | None = None,
+    name: str | None = None,
+    studies: Sequence[tuple[str, Callable[[Robot], StudyResult]]] = STUDIES,
+) -> Path:
     """Reproduce the paper into folder ``out``; return the path of ``report.html``.
 
     Args:
         out: output folder [path]; replaced when the run completes.
         progress: progress bar (``None``: only on a terminal).
         robot: the robot; ``None`` is the paper's.
+        name: what to call another robot in the report's title (e.g. its parameters file).
+        studies: ``(title, function)`` pairs to run (default: every study of the paper).
     """
     out = Path(out).resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}-", dir=out.parent))
     try:
-        done = run_studies(robot, progress=progress)
-        entries: list[Entry] = []
-        figures: list[tuple[str, str]] = []
-        validation: dict[str, float] = {}
-        for _, result, _ in done:
-            entries += result.entries
-            validation.update(result.validation)
-            for name, fig in result.figures.items():
-                fig.savefig(tmp / f"{name}.png", dpi=110)
-                plt.close(fig)
-                figures.append((name, f"{name}.png"))
-            for name, dataset in result.data.items():
-                save(dataset, tmp / f"{name}.nc")
-        entries += [Entry(f"validation.{k}", k.replace("_", " "), "", v) for k, v in validation.items()]
-        (tmp / "results.json").write_text(json.dumps([e.to_dict() for e in entries], indent=2) + "\n")
-        timings = [(title, seconds) for title, _, seconds in done]
-        (tmp / "report.html").write_text(_html(entries, figures, timings))
+        done = run_studies(robot, studies, progress=progress)
+        report = build_report(done, tmp, robot.params if robot is not None else None, name)
+        (tmp / "results.json").write_text(json.dumps(report.to_dict(), indent=2) + "\n")
+        (tmp / "report.html").write_text(render(report))
         if out.exists():
             shutil.rmtree(out)
         tmp.rename(out)
@@ -87,58 +197,3 @@ def reproduce(out: str | Path = "results", progress: bool | None = None, robot: 
         if tmp.exists():
             shutil.rmtree(tmp)
     return out / "report.html"
-
-
-def _fmt(value: float | None) -> str:
-    if value is None:
-        return "&ndash;"
-    return f"{value:.6g}"
-
-
-def _html(entries: list[Entry], figures: list[tuple[str, str]], timings: list[tuple[str, float]]) -> str:
-    rows = []
-    for e in entries:
-        rel = e.rel_diff
-        if e.paper is None:
-            diff, cls = "&ndash;", ""
-        elif e.unit.startswith("%"):  # percentages compare in points, not in percent of a percent
-            points = e.computed - e.paper
-            diff, cls = f"{points:+.3f} pt", "ok" if abs(points) <= 0.1 else "off"
-        else:
-            diff, cls = f"{100 * (rel or 0.0):+.3f} %", "ok" if abs(rel or 0.0) <= 5e-3 else "off"
-        rows.append(
-            f"<tr class='{cls}'><td><code>{html.escape(e.id)}</code></td><td>{html.escape(e.quantity)}</td>"
-            f"<td>{html.escape(e.unit)}</td><td>{_fmt(e.paper)}</td><td>{_fmt(e.computed)}</td>"
-            f"<td>{diff}</td><td>{html.escape(e.note)}</td></tr>"
-        )
-    errata = "".join(
-        f"<li><b>{html.escape(x.where)}</b><br>printed: <code>{html.escape(x.printed)}</code><br>"
-        f"corrected: <code>{html.escape(x.corrected)}</code><br>{html.escape(x.evidence)}</li>"
-        for x in ERRATA
-    )
-    figs = "".join(
-        f"<figure><img src='{src}' alt='{name}'><figcaption>{html.escape(name)}</figcaption></figure>"
-        for name, src in figures
-    )
-    times = "".join(f"<li>{html.escape(t)}: {s:.2f} s</li>" for t, s in timings)
-    return f"""<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>rr4rr_pin reproduction</title>
-<style>
-body {{ font-family: sans-serif; max-width: 1200px; margin: auto; padding: 1em; }}
-table {{ border-collapse: collapse; font-size: 0.9em; }}
-td, th {{ border: 1px solid #ccc; padding: 3px 6px; }}
-tr.ok td:nth-child(6) {{ background: #dfd; }} tr.off td:nth-child(6) {{ background: #fdd; }}
-figure {{ display: inline-block; margin: 0.5em; }} img {{ max-width: 560px; }}
-</style></head><body>
-<h1>Reproduction of Bruzzone, Verotti, Fanghella: natural motion of the RR-4R-R</h1>
-<p>rr4rr_pin {html.escape(__version__)}. Every number below is computed by the package;
-the paper's printed value stands beside it. Green: within 0.5 % (0.1 point for percentages); red: further,
-with the reason in the note or the errata.</p>
-<h2>Results</h2>
-<table><tr><th>id</th><th>quantity</th><th>unit</th><th>paper</th><th>computed</th><th>difference</th>
-<th>note</th></tr>{"".join(rows)}</table>
-<h2>Figures</h2>{figs}
-<h2>Errata</h2><ol>{errata}</ol>
-<h2>Run time</h2><ul>{times}</ul>
-</body></html>
-"""

@@ -1,11 +1,39 @@
-"""Result entries: a computed number next to the paper's printed one."""
+"""Result entries: a computed number next to the paper's printed one, and the rule that compares them.
+
+The tolerance of a comparison is decided here only (:func:`tolerance`); the
+report's table and ``results.json`` both read :attr:`Entry.tolerance` and
+:attr:`Entry.status`.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections import Counter
+from dataclasses import dataclass, field, replace
 from typing import Any
 
-from .values import PAPER
+from .values import PAPER, PaperValue
+
+#: Relative tolerance of a printed value that is not a percentage [-]: the paper prints 3-5
+#: significant digits and reads some values off its figures, so 0.5 % separates agreement from
+#: a real difference (every value that differs by more is explained in a note or the errata).
+RELATIVE_TOLERANCE = 5e-3
+#: Tolerance of a printed percentage [percentage points]: percentages are compared in points, not in
+#: percent of a percent; 0.1 point is the last digit the paper prints for most of them.
+POINTS_TOLERANCE = 0.1
+
+#: The statuses of an entry, in the order of the report's summary.
+STATUSES = ("ok", "explained", "unexplained", "reference")
+
+
+def tolerance(printed: PaperValue) -> float:
+    """The largest ``|computed - printed|`` that counts as agreement, in the printed value's unit.
+
+    Percentages (units starting with ``%``) within :data:`POINTS_TOLERANCE`
+    points, every other value within :data:`RELATIVE_TOLERANCE` of itself.
+    """
+    if printed.unit.startswith("%"):
+        return POINTS_TOLERANCE
+    return RELATIVE_TOLERANCE * abs(printed.value)
 
 
 @dataclass(frozen=True)
@@ -14,12 +42,16 @@ class Entry:
 
     Attributes:
         id: stable id; when the paper prints this quantity, the id of
-            :data:`rr4rr_pin.paper_values.PAPER`.
+            :data:`rr4rr_pin.paper.values.PAPER`.
         quantity: what it is.
         unit: its unit.
         computed: the value this package computes.
         paper: the printed value, or ``None`` when the paper prints none.
-        note: why the two differ, when they do (an erratum reference).
+        note: why the two differ, when they do (an erratum reference), or what was checked.
+        tolerance: the largest ``|computed - paper|`` that counts as agreement [unit];
+            ``None`` when the printed value is shown for reference only (another robot).
+        explained: whether the note explains a difference beyond the tolerance
+            (``False``: investigated, cause unknown).
     """
 
     id: str
@@ -28,6 +60,8 @@ class Entry:
     computed: float
     paper: float | None = None
     note: str = ""
+    tolerance: float | None = None
+    explained: bool = True
 
     @property
     def rel_diff(self) -> float | None:
@@ -36,23 +70,60 @@ class Entry:
             return None
         return (self.computed - self.paper) / abs(self.paper)
 
+    @property
+    def diff(self) -> float | None:
+        """``computed - paper`` [unit; points for percentages], or ``None`` without a printed value."""
+        return None if self.paper is None else self.computed - self.paper
+
+    @property
+    def ok(self) -> bool | None:
+        """Whether the computed value agrees with the printed one; ``None`` when not compared."""
+        if self.paper is None or self.tolerance is None:
+            return None
+        return abs(self.computed - self.paper) <= self.tolerance
+
+    @property
+    def status(self) -> str:
+        """``ok``, ``explained`` (off, with a note that explains it), ``unexplained`` or ``reference``."""
+        if self.ok is None:
+            return "reference"
+        if self.ok:
+            return "ok"
+        return "explained" if self.note and self.explained else "unexplained"
+
+    def as_reference(self) -> Entry:
+        """The entry for another robot: the paper's value kept for reference, not compared, no note."""
+        return replace(self, note="", tolerance=None, explained=True)
+
     def to_dict(self) -> dict[str, Any]:
-        """The JSON form: ``{id, quantity, unit, paper, computed, rel_diff, note}``."""
+        """The JSON form: the fields, ``rel_diff``, ``diff``, ``ok`` and ``status``."""
         return {
             "id": self.id,
             "quantity": self.quantity,
             "unit": self.unit,
             "paper": self.paper,
             "computed": self.computed,
+            "diff": self.diff,
             "rel_diff": self.rel_diff,
+            "tolerance": self.tolerance,
+            "ok": self.ok,
+            "status": self.status,
             "note": self.note,
         }
 
 
-def compared(key: str, computed: float, note: str = "") -> Entry:
-    """An :class:`Entry` for a printed quantity, labelled from the paper table."""
+def compared(key: str, computed: float, note: str = "", explained: bool = True) -> Entry:
+    """An :class:`Entry` for a printed quantity: labelled from the paper table, with its :func:`tolerance`."""
     printed = PAPER[key]
-    return Entry(key, printed.quantity, printed.unit, float(computed), printed.value, note)
+    tol = tolerance(printed)
+    return Entry(key, printed.quantity, printed.unit, float(computed), printed.value, note, tol, explained)
+
+
+def summary(entries: list[Entry]) -> dict[str, int]:
+    """Counts of the entries by status, and ``compared``: those with a tolerance."""
+    counts = Counter(e.status for e in entries)
+    out = {"compared": sum(counts[s] for s in ("ok", "explained", "unexplained"))}
+    return out | {s: counts[s] for s in STATUSES}
 
 
 @dataclass

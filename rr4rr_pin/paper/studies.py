@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from concurrent.futures import Executor
+from dataclasses import replace
 
 import numpy as np
 from scipy.optimize import brentq
@@ -31,8 +32,8 @@ from ..robot.model import Robot
 from ..robot.params import RobotParams
 from ..robot.workspace import rr4rr_workspace, scara_workspace, vertical_section, workspace_volume
 from ..tasks.indexes import change_pct
-from ..tasks.simulate import simplified_tau3, simulate
-from ..tasks.trajectories import radial_task, sample, square_task
+from ..tasks.simulate import TaskResult, simplified_tau3, simulate
+from ..tasks.trajectories import Trajectory, radial_task, sample, square_task
 from . import plots
 from .plots import COLORS
 from .results import Entry, StudyResult, compared
@@ -286,7 +287,7 @@ def payload_study(robot: Robot) -> StudyResult:
         eb = res["EB"].tau3_max
         out.entries += [
             compared(f"{name}.ts_vs_eb_pct", change_pct(res["TS"].tau3_max, eb)),
-            compared(f"{name}.ls_vs_eb_pct", change_pct(res["LS"].tau3_max, eb)),
+            _ls_vs_eb(f"{name}.ls_vs_eb_pct", tr, res["LS"], eb),
         ]
         if name == "fig20a":
             out.entries += [compared("fig20a.T_vert", t_mean), compared("fig20a.cycle", tr.duration)]
@@ -298,6 +299,22 @@ def payload_study(robot: Robot) -> StudyResult:
             curves, f"tau3, S, variable payload, {label}"
         )
     return out
+
+
+def _ls_vs_eb(key: str, tr: Trajectory, ls: TaskResult, eb: float) -> Entry:
+    """Fig. 20: the LS peak vs EB, with what was checked when it differs from print."""
+    entry = compared(key, change_pct(ls.tau3_max, eb))
+    if entry.ok:
+        return entry
+    i = int(np.argmax(np.abs(ls.tau[:, 2])))
+    note = (
+        f"investigated, cause not found: the LS peak ({ls.tau3_max:.4f} N m, EB {eb:.4f} N m) is the torque "
+        f"at the end of move {int(tr.phase[i]) + 1} (t = {tr.t[i]:.4f} s, at rest before the payload is "
+        "grasped), a flat maximum that a finer time step does not move (1 ms and 0.1 ms agree); rounding "
+        "T_n0 to its printed digits moves the percentage by less than 0.01 point; TS agrees within "
+        "tolerance. The gap would need T_n0 about 0.5 ms shorter than printed."
+    )
+    return replace(entry, note=note, explained=False)
 
 
 def maps_study(robot: Robot, executor: Executor | str = "process") -> StudyResult:
@@ -317,17 +334,22 @@ def maps_study(robot: Robot, executor: Executor | str = "process") -> StudyResul
             ds["resonance"].sel(trajectory=traj, stop_ratio=stop, spring=spring, index=index, T_vert=0.4)
         )
 
-    note = "not reproduced: see docs/errata.md, Section 9"
+    note = "not reproduced, cause unknown; what was checked: docs/errata.md, Section 9"
     for key, traj, stop, index in (
         ("fig19.ice.R.nostop.0.4", "R", 0.0, "ICE"),
         ("fig19.ice.S.stop.0.4", "S", 0.2, "ICE"),
         ("fig19.tau3_max.R.stop.0.4", "R", 0.2, "tau3_max"),
     ):
         ts, ls = at(traj, stop, "TS", index), at(traj, stop, "LS", index)
-        out.entries.append(compared(key, ts, f"TS; LS gives {ls:.2f}. {note}"))
+        out.entries.append(compared(key, ts, f"TS; LS gives {ls:.2f}. {note}", explained=False))
     ls_s, ls_r = at("S", 0.0, "LS", "tau3_max"), at("R", 0.0, "LS", "tau3_max")
     out.entries.append(
-        compared("fig19.tau3_max.ls.nostop.0.4", ls_s, f"trajectory S; R gives {ls_r:.2f}. {note}")
+        compared(
+            "fig19.tau3_max.ls.nostop.0.4",
+            ls_s,
+            f"trajectory S; R gives {ls_r:.2f}. {note}",
+            explained=False,
+        )
     )
     resonance = ds["resonance"].sel(index="tau3_max")
     out.entries += [
@@ -353,6 +375,6 @@ STUDIES: list[tuple[str, Callable[[Robot], StudyResult]]] = [
     ("Closed form vs Pinocchio (Section 4)", validation_study),
     ("Natural motion (Section 5)", natural_motion_study),
     ("Pick-and-place torques (Sections 6-8)", tasks_study),
-    ("Variable payload (Section 10)", payload_study),
     ("Design maps (Section 9)", maps_study),
+    ("Variable payload (Section 10)", payload_study),
 ]
