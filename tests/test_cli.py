@@ -93,6 +93,8 @@ def test_tune_prints_the_section10_springs():
     assert data["ls"]["k_ls"] == pytest.approx(1081.4, abs=0.05)
     assert data["ls"]["l_und"] == pytest.approx(0.2880, abs=5e-5)
     assert data["ls"]["T_n0"] == pytest.approx(0.9340, abs=5e-5)
+    assert data["ls"]["attachment"]["S4"]["x"] == 0.35 and "L4" in data["ls"]["attachment"]["S4"]["frame"]
+    assert data["units"]["k_ls"] == "N/m" and data["ts"]["T_n_check"] == pytest.approx(1.0, abs=1e-9)
     text = rr4rr("tune", "--tn", "1.0", "--spring", "ls")
     assert "k_ls" in text.stdout and "k_ts" not in text.stdout
 
@@ -117,14 +119,56 @@ def test_simulate_prints_indexes_and_writes_csv(tmp_path):
     )
     assert run.returncode == 0, run.stderr
     data = json.loads(run.stdout)
-    assert data["cycle_s"] == pytest.approx(12 * (1.6 + 0.16), abs=1e-9)
-    assert data["ice"] > 0 and data["tau3_max"] == pytest.approx(data["tau_peak"][2], abs=1e-12)
+    assert data["task"]["cycle"] == pytest.approx(12 * (1.6 + 0.16), abs=1e-9)
+    indexes = data["indexes"]
+    assert indexes["ICE"] > 0 and indexes["tau3_max"] == pytest.approx(
+        data["peaks"]["tau"]["tau3"], abs=1e-12
+    )
+    assert data["units"]["ICE"] == "N^2 m^2 s" and data["balancing"] == {
+        "label": "TS",
+        "T_n": 0.9,
+        "tuned_with_payload": 0.5,
+    }
     import numpy as np
+    from scipy.interpolate import CubicSpline
 
     table = np.loadtxt(csv, delimiter=",", skiprows=1)
     header = csv.read_text().splitlines()[0].split(",")
-    assert header[0] == "t_s" and "tau3_Nm" in header and table.shape == (data["samples"], len(header))
-    assert np.abs(np.abs(table[:, header.index("tau3_Nm")]).max() - data["tau3_max"]) < 1e-9
+    assert header[:4] == ["t_s", "phase", "moving", "left_limit"] and "tau3_Nm" in header
+    assert table.shape == (data["task"]["samples"], len(header))
+    assert np.abs(np.abs(table[:, header.index("tau3_Nm")]).max() - indexes["tau3_max"]) < 1e-9
+    col = {name: table[:, i] for i, name in enumerate(header)}
+    right = col["left_limit"] == 0
+    assert np.all(np.diff(col["t_s"][right]) > 0)  # strictly increasing once the left limits are filtered
+    assert (~right).sum() == 12 * 3 - 1  # 24 moves and 12 stops: 36 segments, 35 inner boundaries twice
+    CubicSpline(col["t_s"][right], col["tau3_Nm"][right])  # refuses repeated times
+    assert set(col["phase"]) == set(range(24)) and set(col["moving"]) == {0.0, 1.0}
+    assert np.all(col["moving"][col["t_s"] < 1.6 - 1e-9] == 1)  # the first move lasts T_vert = 0.8 s, twice
+
+
+def test_simulate_a_longer_arm_on_a_task_that_fits_it(tmp_path):
+    params = tmp_path / "long.toml"
+    params.write_text("[robot]\nl3 = 0.8\n")
+    run = rr4rr("simulate", "--params", str(params), "--balancing", "EB", "--json")
+    assert run.returncode == 0, run.stderr  # the paper's C is out of reach: the task is scaled to the arm
+    task = json.loads(run.stdout)["task"]
+    assert task["centre"] == pytest.approx([0.707 * 1.3, 0.0, 0.3], abs=1e-12) and task[
+        "size"
+    ] == pytest.approx(0.26)
+    run = rr4rr(
+        "simulate", "--params", str(params), "--centre", "0.9", "0.1", "0.3", "--size", "0.1", "--json"
+    )
+    assert json.loads(run.stdout)["task"]["centre"] == [0.9, 0.1, 0.3]
+    run = rr4rr("simulate", "--params", str(params), "--centre", "0.707", "0", "0.3", "--size", "0.2")
+    assert run.returncode == 2 and "unreachable" in run.stderr
+
+
+def test_simulate_prints_rounded_torques_and_says_when_the_payload_retunes_the_spring():
+    run = rr4rr("simulate", "--payload", "1.0")
+    assert run.returncode == 0, run.stderr
+    assert "tau4 0 N m" in run.stdout and "e-20" not in run.stdout  # tau4 has no load: rounding noise
+    assert "tuned for T_n with the payload m_p = 1 kg (--payload retunes it)" in run.stdout
+    assert "retunes" not in rr4rr("simulate").stdout
 
 
 def test_map_writes_netcdf(tmp_path):
@@ -135,7 +179,11 @@ def test_map_writes_netcdf(tmp_path):
 
     ds = load(out)
     assert list(ds["T_n"].values) == [0.4, 1.0, 1.6, 2.2] and list(ds["trajectory"].values) == ["S"]
-    assert json.loads(run.stdout)["out"] == str(out)
+    data = json.loads(run.stdout)
+    assert data["out"] == str(out)
+    fastest = data["resonance_at_fastest"]
+    assert fastest["T_vert"] == 0.4 and set(fastest["spring_minus_EB"]["S"]["0"]) == {"TS", "LS"}
+    assert set(fastest["spring_minus_EB"]["S"]["0"]["LS"]) == {"ICE", "tau3_max"}
 
 
 def test_view_writes_static_html(tmp_path):

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from rr4rr_pin import ParameterError, RobotParams, UnreachableError
+from rr4rr_pin.robot.kinematics import fk
 from rr4rr_pin.tasks.trajectories import Move, radial_task, sample, square_task, waypoint_task
 
 P = RobotParams()
@@ -130,3 +131,17 @@ def test_bad_task_parameters(make, message):
     with pytest.raises(ParameterError) as err:
         make()
     assert message in str(err.value)
+
+
+def test_task_frame_is_the_papers_for_the_paper_robot_and_fits_another():
+    from rr4rr_pin.tasks.trajectories import CENTRE, SQUARE_HALF_SIDE, task_frame
+
+    assert task_frame(RobotParams()) == (CENTRE, SQUARE_HALF_SIDE)  # exactly: scale 1, shift 0
+    long = RobotParams(l3=0.8)
+    centre, d = task_frame(long)
+    assert centre[0] == pytest.approx(CENTRE[0] * 1.3, rel=1e-15) and d == pytest.approx(0.26, rel=1e-15)
+    with pytest.raises(UnreachableError):  # the paper's C is out of this robot's reach (the bug)
+        sample(long, square_task(1.0))
+    for make in (square_task, radial_task):
+        tr = sample(long, make(1.0, d=d, centre=centre), dt=1e-2)
+        assert np.allclose(fk(long, tr.theta), tr.x, atol=1e-9)  # IK round trip on the whole path

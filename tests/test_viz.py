@@ -14,7 +14,15 @@ import numpy as np
 import pytest
 
 from rr4rr_pin import LinearSpring, sample, square_task
-from rr4rr_pin.app.viz import RobotViewer, _segment_transform, write_html
+from rr4rr_pin.app.viz import (
+    FILL,
+    FOV_DEG,
+    OPEN_CONTROLS_JS,
+    RobotViewer,
+    _segment_transform,
+    camera_framing,
+    write_html,
+)
 
 CHROMIUM_FLAGS = [
     "--headless",
@@ -44,6 +52,22 @@ def test_static_html_is_self_contained(html_file):
     assert "<script>" in text and "MeshCat" in text
     assert not re.search(r"""(src|href)=["']https?://""", text)  # opens offline
     assert "animation" in text.lower()
+
+
+def test_static_html_opens_the_playback_controls_and_prints_nothing(robot, tmp_path, capsys):
+    write_html(tmp_path / "a.html", sample(robot.params, square_task(1.0), dt=1e-2), robot)
+    assert OPEN_CONTROLS_JS in (tmp_path / "a.html").read_text()
+    assert capsys.readouterr().out == ""  # no server URL for a page that needs no server
+
+
+def test_camera_frames_the_points():
+    pts = np.array([[0.0, 0.0, 0.0], [1.0, 0.4, 0.9], [0.2, -0.4, 0.1]])
+    target, eye = camera_framing(pts)
+    assert np.allclose(target, [0.5, 0.0, 0.45], atol=1e-15)
+    radius = 0.5 * np.linalg.norm([1.0, 0.8, 0.9])
+    half_angle = np.arctan(radius / np.linalg.norm(eye - target))
+    assert np.degrees(half_angle) == pytest.approx(FILL * FOV_DEG / 2, rel=1e-12)  # an identity
+    assert eye[2] > target[2]  # from above: the floor is seen under the robot
 
 
 def test_spring_cylinder_spans_the_attachment_points():
@@ -100,6 +124,21 @@ def test_browser_draws_the_robot(html_file, tmp_path):
     assert green.sum() > 500, f"only {green.sum()} green pixels: the robot is not drawn"
     assert orange.sum() > 10 and red.sum() > 30
     assert rgb.std() > 0.05  # not a blank canvas
+    # framing: the robot's coloured parts span a good part of the 900 x 700 frame, near its middle
+    # (measured: 16 % of the width, 32 % of the height, centre at (0.60, 0.41))
+    h, w = r.shape
+    ys, xs = np.nonzero(green | orange | red)
+    assert (xs.max() - xs.min()) / w > 0.12 and (ys.max() - ys.min()) / h > 0.25
+    assert 0.25 < (xs.max() + xs.min()) / 2 / w < 0.75 and 0.25 < (ys.max() + ys.min()) / 2 / h < 0.75
+    # the floor grid (light grey lines) lies under the robot, none above it; the right 30 % of the
+    # frame holds meshcat's control panel and is left out (measured: 921 grid pixels below, 0 above)
+    grey = (np.abs(r - g) < 0.06) & (np.abs(g - b) < 0.06) & (r > 0.45) & (r < 0.8)
+    grey[:, int(0.7 * w) :] = False
+    assert grey[ys.max() :].sum() > 400, "no floor grid under the robot"
+    assert grey[: ys.min() - 10].sum() < 20, "grid lines above the robot"
+    # the playback controls are open: meshcat's dark panel fills the top right (measured 39 %)
+    dark = rgb.max(axis=-1) < 0.12
+    assert dark[: h // 2, w // 2 :].mean() > 0.2, "the animation controls are not shown"
 
 
 def test_live_viewer_serves_on_localhost():

@@ -10,7 +10,6 @@ stderr and exits with status 2, without a traceback.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import math
 import os
@@ -26,6 +25,7 @@ import numpy as np
 from .. import __version__
 from ..balancing.registry import LABELS, SPRINGS
 from ..errors import Rr4rrError
+from ..robot.params import RobotParams
 
 EXIT_USER_ERROR = 2
 
@@ -48,6 +48,21 @@ def _number(kind: str, strict: bool) -> Callable[[str], float]:
             raise argparse.ArgumentTypeError(f"{kind} must be a number, got {text!r}") from None
         if not math.isfinite(value) or value < 0 or (strict and value == 0):
             raise argparse.ArgumentTypeError(f"{kind} must be {bound}, got {text!r}")
+        return value
+
+    return parse
+
+
+def _finite(kind: str) -> Callable[[str], float]:
+    """An argparse type: any finite number."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{kind} must be a number, got {text!r}") from None
+        if not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"{kind} must be finite, got {text!r}")
         return value
 
     return parse
@@ -113,12 +128,21 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
+def _attachment_json(attachment: Any) -> dict[str, Any]:
+    """The spring's attachment points, labelled with their frames (Fig. 4) [m]."""
+    return {
+        "S2": {"x": attachment.xS2, "z": attachment.zS2, "frame": "L2, from the pivot of L4"},
+        "S4": {"x": attachment.xS4, "z": attachment.zS4, "frame": "L4 bar frame (along, across the bar)"},
+    }
+
+
 def _cmd_tune(args: argparse.Namespace) -> int:
     from ..balancing import LinearSpring, TorsionalSpring
     from ..balancing.natural_motion import natural_period, period_vs_payload
 
     params = _robot_params(args)
     data: dict[str, Any] = {"T_n": args.tn, "payload": params.m_p}
+    units: dict[str, str] = {"T_n": "s", "payload": "kg", "T_n_check": "s", "T_n0": "s"}
     lines = [
         f"springs for T_n = {args.tn:g} s with a payload of {params.m_p:g} kg (static balance at theta3 = 0)"
     ]
@@ -128,9 +152,10 @@ def _cmd_tune(args: argparse.Namespace) -> int:
         data["ts"] = {
             "k_ts": ts.k_ts,
             "theta3n": ts.theta3n,
-            "Tn_check": natural_period(params, ts),
+            "T_n_check": natural_period(params, ts),
             "T_n0": t0,
         }
+        units |= {"k_ts": "N m/rad", "theta3n": "rad"}
         lines += [
             "torsional spring (TS, Eqs. 41, 34):",
             f"  k_ts    = {ts.k_ts:.6g} N m/rad",
@@ -145,17 +170,21 @@ def _cmd_tune(args: argparse.Namespace) -> int:
             "l_und": ls.l_und,
             "l_o": ls.l_o,
             "k_ls_eq": ls.equivalent_stiffness(),
-            "attachment": dataclasses.asdict(ls.attachment),
-            "Tn_check": natural_period(params, ls),
+            "attachment": _attachment_json(ls.attachment),
+            "T_n_check": natural_period(params, ls),
             "T_n0": t0,
         }
+        units |= {"k_ls": "N/m", "l_und": "m", "l_o": "m", "k_ls_eq": "N m/rad", "attachment": "m"}
+        a = ls.attachment
         lines += [
             "linear spring (LS, Eqs. 46, 47):",
             f"  k_ls    = {ls.k_ls:.6g} N/m",
             f"  l_und   = {ls.l_und:.6g} m (length with the bars horizontal l_o = {ls.l_o:.6g} m)",
             f"  k_ls,eq = {ls.equivalent_stiffness():.6g} N m/rad (Eq. 45)",
+            f"  S2 = ({a.xS2:.6g}, {a.zS2:.6g}) m on L2, S4 = ({a.xS4:.6g}, {a.zS4:.6g}) m on L4",
             f"  T_n without payload = {t0:.6g} s",
         ]
+    data["units"] = units
     _emit(args, data, lines)
     return 0
 
@@ -171,8 +200,53 @@ def _balancing(args: argparse.Namespace, params: Any) -> Any:
 def _trajectory(args: argparse.Namespace, params: Any) -> Any:
     from ..tasks.trajectories import radial_task, sample, square_task
 
+    centre, size = _task_frame(args, params)
     make = square_task if args.trajectory == "S" else radial_task
-    return sample(params, make(args.t_vert, args.t_stop), dt=args.dt, label=args.trajectory)
+    moves = make(args.t_vert, args.t_stop, d=size, centre=centre)
+    return sample(params, moves, dt=args.dt, label=args.trajectory)
+
+
+def _task_frame(args: argparse.Namespace, params: Any) -> tuple[tuple[float, float, float], float]:
+    """``--centre`` and ``--size``, or the paper's C and d scaled to the robot (``task_frame``)."""
+    from ..tasks.trajectories import task_frame
+
+    centre, size = task_frame(params)
+    if args.centre is not None:
+        centre = tuple(args.centre)
+    return centre, args.size if args.size is not None else size
+
+
+def _rounded(values: np.ndarray, scale: float) -> list[float]:
+    """Values below 1e-12 of ``scale`` are rounding noise (e.g. tau4 with no rotation): print 0."""
+    return [0.0 if abs(v) < 1e-12 * scale else float(v) for v in values]
+
+
+#: Columns of the ``simulate --csv`` file: name with its unit, and the format.
+CSV_COLUMNS = (
+    [("t_s", "%.17g"), ("phase", "%d"), ("moving", "%d"), ("left_limit", "%d")]
+    + [(f"{c}_m", "%.17g") for c in "xyz"]
+    + [(f"theta{j}_rad", "%.17g") for j in range(1, 5)]
+    + [(f"tau{j}_Nm", "%.17g") for j in range(1, 5)]
+    + [(f"P{j}_W", "%.17g") for j in range(1, 5)]
+    + [("payload_kg", "%.17g")]
+)
+
+
+def _write_csv(path: Path, tr: Any, result: Any) -> None:
+    """The time series of a task; ``left_limit`` marks the second sample of an instant sampled twice.
+
+    At the end of a move the acceleration (and the torque) jumps: that instant is
+    sampled with its left limit (``left_limit = 1``, the end of the move) and its
+    right limit (``left_limit = 0``, the next segment). Rows with ``left_limit = 0``
+    have strictly increasing time.
+    """
+    repeated = np.r_[np.diff(tr.t) == 0.0, False]  # the first of two equal times is the left limit
+    columns = np.column_stack(
+        (tr.t, tr.phase, tr.moving, repeated, tr.x[:, :3], tr.theta, result.tau, result.power, tr.payload)
+    )
+    header = ",".join(name for name, _ in CSV_COLUMNS)
+    fmt = [f for _, f in CSV_COLUMNS]
+    _write_atomic(path, lambda p: np.savetxt(p, columns, delimiter=",", header=header, comments="", fmt=fmt))
 
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
@@ -182,35 +256,53 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     params = _robot_params(args)
     device = _balancing(args, params)
     tr = _trajectory(args, params)
+    centre, size = _task_frame(args, params)
     result = simulate(Robot(params), tr, device, args.method)
     peaks = np.abs(result.tau).max(axis=0)
-    data = {
-        "trajectory": args.trajectory,
-        "t_vert": args.t_vert,
-        "t_stop": args.t_stop,
-        "balancing": args.balancing,
-        "T_n": args.tn,
-        "cycle_s": tr.duration,
-        "samples": len(tr.t),
-        "ice": result.ice,
-        "tau3_max": result.tau3_max,
-        "tau_peak": peaks.tolist(),
-        "power_peak": np.abs(result.power).max(axis=0).tolist(),
-    }
+    power = np.abs(result.power).max(axis=0)
+    peaks_r, power_r = _rounded(peaks, peaks.max()), _rounded(power, power.max())
+    tuned = args.balancing in SPRINGS
+    data: dict[str, Any] = {
+        "task": {
+            "trajectory": args.trajectory,
+            "T_vert": args.t_vert,
+            "T_stop": args.t_stop,
+            "centre": list(centre),
+            "size": size,
+            "payload": params.m_p,
+            "cycle": tr.duration,
+            "samples": len(tr.t),
+            "dt": args.dt,
+        },
+        "balancing": {"label": args.balancing, "T_n": args.tn if tuned else None, "tuned_with_payload": None},
+        "method": args.method,
+        "indexes": {"ICE": result.ice, "tau3_max": result.tau3_max},
+        "peaks": {
+            "tau": {f"tau{j + 1}": v for j, v in enumerate(peaks_r)},
+            "power": {f"P{j + 1}": v for j, v in enumerate(power_r)},
+        },
+        "units": {
+            "T_vert": "s", "T_stop": "s", "centre": "m", "size": "m", "payload": "kg", "cycle": "s",
+            "dt": "s", "T_n": "s", "ICE": "N^2 m^2 s", "tau3_max": "N m", "tau": "N m", "power": "W",
+        },
+    }  # fmt: skip
     lines = [
         f"trajectory {args.trajectory}, T_vert = {args.t_vert:g} s, T_stop = {args.t_stop:g} s, "
-        f"{args.balancing}" + (f" (T_n = {args.tn:g} s)" if args.balancing in SPRINGS else ""),
+        f"C = ({', '.join(f'{c:.4g}' for c in centre)}) m, d = {size:.4g} m, {args.balancing}"
+        + (f" (T_n = {args.tn:g} s)" if tuned else ""),
+    ]
+    if tuned:
+        data["balancing"]["tuned_with_payload"] = params.m_p
+        retuned = " (--payload retunes it)" if args.payload is not None else ""
+        lines.append(f"  spring         : tuned for T_n with the payload m_p = {params.m_p:g} kg{retuned}")
+    lines += [
         f"  cycle time     : {tr.duration:.6g} s ({len(tr.t)} samples, {args.method})",
         f"  ICE (Eq. 48)   : {result.ice:.6g} N^2 m^2 s",
         f"  tau3,max       : {result.tau3_max:.6g} N m",
-        "  peak torques   : " + ", ".join(f"tau{j + 1} {v:.4g}" for j, v in enumerate(peaks)) + " N m",
+        "  peak torques   : " + ", ".join(f"tau{j + 1} {v:.4g}" for j, v in enumerate(peaks_r)) + " N m",
     ]
     if args.csv is not None:
-        columns = np.column_stack((tr.t, tr.x[:, :3], tr.theta, result.tau, result.power, tr.payload))
-        header = "t_s,x_m,y_m,z_m," + ",".join(f"theta{j}_rad" for j in range(1, 5)) + ","
-        header += ",".join(f"tau{j}_Nm" for j in range(1, 5)) + "," + ",".join(f"P{j}_W" for j in range(1, 5))
-        header += ",payload_kg"
-        _write_atomic(args.csv, lambda p: np.savetxt(p, columns, delimiter=",", header=header, comments=""))
+        _write_csv(args.csv, tr, result)
         lines.append(f"  time series    : {args.csv}")
         data["csv"] = str(args.csv)
     _emit(args, data, lines)
@@ -237,25 +329,42 @@ def _cmd_map(args: argparse.Namespace) -> int:
     )
     _write_atomic(args.out, lambda p: save(ds, p))
     res = ds["resonance"].sel(T_vert=grid[0])
+    seconds = time.perf_counter() - t0
+    by_scenario = [
+        (
+            str(tr),
+            f"{sr:g}",
+            str(sp),
+            str(ix),
+            float(res.sel(trajectory=tr, stop_ratio=sr, spring=sp, index=ix)),
+        )  # noqa: E501
+        for tr in res["trajectory"].values
+        for sr in res["stop_ratio"].values
+        for sp in res["spring"].values
+        for ix in res["index"].values
+    ]
+    nested: dict[str, Any] = {}
+    for tr, sr, sp, ix, value in by_scenario:
+        nested.setdefault(tr, {}).setdefault(sr, {}).setdefault(sp, {})[ix] = value
+    infeasible = infeasible_summary(ds)
     data = {
         "out": str(args.out),
-        "seconds": time.perf_counter() - t0,
+        "seconds": seconds,
         "grid": grid.tolist(),
-        "resonance_at_fastest": {
-            f"{tr}/{sr:g}/{sp}/{ix}": float(res.sel(trajectory=tr, stop_ratio=sr, spring=sp, index=ix))
-            for tr in res["trajectory"].values
-            for sr in res["stop_ratio"].values
-            for sp in res["spring"].values
-            for ix in res["index"].values
+        "resonance_at_fastest": {"T_vert": float(grid[0]), "spring_minus_EB": nested},
+        "infeasible": [{"balancing": b, "T_n_count": n, "reason": why} for b, n, why in infeasible],
+        "units": {
+            "seconds": "s",
+            "grid": "s",
+            "T_vert": "s",
+            "spring_minus_EB": "% of WB, by trajectory, stop ratio (of T_vert), spring, index",
         },
     }
-    infeasible = infeasible_summary(ds)
-    data["infeasible"] = [{"balancing": b, "T_n_count": n, "reason": why} for b, n, why in infeasible]
-    lines = [f"wrote {args.out}: {len(grid)} x {len(grid)} map in {data['seconds']:.1f} s"]
+    lines = [f"wrote {args.out}: {len(grid)} x {len(grid)} map in {seconds:.1f} s"]
     for label, count, why in infeasible:
         lines.append(f"  {label}: {count} of {len(grid)} T_n infeasible (NaN in the map): {why}")
     lines += [f"  at T_vert = {grid[0]:g} s, spring - EB [% of WB]:"]
-    lines += [f"    {k:24s} {v:8.2f}" for k, v in data["resonance_at_fastest"].items()]
+    lines += [f"    {tr}, stop {sr} T_vert, {sp} {ix:8s} {v:8.2f}" for tr, sr, sp, ix, v in by_scenario]
     _emit(args, data, lines)
     return 0
 
@@ -276,6 +385,7 @@ def _cmd_view(args: argparse.Namespace) -> int:
     try:
         viewer.animate(tr)
         print(f"meshcat viewer: {viewer.url} (Ctrl-C to stop)", flush=True)
+        print("  playback: Open Controls > Animations (play, pause, reset, time, timeScale)", flush=True)
         deadline = None if args.seconds is None else time.monotonic() + args.seconds
         while deadline is None or time.monotonic() < deadline:
             time.sleep(0.2)
@@ -315,8 +425,25 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument(
             "--tn", type=_positive("--tn"), help="natural period T_n of TS/LS [s] (default: T_vert)"
         )
-        p.add_argument("--payload", type=_non_negative("--payload"), help="payload mass m_p [kg]")
+        p.add_argument(
+            "--payload",
+            type=_non_negative("--payload"),
+            help=f"payload m_p [kg] (default: m_p of --params, else the paper's {RobotParams().m_p:g} kg); "
+            "a spring (TS, LS) is tuned with it, so a new payload retunes the spring",
+        )
         p.add_argument("--dt", type=_positive("--dt"), default=1e-3, help="time step [s] (default 1e-3)")
+        p.add_argument(
+            "--centre",
+            nargs=3,
+            type=_finite("--centre"),
+            metavar=("X", "Y", "Z"),
+            help="centre C of the task [m] (default: the paper's C scaled to the robot's reach l1 + l3)",
+        )
+        p.add_argument(
+            "--size",
+            type=_positive("--size"),
+            help="half side d of the square, radius of R [m] (default: the paper's d scaled likewise)",
+        )
 
     rep = add(
         "reproduce",
@@ -329,7 +456,10 @@ def build_parser() -> argparse.ArgumentParser:
     tune = add("tune", "spring parameters for a wanted natural period", _cmd_tune)
     tune.add_argument("--tn", type=_positive("--tn"), required=True, help="natural period T_n [s]")
     tune.add_argument(
-        "--payload", type=_non_negative("--payload"), help="payload mass m_p [kg] (default 0.5)"
+        "--payload",
+        type=_non_negative("--payload"),
+        help=f"payload m_p [kg] the springs are tuned with (default: m_p of --params, else the paper's "
+        f"{RobotParams().m_p:g} kg)",
     )
     tune.add_argument(
         "--spring", choices=("ts", "ls", "both"), default="both", help="which spring (default both)"

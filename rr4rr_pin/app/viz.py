@@ -13,6 +13,9 @@ The meshcat server binds 127.0.0.1 only.
 from __future__ import annotations
 
 import atexit
+import contextlib
+import io
+import math
 from pathlib import Path
 
 import numpy as np
@@ -39,6 +42,18 @@ PATH_NODE = "rr4rr_extras/path"
 SPRING_RADIUS = 0.008  # [m], drawn only
 SPRING_COLOR = 0xD62728
 PATH_COLOR = 0x1F77B4
+GRID_NODE = "rr4rr_extras/grid"
+GRID_COLOR = 0x9A9A9A
+GRID_STEP = 0.1  # [m]
+#: Meshcat's vertical field of view [deg] and the part of it the robot fills [-].
+FOV_DEG, FILL = 75.0, 0.65
+#: Where the camera looks from, relative to the robot (front right, above) [-].
+VIEW_DIRECTION = (1.0, -1.1, 0.75)
+#: Opens meshcat's control panel and its Animations folder (play, pause, time, speed) on load.
+OPEN_CONTROLS_JS = (
+    "window.addEventListener('load', () => { viewer.gui.open(); viewer.gui.__folders['Scene'].close(); "
+    "viewer.animator.folder.open(); });"
+)
 
 
 class RobotViewer:
@@ -57,15 +72,51 @@ class RobotViewer:
         self.spring = spring if isinstance(spring, LinearSpring) else None
         visual = pin.buildGeomFromUrdfString(self.robot.model, self.robot.urdf, pin.GeometryType.VISUAL)
         self.viz = MeshcatVisualizer(self.robot.model, visual, visual)
-        self.viewer = meshcat.Visualizer(zmq_url=zmq_url)
+        with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its URL; self.url tells it
+            self.viewer = meshcat.Visualizer(zmq_url=zmq_url)
         atexit.register(self.close)  # never leave a server behind
         self.viz.initViewer(viewer=self.viewer)
         self.viz.loadViewerModel(rootNodeName=ROOT)
         if self.spring is not None:
             material = mg.MeshLambertMaterial(color=SPRING_COLOR)
             self.viewer[SPRING_NODE].set_object(mg.Cylinder(1.0, SPRING_RADIUS), material)
-        self.look_at(target=(0.55, 0.0, 0.45), eye=(1.9, -1.7, 1.3))
+        self.viewer["/Grid"].set_property("visible", False)  # meshcat's 20 m grid: ours is under the robot
         self.display(np.zeros(4))
+        self.frame(self._robot_points(np.zeros((1, 4))))
+
+    def frame(self, points: ArrayLike) -> None:
+        """Put the camera on ``points`` (N, 3) [m] and a floor grid under them.
+
+        The camera looks from the front right, above, at the centre of the points'
+        bounding box, from the distance at which their bounding sphere fills
+        :data:`FILL` of meshcat's 75 deg vertical field of view; the grid spans
+        the points' footprint (and the base) on the floor z = 0, in steps of
+        :data:`GRID_STEP`.
+        """
+        pts = np.asarray(points, dtype=float)[:, :3]
+        self.look_at(*camera_framing(pts))
+        self._draw_grid(pts.min(axis=0)[:2], pts.max(axis=0)[:2])
+
+    def _draw_grid(self, lo: np.ndarray, hi: np.ndarray) -> None:
+        lo = np.floor(lo / GRID_STEP - 1) * GRID_STEP
+        hi = np.ceil(hi / GRID_STEP + 1) * GRID_STEP
+        xs = np.arange(lo[0], hi[0] + 0.5 * GRID_STEP, GRID_STEP)
+        ys = np.arange(lo[1], hi[1] + 0.5 * GRID_STEP, GRID_STEP)
+        ends = [((x, ys[0]), (x, ys[-1])) for x in xs] + [((xs[0], y), (xs[-1], y)) for y in ys]
+        pts = np.array([[*p, 0.0] for seg in ends for p in seg], dtype=np.float32).T
+        material = mg.LineBasicMaterial(color=GRID_COLOR, linewidth=1)
+        self.viewer[GRID_NODE].set_object(mg.LineSegments(mg.PointsGeometry(pts), material))
+
+    def _robot_points(self, theta: np.ndarray) -> np.ndarray:
+        """Joint and frame origins of the robot at configurations ``theta`` (K, 4), and the base [m]."""
+        model, data = self.robot.model, self.robot.data
+        points = [np.zeros(3)]
+        for row in np.atleast_2d(theta):
+            q = self.robot.tree_state(row)[0]
+            pin.forwardKinematics(model, data, q)
+            pin.updateFramePlacements(model, data)
+            points += [f.translation.copy() for f in data.oMf]
+        return np.array(points)
 
     def look_at(self, target: ArrayLike, eye: ArrayLike) -> None:
         """Point the camera from ``eye`` at ``target`` (world coordinates [m]).
@@ -102,8 +153,14 @@ class RobotViewer:
     def animate(
         self, trajectory: Trajectory, fps: float = 30.0, play: bool = True
     ) -> meshcat.animation.Animation:
-        """Record the task as a meshcat animation at real speed (``fps`` frames per second)."""
+        """Record the task as a meshcat animation at real speed (``fps`` frames per second).
+
+        The camera frames the robot over the whole task. Meshcat's controls
+        (Open Controls > Animations: play, pause, reset, time, speed) play it back.
+        """
         self.draw_path(trajectory.x)
+        every = max(len(trajectory.t) // 12, 1)
+        self.frame(np.vstack((self._robot_points(trajectory.theta[::every]), trajectory.x[:, :3])))
         anim = meshcat.animation.Animation(default_framerate=fps)
         times = np.arange(0.0, trajectory.duration + 1e-12, 1.0 / fps)
         rows = np.minimum(np.searchsorted(trajectory.t, times), len(trajectory.t) - 1)
@@ -125,8 +182,9 @@ class RobotViewer:
         return anim
 
     def static_html(self) -> str:
-        """The scene (and animation, if any) as one self-contained HTML page."""
-        return str(self.viewer.static_html())
+        """The scene (and animation, if any) as one self-contained HTML page, its controls open."""
+        page = str(self.viewer.static_html())
+        return page.replace("</body>", f"<script>{OPEN_CONTROLS_JS}</script></body>", 1)
 
     def close(self) -> None:
         """Stop the meshcat server this viewer started."""
@@ -143,6 +201,22 @@ class RobotViewer:
         assert isinstance(element, PointToPointSpring)
         a, b = element.endpoints(self.robot.model, self.robot.data, q)
         return [(SPRING_NODE, _segment_transform(a[0], b[0]))]
+
+
+def camera_framing(points: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """Camera ``(target, eye)`` [m] that frames points (N, 3) [m].
+
+    The target is the centre of the points' bounding box; the eye lies along
+    :data:`VIEW_DIRECTION` at the distance where the bounding sphere (radius
+    at least 0.1 m) spans :data:`FILL` of the vertical field of view :data:`FOV_DEG`.
+    """
+    pts = np.asarray(points, dtype=float)[:, :3]
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    target = 0.5 * (lo + hi)
+    radius = max(0.5 * float(np.linalg.norm(hi - lo)), 0.1)
+    distance = radius / math.tan(math.radians(0.5 * FOV_DEG) * FILL)
+    direction = np.asarray(VIEW_DIRECTION, dtype=float) / np.linalg.norm(VIEW_DIRECTION)
+    return target, target + distance * direction
 
 
 def _segment_transform(a: np.ndarray, b: np.ndarray) -> np.ndarray:

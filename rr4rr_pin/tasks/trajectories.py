@@ -47,6 +47,22 @@ RADIAL_DIRECTIONS = 12
 REST_TOL = 1e-9
 
 
+def task_frame(params: RobotParams) -> tuple[tuple[float, float, float], float]:
+    """The paper's centre C and half side d of tasks S and R, scaled to a robot: ``(C, d)`` [m].
+
+    The paper's C lies at :data:`CENTRE` for a reach ``l1 + l3`` of 1 m, its
+    vertices a half rise below the mid-stroke height ``l0 - l5`` (so the path
+    swings about it). For another robot, ``x_C`` and ``d`` scale with
+    ``l1 + l3`` and ``z_C`` follows the mid-stroke height; the paper's robot
+    gets exactly :data:`CENTRE` and :data:`SQUARE_HALF_SIDE`.
+    """
+    paper = RobotParams()
+    scale = (params.l1 + params.l3) / (paper.l1 + paper.l3)
+    shift = (params.l0 - params.l5) - (paper.l0 - paper.l5)
+    x, y, z = CENTRE
+    return (x * scale, y * scale, z + shift), SQUARE_HALF_SIDE * scale
+
+
 @dataclass(frozen=True)
 class Move:
     """An elementary movement and the stop after it.
