@@ -133,19 +133,19 @@ def fig12_elastic_moments(
 
 def trajectory_figure(tr: Trajectory, title: str) -> Figure:
     """Figs. 7 and 13: the path in 3-D and plan view, external and internal coordinates versus time."""
-    fig = plt.figure(figsize=(13, 3.8))
-    ax3 = fig.add_subplot(1, 4, 1, projection="3d")
+    fig = plt.figure(figsize=(11, 8))  # 2 x 2: the 3-D panel's labels need room
+    ax3 = fig.add_subplot(2, 2, 1, projection="3d")
     ax3.plot(tr.x[:, 0], tr.x[:, 1], tr.x[:, 2], color="k")
     ax3.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title="path")
-    ax2 = fig.add_subplot(1, 4, 2)
+    ax2 = fig.add_subplot(2, 2, 2)
     ax2.plot(tr.x[:, 0], tr.x[:, 1], color="k")
     ax2.set(xlabel="x [m]", ylabel="y [m]", title="plan view", aspect="equal")
-    axx = fig.add_subplot(1, 4, 3)
+    axx = fig.add_subplot(2, 2, 3)
     for j, name in enumerate(("x [m]", "y [m]", "z [m]")):
         axx.plot(tr.t, tr.x[:, j], label=name)
     axx.set(xlabel="t [s]", ylabel="external coordinates [m]", title="external coordinates")
     axx.legend(fontsize=8)
-    axq = fig.add_subplot(1, 4, 4)
+    axq = fig.add_subplot(2, 2, 4)
     for j in range(4):
         axq.plot(tr.t, np.degrees(tr.theta[:, j]), label=f"$\\theta_{j + 1}$")
     axq.set(xlabel="t [s]", ylabel="joint angles [deg]", title="internal coordinates")
