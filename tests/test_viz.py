@@ -173,3 +173,36 @@ def test_viewer_displays_a_configuration(robot):
         assert viewer.url.startswith("http://127.0.0.1:")
     finally:
         viewer.close()
+
+
+def _magenta_study(robot):
+    import matplotlib.pyplot as plt
+
+    from rr4rr_pin.paper.results import StudyResult, compared
+
+    out = StudyResult()
+    out.entries.append(compared("sec5.k_ls", 799.7))
+    fig = plt.figure(figsize=(8, 3), facecolor=(1.0, 0.0, 1.0))  # a figure of one colour, to measure
+    out.figures["fig05_free_vibration"] = fig
+    return out
+
+
+def test_browser_shows_the_report_figures_at_full_width(tmp_path):
+    """The report's figures span the text column (they were capped at 560 px, half of it)."""
+    from rr4rr_pin.paper.report import reproduce
+
+    page = reproduce(tmp_path / "results", progress=False, studies=[("Natural motion", _magenta_study)])
+    shot = tmp_path / "report.png"
+    flags = [f for f in CHROMIUM_FLAGS if not f.startswith("--window-size")]
+    subprocess.run(
+        [find_chromium(), *flags, "--window-size=1200,2200", f"--user-data-dir={tmp_path / 'p'}",
+         f"--screenshot={shot}", page.as_uri()],
+        capture_output=True,
+        timeout=180,
+    )  # fmt: skip
+    rgb = mpimg.imread(shot)[..., :3]
+    magenta = (rgb[..., 0] > 0.9) & (rgb[..., 1] < 0.1) & (rgb[..., 2] > 0.9)
+    assert magenta.any(), "the figure is not on the page"
+    width = magenta.sum(axis=1).max() / rgb.shape[1]
+    # measured 92 % (the 1100 px column); the old 560 px cap would give 47 %
+    assert width > 0.8, f"the figure spans {width:.0%} of a 1200 px window"
