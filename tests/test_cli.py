@@ -163,6 +163,16 @@ def test_simulate_a_longer_arm_on_a_task_that_fits_it(tmp_path):
     assert run.returncode == 2 and "unreachable" in run.stderr
 
 
+def test_view_writes_a_page_for_a_longer_arm_without_a_server_url(tmp_path):
+    params = tmp_path / "long.toml"
+    params.write_text("[robot]\nl3 = 0.8\n")
+    page = tmp_path / "robot.html"
+    run = rr4rr("view", "--params", str(params), "--html", str(page), "--dt", "0.01")
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == f"wrote {page}"  # no URL of a server that stops at once
+    assert "MeshCat" in page.read_text()
+
+
 def test_simulate_prints_rounded_torques_and_says_when_the_payload_retunes_the_spring():
     run = rr4rr("simulate", "--payload", "1.0")
     assert run.returncode == 0, run.stderr
