@@ -69,6 +69,10 @@ def test_report_has_summary_sections_and_captioned_full_width_figures(paper_run)
     summary = page[page.index("<h2>Summary</h2>") : page.index("<h2 id='s1'>")]
     assert "printed values compared</td><td class='num'>3<" in summary
     assert "unexplained</td><td class='num'>1<" in summary
+    assert (
+        "<code>fig20b.ls_vs_eb_pct</code>: paper -66.6" in summary
+    )  # listed with the reason, or its absence
+    assert "no reason recorded" in summary
     assert page.index("Natural motion (Section 5)</h2>") < page.index(f"{VALIDATION_TITLE}</h2>")
     natural = page[page.index("Natural motion (Section 5)</h2>") : page.index(f"{VALIDATION_TITLE}</h2>")]
     assert "fig05_free_vibration.png" in natural and "validation_energy_drift.png" not in natural

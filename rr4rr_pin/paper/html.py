@@ -82,8 +82,16 @@ def _summary(report: Report) -> str:
         ("unexplained", "outside tolerance, unexplained"),
     ]
     rows = "".join(f"<tr><td>{text}</td><td class='num'>{counts[key]}</td></tr>" for key, text in labels)
+    open_items = "".join(
+        f"<li><code>{html.escape(e.id)}</code>: paper {_fmt(e.paper)}, computed {_fmt(e.computed)} "
+        f"{html.escape(e.unit)}. {html.escape(e.note or 'no reason recorded')}</li>"
+        for e in report.entries
+        if e.status == "unexplained"
+    )
+    listed = f"<p>Unexplained differences:</p><ul>{open_items}</ul>" if open_items else ""
     return (
-        f"<table class='summary'>{rows}</table><p>Tolerance: {POINTS_TOLERANCE:g} point for percentages, "
+        f"<table class='summary'>{rows}</table>{listed}"
+        f"<p>Tolerance: {POINTS_TOLERANCE:g} point for percentages, "
         f"{100 * RELATIVE_TOLERANCE:g} % of the printed value otherwise "
         "(<code>rr4rr_pin.paper.results.tolerance</code>). Every value outside it carries its reason "
         "(an unexplained one says what was checked); the errata below give the evidence.</p>"
