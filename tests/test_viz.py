@@ -100,6 +100,30 @@ def find_chromium():
     pytest.skip(message)
 
 
+def check_framing(rgb):
+    """The robot is drawn, framed near the middle of the 900 x 700 frame, on a grid under it."""
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    green = (g > r + 0.15) & (g > b + 0.1)  # bars L3, L4 (0.20, 0.62, 0.35)
+    orange = (r > 0.7) & (g > 0.35) & (g < 0.7) & (b < 0.3)  # end effector L6
+    red = (r > 0.55) & (g < 0.3) & (b < 0.3)  # the coil spring
+    assert green.sum() > 500, f"only {green.sum()} green pixels: the robot is not drawn"
+    assert orange.sum() > 10 and red.sum() > 30
+    assert rgb.std() > 0.05  # not a blank canvas
+    # framing: the robot's coloured parts span a good part of the 900 x 700 frame, near its middle
+    # (measured: 16 % of the width, 32 % of the height, centre at (0.60, 0.41))
+    h, w = r.shape
+    ys, xs = np.nonzero(green | orange | red)
+    assert (xs.max() - xs.min()) / w > 0.12 and (ys.max() - ys.min()) / h > 0.25
+    assert 0.25 < (xs.max() + xs.min()) / 2 / w < 0.75 and 0.25 < (ys.max() + ys.min()) / 2 / h < 0.75
+    # the floor grid (light grey lines) lies under the robot, none above it; the right 30 % of the
+    # frame holds meshcat's control panel and is left out (measured: 921 grid pixels below, 0 above;
+    # the view before the fix, docs/gallery/viewer.png of 1402ac0: 2 below, 4053 above)
+    grey = (np.abs(r - g) < 0.06) & (np.abs(g - b) < 0.06) & (r > 0.45) & (r < 0.8)
+    grey[:, int(0.7 * w) :] = False
+    assert grey[ys.max() :].sum() > 400, "no floor grid under the robot"
+    assert grey[: ys.min() - 10].sum() < 20, "grid lines above the robot"
+
+
 def test_browser_draws_the_robot(html_file, tmp_path):
     """Headless Chromium renders the static page; the robot's colours are on the screenshot."""
     shot = tmp_path / "shot.png"
@@ -117,26 +141,9 @@ def test_browser_draws_the_robot(html_file, tmp_path):
     )
     assert shot.exists(), run.stderr[-2000:]
     rgb = mpimg.imread(shot)[..., :3]
-    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
-    green = (g > r + 0.15) & (g > b + 0.1)  # bars L3, L4 (0.20, 0.62, 0.35)
-    orange = (r > 0.7) & (g > 0.35) & (g < 0.7) & (b < 0.3)  # end effector L6
-    red = (r > 0.55) & (g < 0.3) & (b < 0.3)  # the coil spring
-    assert green.sum() > 500, f"only {green.sum()} green pixels: the robot is not drawn"
-    assert orange.sum() > 10 and red.sum() > 30
-    assert rgb.std() > 0.05  # not a blank canvas
-    # framing: the robot's coloured parts span a good part of the 900 x 700 frame, near its middle
-    # (measured: 16 % of the width, 32 % of the height, centre at (0.60, 0.41))
-    h, w = r.shape
-    ys, xs = np.nonzero(green | orange | red)
-    assert (xs.max() - xs.min()) / w > 0.12 and (ys.max() - ys.min()) / h > 0.25
-    assert 0.25 < (xs.max() + xs.min()) / 2 / w < 0.75 and 0.25 < (ys.max() + ys.min()) / 2 / h < 0.75
-    # the floor grid (light grey lines) lies under the robot, none above it; the right 30 % of the
-    # frame holds meshcat's control panel and is left out (measured: 921 grid pixels below, 0 above)
-    grey = (np.abs(r - g) < 0.06) & (np.abs(g - b) < 0.06) & (r > 0.45) & (r < 0.8)
-    grey[:, int(0.7 * w) :] = False
-    assert grey[ys.max() :].sum() > 400, "no floor grid under the robot"
-    assert grey[: ys.min() - 10].sum() < 20, "grid lines above the robot"
+    check_framing(rgb)
     # the playback controls are open: meshcat's dark panel fills the top right (measured 39 %)
+    h, w = rgb.shape[:2]
     dark = rgb.max(axis=-1) < 0.12
     assert dark[: h // 2, w // 2 :].mean() > 0.2, "the animation controls are not shown"
 
@@ -163,6 +170,29 @@ def test_live_viewer_serves_on_localhost():
             assert run.wait(timeout=20) == 0
         finally:
             run.kill()
+
+
+def screenshot(url, path, window="900,700"):
+    flags = [f for f in CHROMIUM_FLAGS if not f.startswith("--window-size")]
+    run = subprocess.run(
+        [find_chromium(), *flags, f"--window-size={window}", f"--user-data-dir={path.parent / 'profile'}",
+         f"--screenshot={path}", url],
+        capture_output=True,
+        text=True,
+        timeout=180,
+    )  # fmt: skip
+    assert path.exists(), run.stderr[-2000:]
+    return mpimg.imread(path)[..., :3]
+
+
+def test_browser_sees_the_live_viewer_framed(robot, tmp_path):
+    """The served viewer (websocket scene) frames the robot as the static page does."""
+    viewer = RobotViewer(robot, LinearSpring.tuned(robot.params, 1.0))
+    try:
+        viewer.animate(sample(robot.params, square_task(1.0), dt=1e-2), play=False)
+        check_framing(screenshot(viewer.url, tmp_path / "live.png"))
+    finally:
+        viewer.close()
 
 
 def test_viewer_displays_a_configuration(robot):
