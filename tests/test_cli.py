@@ -24,23 +24,37 @@ def reproduced(tmp_path_factory):
 
 
 def test_reproduce_writes_report_json_and_figures(reproduced):
-    entries = json.loads((reproduced / "results.json").read_text())
-    assert isinstance(entries, list)
-    for e in entries:
-        assert set(e) >= {"id", "quantity", "unit", "paper", "computed", "rel_diff"}
-    ids = {e["id"] for e in entries}
+    data = json.loads((reproduced / "results.json").read_text())
+    assert set(data) >= {"version", "date", "parameters", "summary", "entries"}
+    for e in data["entries"]:
+        assert set(e) >= {
+            "id",
+            "quantity",
+            "unit",
+            "paper",
+            "computed",
+            "rel_diff",
+            "tolerance",
+            "ok",
+            "status",
+        }
+    ids = {e["id"] for e in data["entries"]}
     assert "sec6.theta3C_deg" in ids
     assert "<table>" in (reproduced / "report.html").read_text()
     pngs = list(reproduced.glob("*.png"))
     assert len(pngs) >= 2
     for png in pngs:
-        data = png.read_bytes()
-        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000  # a real picture, not an empty canvas
+        raw = png.read_bytes()
+        assert raw[:8] == b"\x89PNG\r\n\x1a\n" and len(raw) > 10_000  # a real picture, not an empty canvas
 
 
-def test_help_on_every_command():
-    assert rr4rr("--help").returncode == 0
-    assert "--out" in rr4rr("reproduce", "--help").stdout
+def test_every_value_outside_tolerance_has_its_reason(reproduced):
+    data = json.loads((reproduced / "results.json").read_text())
+    off = [e for e in data["entries"] if e["ok"] is False]
+    assert off and all(e["note"] for e in off), [e["id"] for e in off if not e["note"]]
+    counts = data["summary"]
+    assert counts["compared"] == counts["ok"] + counts["explained"] + counts["unexplained"]
+    assert counts["ok"] + len(off) == counts["compared"]
 
 
 def test_unwritable_output_is_a_user_error(tmp_path):
@@ -55,7 +69,7 @@ def test_unwritable_output_is_a_user_error(tmp_path):
 def test_reproduce_covers_every_printed_number(reproduced):
     from rr4rr_pin.paper.values import PAPER
 
-    entries = {e["id"]: e for e in json.loads((reproduced / "results.json").read_text())}
+    entries = {e["id"]: e for e in json.loads((reproduced / "results.json").read_text())["entries"]}
     missing = sorted(set(PAPER) - set(entries))
     assert not missing, f"printed values without a computed entry: {missing}"
     for key, printed in PAPER.items():
@@ -79,6 +93,8 @@ def test_tune_prints_the_section10_springs():
     assert data["ls"]["k_ls"] == pytest.approx(1081.4, abs=0.05)
     assert data["ls"]["l_und"] == pytest.approx(0.2880, abs=5e-5)
     assert data["ls"]["T_n0"] == pytest.approx(0.9340, abs=5e-5)
+    assert data["ls"]["attachment"]["S4"]["x"] == 0.35 and "L4" in data["ls"]["attachment"]["S4"]["frame"]
+    assert data["units"]["k_ls"] == "N/m" and data["ts"]["T_n_check"] == pytest.approx(1.0, abs=1e-9)
     text = rr4rr("tune", "--tn", "1.0", "--spring", "ls")
     assert "k_ls" in text.stdout and "k_ts" not in text.stdout
 
@@ -103,14 +119,66 @@ def test_simulate_prints_indexes_and_writes_csv(tmp_path):
     )
     assert run.returncode == 0, run.stderr
     data = json.loads(run.stdout)
-    assert data["cycle_s"] == pytest.approx(12 * (1.6 + 0.16), abs=1e-9)
-    assert data["ice"] > 0 and data["tau3_max"] == pytest.approx(data["tau_peak"][2], abs=1e-12)
+    assert data["task"]["cycle"] == pytest.approx(12 * (1.6 + 0.16), abs=1e-9)
+    indexes = data["indexes"]
+    assert indexes["ICE"] > 0 and indexes["tau3_max"] == pytest.approx(
+        data["peaks"]["tau"]["tau3"], abs=1e-12
+    )
+    assert data["units"]["ICE"] == "N^2 m^2 s" and data["balancing"] == {
+        "label": "TS",
+        "T_n": 0.9,
+        "tuned_with_payload": 0.5,
+    }
     import numpy as np
+    from scipy.interpolate import CubicSpline
 
     table = np.loadtxt(csv, delimiter=",", skiprows=1)
     header = csv.read_text().splitlines()[0].split(",")
-    assert header[0] == "t_s" and "tau3_Nm" in header and table.shape == (data["samples"], len(header))
-    assert np.abs(np.abs(table[:, header.index("tau3_Nm")]).max() - data["tau3_max"]) < 1e-9
+    assert header[:4] == ["t_s", "phase", "moving", "left_limit"] and "tau3_Nm" in header
+    assert table.shape == (data["task"]["samples"], len(header))
+    assert np.abs(np.abs(table[:, header.index("tau3_Nm")]).max() - indexes["tau3_max"]) < 1e-9
+    col = {name: table[:, i] for i, name in enumerate(header)}
+    right = col["left_limit"] == 0
+    assert np.all(np.diff(col["t_s"][right]) > 0)  # strictly increasing once the left limits are filtered
+    assert (~right).sum() == 12 * 3 - 1  # 24 moves and 12 stops: 36 segments, 35 inner boundaries twice
+    CubicSpline(col["t_s"][right], col["tau3_Nm"][right])  # refuses repeated times
+    assert set(col["phase"]) == set(range(24)) and set(col["moving"]) == {0.0, 1.0}
+    assert np.all(col["moving"][col["t_s"] < 1.6 - 1e-9] == 1)  # the first move lasts T_vert = 0.8 s, twice
+
+
+def test_simulate_a_longer_arm_on_a_task_that_fits_it(tmp_path):
+    params = tmp_path / "long.toml"
+    params.write_text("[robot]\nl3 = 0.8\n")
+    run = rr4rr("simulate", "--params", str(params), "--balancing", "EB", "--json")
+    assert run.returncode == 0, run.stderr  # the paper's C is out of reach: the task is scaled to the arm
+    task = json.loads(run.stdout)["task"]
+    assert task["centre"] == pytest.approx([0.707 * 1.3, 0.0, 0.3], abs=1e-12) and task[
+        "size"
+    ] == pytest.approx(0.26)
+    run = rr4rr(
+        "simulate", "--params", str(params), "--centre", "0.9", "0.1", "0.3", "--size", "0.1", "--json"
+    )
+    assert json.loads(run.stdout)["task"]["centre"] == [0.9, 0.1, 0.3]
+    run = rr4rr("simulate", "--params", str(params), "--centre", "0.707", "0", "0.3", "--size", "0.2")
+    assert run.returncode == 2 and "unreachable" in run.stderr
+
+
+def test_view_writes_a_page_for_a_longer_arm_without_a_server_url(tmp_path):
+    params = tmp_path / "long.toml"
+    params.write_text("[robot]\nl3 = 0.8\n")
+    page = tmp_path / "robot.html"
+    run = rr4rr("view", "--params", str(params), "--html", str(page), "--dt", "0.01")
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == f"wrote {page}"  # no URL of a server that stops at once
+    assert "MeshCat" in page.read_text()
+
+
+def test_simulate_prints_rounded_torques_and_says_when_the_payload_retunes_the_spring():
+    run = rr4rr("simulate", "--payload", "1.0")
+    assert run.returncode == 0, run.stderr
+    assert "tau4 0 N m" in run.stdout and "e-20" not in run.stdout  # tau4 has no load: rounding noise
+    assert "tuned for T_n with the payload m_p = 1 kg (--payload retunes it)" in run.stdout
+    assert "retunes" not in rr4rr("simulate").stdout
 
 
 def test_map_writes_netcdf(tmp_path):
@@ -121,7 +189,11 @@ def test_map_writes_netcdf(tmp_path):
 
     ds = load(out)
     assert list(ds["T_n"].values) == [0.4, 1.0, 1.6, 2.2] and list(ds["trajectory"].values) == ["S"]
-    assert json.loads(run.stdout)["out"] == str(out)
+    data = json.loads(run.stdout)
+    assert data["out"] == str(out)
+    fastest = data["resonance_at_fastest"]
+    assert fastest["T_vert"] == 0.4 and set(fastest["spring_minus_EB"]["S"]["0"]) == {"TS", "LS"}
+    assert set(fastest["spring_minus_EB"]["S"]["0"]["LS"]) == {"ICE", "tau3_max"}
 
 
 def test_map_reports_infeasible_cells_and_keeps_the_rest(tmp_path):
@@ -198,6 +270,8 @@ def test_bad_params_file_names_the_field(tmp_path):
 
 
 def test_every_command_has_help():
+    assert rr4rr("--help").returncode == 0
+    assert "--out" in rr4rr("reproduce", "--help").stdout
     for command in ("reproduce", "tune", "simulate", "map", "view"):
         run = rr4rr(command, "--help")
         assert run.returncode == 0 and "--params" in run.stdout

@@ -1,5 +1,6 @@
 """The meshcat viewer: static HTML, the spring geometry, a real headless browser, the live server."""
 
+import os
 import re
 import shutil
 import signal
@@ -13,7 +14,15 @@ import numpy as np
 import pytest
 
 from rr4rr_pin import LinearSpring, sample, square_task
-from rr4rr_pin.app.viz import RobotViewer, _segment_transform, write_html
+from rr4rr_pin.app.viz import (
+    FILL,
+    FOV_DEG,
+    OPEN_CONTROLS_JS,
+    RobotViewer,
+    _segment_transform,
+    camera_framing,
+    write_html,
+)
 
 CHROMIUM_FLAGS = [
     "--headless",
@@ -45,6 +54,22 @@ def test_static_html_is_self_contained(html_file):
     assert "animation" in text.lower()
 
 
+def test_static_html_opens_the_playback_controls_and_prints_nothing(robot, tmp_path, capsys):
+    write_html(tmp_path / "a.html", sample(robot.params, square_task(1.0), dt=1e-2), robot)
+    assert OPEN_CONTROLS_JS in (tmp_path / "a.html").read_text()
+    assert capsys.readouterr().out == ""  # no server URL for a page that needs no server
+
+
+def test_camera_frames_the_points():
+    pts = np.array([[0.0, 0.0, 0.0], [1.0, 0.4, 0.9], [0.2, -0.4, 0.1]])
+    target, eye = camera_framing(pts)
+    assert np.allclose(target, [0.5, 0.0, 0.45], atol=1e-15)
+    radius = 0.5 * np.linalg.norm([1.0, 0.8, 0.9])
+    half_angle = np.arctan(radius / np.linalg.norm(eye - target))
+    assert np.degrees(half_angle) == pytest.approx(FILL * FOV_DEG / 2, rel=1e-12)  # an identity
+    assert eye[2] > target[2]  # from above: the floor is seen under the robot
+
+
 def test_spring_cylinder_spans_the_attachment_points():
     a, b = np.array([0.1, 0.2, 0.3]), np.array([0.4, -0.1, 0.9])
     t = _segment_transform(a, b)
@@ -54,11 +79,49 @@ def test_spring_cylinder_spans_the_attachment_points():
     assert np.allclose(r.T @ r, np.eye(3), atol=1e-12)
 
 
+#: What enables the browser test on a machine without Chromium (README, "Set-up").
+CHROMIUM_HINT = "apt-get install chromium (or set RR4RR_CHROMIUM=/path/to/chromium)"
+
+
 def find_chromium():
-    for name in ("chromium", "chromium-browser", "google-chrome"):
+    """The headless browser: $RR4RR_CHROMIUM, else chromium on the PATH.
+
+    CI (env CI=true) installs Chromium (.ci/run), so there a missing browser fails the test;
+    elsewhere the test is reported as skipped with the command that enables it.
+    """
+    explicit = os.environ.get("RR4RR_CHROMIUM")
+    candidates = [explicit] if explicit else ["chromium", "chromium-browser", "google-chrome"]
+    for name in candidates:
         if shutil.which(name):
             return shutil.which(name)
-    pytest.fail("headless Chromium is needed for the browser test: apt-get install chromium (see .ci/run)")
+    message = f"headless Chromium is needed for the browser test: {CHROMIUM_HINT}"
+    if os.environ.get("CI", "").lower() in ("1", "true", "yes"):
+        pytest.fail(message)
+    pytest.skip(message)
+
+
+def check_framing(rgb):
+    """The robot is drawn, framed near the middle of the 900 x 700 frame, on a grid under it."""
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    green = (g > r + 0.15) & (g > b + 0.1)  # bars L3, L4 (0.20, 0.62, 0.35)
+    orange = (r > 0.7) & (g > 0.35) & (g < 0.7) & (b < 0.3)  # end effector L6
+    red = (r > 0.55) & (g < 0.3) & (b < 0.3)  # the coil spring
+    assert green.sum() > 500, f"only {green.sum()} green pixels: the robot is not drawn"
+    assert orange.sum() > 10 and red.sum() > 30
+    assert rgb.std() > 0.05  # not a blank canvas
+    # framing: the robot's coloured parts span a good part of the 900 x 700 frame, near its middle
+    # (measured: 16 % of the width, 32 % of the height, centre at (0.60, 0.41))
+    h, w = r.shape
+    ys, xs = np.nonzero(green | orange | red)
+    assert (xs.max() - xs.min()) / w > 0.12 and (ys.max() - ys.min()) / h > 0.25
+    assert 0.25 < (xs.max() + xs.min()) / 2 / w < 0.75 and 0.25 < (ys.max() + ys.min()) / 2 / h < 0.75
+    # the floor grid (light grey lines) lies under the robot, none above it; the right 30 % of the
+    # frame holds meshcat's control panel and is left out (measured: 921 grid pixels below, 0 above;
+    # the view before the fix, docs/gallery/viewer.png of 1402ac0: 2 below, 4053 above)
+    grey = (np.abs(r - g) < 0.06) & (np.abs(g - b) < 0.06) & (r > 0.45) & (r < 0.8)
+    grey[:, int(0.7 * w) :] = False
+    assert grey[ys.max() :].sum() > 400, "no floor grid under the robot"
+    assert grey[: ys.min() - 10].sum() < 20, "grid lines above the robot"
 
 
 def test_browser_draws_the_robot(html_file, tmp_path):
@@ -78,13 +141,11 @@ def test_browser_draws_the_robot(html_file, tmp_path):
     )
     assert shot.exists(), run.stderr[-2000:]
     rgb = mpimg.imread(shot)[..., :3]
-    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
-    green = (g > r + 0.15) & (g > b + 0.1)  # bars L3, L4 (0.20, 0.62, 0.35)
-    orange = (r > 0.7) & (g > 0.35) & (g < 0.7) & (b < 0.3)  # end effector L6
-    red = (r > 0.55) & (g < 0.3) & (b < 0.3)  # the coil spring
-    assert green.sum() > 500, f"only {green.sum()} green pixels: the robot is not drawn"
-    assert orange.sum() > 10 and red.sum() > 30
-    assert rgb.std() > 0.05  # not a blank canvas
+    check_framing(rgb)
+    # the playback controls are open: meshcat's dark panel fills the top right (measured 39 %)
+    h, w = rgb.shape[:2]
+    dark = rgb.max(axis=-1) < 0.12
+    assert dark[: h // 2, w // 2 :].mean() > 0.2, "the animation controls are not shown"
 
 
 def test_live_viewer_serves_on_localhost():
@@ -111,6 +172,29 @@ def test_live_viewer_serves_on_localhost():
             run.kill()
 
 
+def screenshot(url, path, window="900,700"):
+    flags = [f for f in CHROMIUM_FLAGS if not f.startswith("--window-size")]
+    run = subprocess.run(
+        [find_chromium(), *flags, f"--window-size={window}", f"--user-data-dir={path.parent / 'profile'}",
+         f"--screenshot={path}", url],
+        capture_output=True,
+        text=True,
+        timeout=180,
+    )  # fmt: skip
+    assert path.exists(), run.stderr[-2000:]
+    return mpimg.imread(path)[..., :3]
+
+
+def test_browser_sees_the_live_viewer_framed(robot, tmp_path):
+    """The served viewer (websocket scene) frames the robot as the static page does."""
+    viewer = RobotViewer(robot, LinearSpring.tuned(robot.params, 1.0))
+    try:
+        viewer.animate(sample(robot.params, square_task(1.0), dt=1e-2), play=False)
+        check_framing(screenshot(viewer.url, tmp_path / "live.png"))
+    finally:
+        viewer.close()
+
+
 def test_viewer_displays_a_configuration(robot):
     viewer = RobotViewer(robot, LinearSpring.tuned(robot.params, 1.0))
     try:
@@ -119,3 +203,36 @@ def test_viewer_displays_a_configuration(robot):
         assert viewer.url.startswith("http://127.0.0.1:")
     finally:
         viewer.close()
+
+
+def _magenta_study(robot):
+    import matplotlib.pyplot as plt
+
+    from rr4rr_pin.paper.results import StudyResult, compared
+
+    out = StudyResult()
+    out.entries.append(compared("sec5.k_ls", 799.7))
+    fig = plt.figure(figsize=(8, 3), facecolor=(1.0, 0.0, 1.0))  # a figure of one colour, to measure
+    out.figures["fig05_free_vibration"] = fig
+    return out
+
+
+def test_browser_shows_the_report_figures_at_full_width(tmp_path):
+    """The report's figures span the text column (they were capped at 560 px, half of it)."""
+    from rr4rr_pin.paper.report import reproduce
+
+    page = reproduce(tmp_path / "results", progress=False, studies=[("Natural motion", _magenta_study)])
+    shot = tmp_path / "report.png"
+    flags = [f for f in CHROMIUM_FLAGS if not f.startswith("--window-size")]
+    subprocess.run(
+        [find_chromium(), *flags, "--window-size=1200,2200", f"--user-data-dir={tmp_path / 'p'}",
+         f"--screenshot={shot}", page.as_uri()],
+        capture_output=True,
+        timeout=180,
+    )  # fmt: skip
+    rgb = mpimg.imread(shot)[..., :3]
+    magenta = (rgb[..., 0] > 0.9) & (rgb[..., 1] < 0.1) & (rgb[..., 2] > 0.9)
+    assert magenta.any(), "the figure is not on the page"
+    width = magenta.sum(axis=1).max() / rgb.shape[1]
+    # measured 92 % (the 1100 px column); the old 560 px cap would give 47 %
+    assert width > 0.8, f"the figure spans {width:.0%} of a 1200 px window"
