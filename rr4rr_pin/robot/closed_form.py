@@ -21,6 +21,8 @@ equations (4) give the actuator torques
         + (k_{T5} - k_{T6}) s_3 c_3 w^2 \\
     \tau_4 &= k_{T3} (\ddot\theta_1 + \ddot\theta_2 + \ddot\theta_4)
 
+plus ``armature_i * theta_i_dd``, the reflected rotor inertia of each drive
+(zero in the paper; ``I_eq = k_T4 + armature_3``),
 i.e. Eqs. (29), (30), (24)/(28) and (31), with the typo of the printed
 Eq. (29) corrected (see ``docs/errata.md``). ``tau_3el`` is the elastic torque
 of the balancing device, a function of ``theta3`` only (zero without
@@ -45,7 +47,9 @@ class DynamicConstants:
     Attributes:
         kT1 .. kT6: inertia constants [kg m^2]; ``kT7`` [kg m^2] too.
         m_eq: equivalent mass of the four-bar, Eq. (21) [kg].
-        I_eq: equivalent inertia of the four-bar, ``I_eq = k_T4`` [kg m^2].
+        I_eq: equivalent inertia of the four-bar, ``I_eq = k_T4 + J_r3`` [kg m^2].
+        J_r3: reflected rotor inertia of the J3 drive, ``params.armature[2]`` [kg m^2]
+            (zero in the paper).
 
     """
 
@@ -57,11 +61,12 @@ class DynamicConstants:
     kT6: float
     kT7: float
     m_eq: float
+    J_r3: float = 0.0
 
     @property
     def I_eq(self) -> float:  # noqa: N802 - the paper's symbol
-        """Equivalent inertia of the four-bar with J1, J2 still, ``k_T4`` [kg m^2]."""
-        return self.kT4
+        """Equivalent inertia of the four-bar with J1, J2 still, ``k_T4 + J_r3`` [kg m^2]."""
+        return self.kT4 + self.J_r3
 
 
 def constants(params: RobotParams) -> DynamicConstants:
@@ -89,6 +94,7 @@ def constants(params: RobotParams) -> DynamicConstants:
         kT6=p.IP3xx + p.IP4xx,
         kT7=2.0 * p.l1 * (p.m3 * p.lG3 + p.m4 * p.lG4 + m56 * p.l3),
         m_eq=m56 + (p.m3 * p.lG3 + p.m4 * p.lG4) / p.l3,
+        J_r3=p.armature[2],
     )
 
 
@@ -161,6 +167,9 @@ def torques(
         + (k.kT5 - k.kT6) * s3 * c3 * w**2
     )
     tau[:, 3] = k.kT3 * (a1 + a2 + a4)
+    rotor = np.asarray(params.armature)
+    rotor[2] = 0.0  # J3's rotor is in I_eq
+    tau += qdds * rotor
     return unbatch(tau, single)
 
 

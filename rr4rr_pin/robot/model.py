@@ -12,7 +12,8 @@ always runs the general per-sample solve.
 
 A balancing device enters the Pinocchio path as force elements attached to
 the frames of this model (:meth:`Robot.balancing_elements`): the same numbers
-the closed form reads, from the device alone.
+the closed form reads, from the device alone. The drives' reflected rotor
+inertias (``params.armature``) are Pinocchio's ``model.armature`` of J1..J4.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ from ..chain.forces import ForceElement
 from ..samples import unbatch
 from . import kinematics
 from .params import RobotParams
-from .urdf import EE_FRAME, loop_description, urdf_text
+from .urdf import ACTUATED_JOINTS, EE_FRAME, loop_description, urdf_text
 
 if TYPE_CHECKING:  # the devices import the robot's frames, not the reverse
     from ..balancing.base import Balancing
@@ -50,6 +51,8 @@ class Robot(ClosedChain):
         self.params = params if params is not None else RobotParams()
         self.urdf = urdf_text(self.params)
         model = pin.buildModelFromXML(self.urdf)
+        for name, rotor in zip(ACTUATED_JOINTS, self.params.armature, strict=True):
+            model.armature[model.joints[model.getJointId(name)].idx_v] = rotor  # reflected rotor inertia
         super().__init__(model, loop_description(), gravity=(0.0, 0.0, -self.params.g))
         self.ee_frame = self.model.getFrameId(EE_FRAME)
         self._payload_variants: dict[float, Robot] = {self.params.m_p: self}

@@ -22,7 +22,12 @@ Symbols (Fig. 2 and Fig. 4 of the paper):
 * ``g``: gravitational acceleration [m/s^2], along -z; the Pinocchio model
   reads it (``model.gravity``) as the closed form does;
 * ``theta*_range``: joint ranges [rad] (Section 3); the paper gives none for
-  J4, and the default lets any end-effector orientation be reached.
+  J4, and the default lets any end-effector orientation be reached;
+* ``armature``: reflected rotor inertia ``n^2 J_m`` of the drive of J1..J4
+  about its joint axis [kg m^2] (Pinocchio's ``model.armature``); zero, the
+  paper's rigid-body model, unless a drive puts it there
+  (:func:`rr4rr_pin.drives.with_drives` derives it from the drives, its one
+  owner). It adds to ``I_eq`` (so to the natural period and the tuning).
 
 Which fields are independent. Every field is an independent number to the
 equations of motion: the model uses them as given, as a CAD export gives
@@ -104,12 +109,15 @@ class RobotParams:
     theta2_range: tuple[float, float] = (-145.0 * _DEG, 145.0 * _DEG)
     theta3_range: tuple[float, float] = (-35.0 * _DEG, 35.0 * _DEG)
     theta4_range: tuple[float, float] = (-2.0 * math.pi, 2.0 * math.pi)
+    armature: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
             if f.name in _RANGES:
                 _check_range(f.name, value)
+            elif f.name == "armature":
+                _check_armature(value)
             elif not _is_finite_number(value):
                 raise ParameterError(f"{f.name} must be a finite number, got {value!r}")
         for name in _LENGTHS + _MASSES + _INERTIAS:
@@ -171,7 +179,7 @@ class RobotParams:
     def to_dict(self) -> dict[str, Any]:
         """All fields as a plain dict (ranges as lists), e.g. for JSON."""
         out = dataclasses.asdict(self)
-        for name in _RANGES:
+        for name in (*_RANGES, "armature"):
             out[name] = list(out[name])
         return out
 
@@ -179,7 +187,7 @@ class RobotParams:
     def from_dict(cls, data: dict[str, Any]) -> RobotParams:
         """Build from a dict such as :meth:`to_dict` gives; unknown keys are an error."""
         data = dict(data)
-        for name in _RANGES:
+        for name in (*_RANGES, "armature"):
             if name in data:
                 data[name] = tuple(data[name])
         return cls().replace(**data)
@@ -199,4 +207,12 @@ def _check_range(name: str, value: Any) -> None:
     if not ok:
         raise ParameterError(
             f"{name} must be a (low, high) pair of finite angles with low < high [rad], got {value!r}"
+        )
+
+
+def _check_armature(value: Any) -> None:
+    ok = isinstance(value, tuple) and len(value) == 4 and all(_is_finite_number(v) and v >= 0 for v in value)
+    if not ok:
+        raise ParameterError(
+            f"armature must be 4 finite reflected rotor inertias >= 0 kg m^2 (J1..J4), got {value!r}"
         )

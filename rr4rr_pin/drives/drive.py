@@ -1,0 +1,99 @@
+r"""A drive: a motor, a gear (ratio and efficiency) and the joint's friction.
+
+The motor turns :math:`n` times faster than the joint, :math:`\omega_m = n\dot q`
+(:math:`n = 1`: direct drive). The torque the gear must deliver to the joint
+is the joint torque of the links (the robot's inverse dynamics) plus the
+joint friction. The gear transmits it with efficiency :math:`\eta_g` in the
+direction of the power flow, and the rotor adds its own inertia on the motor
+side:
+
+.. math::
+
+    \tau_L = \tau_{links} + \tau_f(\dot q), \qquad
+    \tau_m = J_m n \ddot q + \begin{cases}
+        \tau_L / (n\eta_g) & \tau_L \dot q \ge 0 \ \text{(motoring)} \\
+        \tau_L\,\eta_g / n & \tau_L \dot q < 0 \ \text{(back-driven)}
+    \end{cases}
+
+The rotor inertia reflected to the joint, :math:`J_r = n^2 J_m`, enters the
+robot's dynamics as Pinocchio's armature (:func:`rr4rr_pin.drives.with_drives`)
+so that the natural period and the spring tuning see it; the joint torque of
+such a robot is :math:`\tau_j = \tau_{links} + J_r\ddot q`, from which
+:meth:`Drive.motor_torque` takes the rotor's part back to the motor side.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ._checks import check_number
+from .friction import Friction
+from .motor import Motor
+
+
+@dataclass(frozen=True)
+class Drive:
+    """The drive of one joint.
+
+    Attributes:
+        motor: the motor.
+        gear_ratio: ``n = omega_m / q_dot`` (1 = direct drive).
+        gear_efficiency: ``eta_g`` in (0, 1] (1 for a direct drive).
+        friction: the joint friction (at the joint side).
+
+    Raises:
+        ParameterError: a gear ratio that is not > 0, or an efficiency outside (0, 1].
+
+    """
+
+    motor: Motor
+    gear_ratio: float = 1.0
+    gear_efficiency: float = 1.0
+    friction: Friction = field(default_factory=Friction)
+
+    def __post_init__(self) -> None:
+        check_number("gear_ratio", self.gear_ratio)
+        check_number("gear_efficiency", self.gear_efficiency, high=1.0)
+
+    @property
+    def reflected_inertia(self) -> float:
+        """Rotor inertia seen at the joint, ``J_r = n^2 J_m`` [kg m^2] (the robot's armature)."""
+        return self.gear_ratio**2 * self.motor.J_m
+
+    def motor_speed(self, q_dot: ArrayLike) -> np.ndarray:
+        """Motor speed ``omega_m = n q_dot`` [rad/s] of joint speeds [rad/s]."""
+        return self.gear_ratio * np.asarray(q_dot, dtype=float)
+
+    def load_torque(self, tau_joint: ArrayLike, q_dot: ArrayLike, q_ddot: ArrayLike) -> np.ndarray:
+        """Torque the gear delivers to the joint, ``tau_L = tau_j - J_r q_ddot + tau_f`` [N m].
+
+        Args:
+            tau_joint: joint torque of the robot with this drive's rotor (armature) [N m].
+            q_dot: joint speed [rad/s].
+            q_ddot: joint acceleration [rad/s^2].
+
+        """
+        qd = np.asarray(q_dot, dtype=float)
+        rotor = self.reflected_inertia * np.asarray(q_ddot, dtype=float)
+        return np.asarray(tau_joint, dtype=float) - rotor + self.friction.torque(qd)
+
+    def motor_torque(self, tau_joint: ArrayLike, q_dot: ArrayLike, q_ddot: ArrayLike) -> np.ndarray:
+        """Motor torque ``tau_m`` [N m] (module docstring); arguments as :meth:`load_torque`."""
+        qd = np.asarray(q_dot, dtype=float)
+        load = self.load_torque(tau_joint, qd, q_ddot)
+        n, eta = self.gear_ratio, self.gear_efficiency
+        through = np.where(load * qd >= 0.0, load / (n * eta), load * eta / n)
+        return self.motor.J_m * n * np.asarray(q_ddot, dtype=float) + through
+
+    def with_motor(self, motor: Motor) -> Drive:
+        """The same gear and friction with another motor."""
+        return dataclasses.replace(self, motor=motor)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The drive as plain data (for JSON)."""
+        return dataclasses.asdict(self)

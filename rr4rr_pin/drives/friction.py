@@ -1,0 +1,50 @@
+r"""Joint friction: Coulomb, viscous and (optionally) Stribeck.
+
+.. math::
+
+    \tau_f(\dot q) = \left(F_c + F_s e^{-(\dot q / v_s)^2}\right)\operatorname{sign}(\dot q)
+        + b\,\dot q
+
+at the joint [N m]. At rest (:math:`\dot q = 0`) the friction torque is
+taken as zero: static friction holding a load costs no power, and the model
+adds nothing to a holding torque (an assumption on the safe side for energy,
+not for holding).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ._checks import check_number
+
+
+@dataclass(frozen=True)
+class Friction:
+    """Friction of a joint, at the joint side of the gear.
+
+    Attributes:
+        coulomb: Coulomb torque ``F_c`` [N m].
+        viscous: viscous coefficient ``b`` [N m s/rad].
+        stribeck: Stribeck excess of the breakaway torque over ``F_c``, ``F_s`` [N m].
+        stribeck_speed: Stribeck speed ``v_s`` [rad/s].
+
+    """
+
+    coulomb: float = 0.0
+    viscous: float = 0.0
+    stribeck: float = 0.0
+    stribeck_speed: float = 0.1
+
+    def __post_init__(self) -> None:
+        for field in ("coulomb", "viscous", "stribeck"):
+            check_number(field, getattr(self, field), strict=False)
+        check_number("stribeck_speed", self.stribeck_speed)
+
+    def torque(self, speed: ArrayLike) -> np.ndarray:
+        """Friction torque ``tau_f`` [N m] opposing the joint speed ``speed`` [rad/s], any shape."""
+        w = np.asarray(speed, dtype=float)
+        level = self.coulomb + self.stribeck * np.exp(-((w / self.stribeck_speed) ** 2))
+        return level * np.sign(w) + self.viscous * w
