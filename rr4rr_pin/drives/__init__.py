@@ -6,18 +6,21 @@ power and the energy drawn from the supply, with an exact energy balance,
 and checks motors against a cycle.
 """
 
+from .catalogue import Catalogue, example_catalogue, load_catalogue, select_motor
 from .drive import Drive
 from .driver import MODES, Driver
-from .drivetrain import Drivetrain, with_drives
+from .drivetrain import Drivetrain, example_drivetrain, load_drivetrain, with_drives
 from .energy import CycleEnergy, DriveCycle, drive_cycle
 from .friction import Friction
 from .motor import Motor
+from .selection import axis_check, select_axis_motor
 from .sizing import AxisSizing, size_axes
 from .task import DriveTask, drive_task
 
 __all__ = [
     "MODES",
     "AxisSizing",
+    "Catalogue",
     "CycleEnergy",
     "Drive",
     "DriveCycle",
@@ -26,8 +29,15 @@ __all__ = [
     "Drivetrain",
     "Friction",
     "Motor",
+    "axis_check",
     "drive_cycle",
     "drive_task",
+    "example_catalogue",
+    "example_drivetrain",
+    "load_catalogue",
+    "load_drivetrain",
+    "select_axis_motor",
+    "select_motor",
     "size_axes",
     "with_drives",
 ]

@@ -3,18 +3,27 @@
 :func:`with_drives` is the one place where a drive changes the robot: it
 writes the reflected rotor inertias ``n^2 J_m`` into ``RobotParams.armature``,
 which the Pinocchio model (``model.armature``), the closed form and ``I_eq``
-(so the natural period and the spring tuning, Eq. 41) read.
+(so the natural period and the spring tuning, Eq. 41) read. A drivetrain
+file (:func:`load_drivetrain`) names motors of a catalogue.
 """
 
 from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
 
 from ..errors import ParameterError
 from ..robot.params import RobotParams
+from .catalogue import Catalogue, example_catalogue
 from .drive import Drive
 from .driver import Driver
+from .files import build, read_file
+from .friction import Friction
+from .motor import Motor
+
+EXAMPLE_DRIVETRAIN = "example_drivetrain.toml"
 
 
 @dataclass(frozen=True)
@@ -56,3 +65,43 @@ class Drivetrain:
 def with_drives(params: RobotParams, drivetrain: Drivetrain) -> RobotParams:
     """The robot ``params`` carrying the rotors of the drives (``armature = n^2 J_m`` per joint)."""
     return params.replace(armature=drivetrain.armature)
+
+
+def load_drivetrain(path: str | Path, catalogue: Catalogue | None = None) -> Drivetrain:
+    """Read a drivetrain file (format in :mod:`rr4rr_pin.drives.files`).
+
+    Args:
+        path: the ``.toml``/``.yaml`` file.
+        catalogue: where motors given by name are looked up (default: the
+            example catalogue, whose values are illustrative).
+
+    """
+    data = read_file(path, "drivetrain")
+    unknown = sorted(set(data) - {"driver", "axis"})
+    if unknown:
+        raise ParameterError(f"{path}: unknown table(s) {unknown}; valid: ['axis', 'driver']")
+    axes = data.get("axis", [])
+    if not isinstance(axes, list) or len(axes) != 4:
+        raise ParameterError(f"{path}: needs 4 [[axis]] tables (J1..J4), got {axes!r}")
+    names = catalogue if catalogue is not None else example_catalogue()
+    drives = []
+    for i, axis in enumerate(axes):
+        where = f"{path}: axis J{i + 1}"
+        if not isinstance(axis, dict):
+            raise ParameterError(f"{where} must be a table, got {axis!r}")
+        fields = dict(axis)
+        motor = fields.pop("motor", None)
+        if isinstance(motor, str):
+            fields["motor"] = names[motor]
+        else:
+            fields["motor"] = build(Motor, motor, f"{where}: motor")
+        fields["friction"] = build(Friction, fields.get("friction", {}), f"{where}: friction")
+        drives.append(build(Drive, fields, where))
+    driver = build(Driver, data.get("driver", {}), f"{path}: driver")
+    return Drivetrain((drives[0], drives[1], drives[2], drives[3]), driver)
+
+
+def example_drivetrain() -> Drivetrain:
+    """The package's example drivetrain of the RR-4R-R (ILLUSTRATIVE values, see its file)."""
+    with resources.as_file(resources.files(__package__) / "data" / EXAMPLE_DRIVETRAIN) as path:
+        return load_drivetrain(path)
