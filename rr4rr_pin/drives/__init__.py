@@ -12,6 +12,7 @@ from .driver import MODES, Driver
 from .drivetrain import Drivetrain, example_drivetrain, load_drivetrain, with_drives
 from .energy import CycleEnergy, DriveCycle, drive_cycle
 from .friction import Friction
+from .metrics import copper_metric, register_drive_metrics, supply_metric
 from .motor import Motor
 from .selection import axis_check, select_axis_motor
 from .sizing import AxisSizing, size_axes
@@ -30,14 +31,17 @@ __all__ = [
     "Friction",
     "Motor",
     "axis_check",
+    "copper_metric",
     "drive_cycle",
     "drive_task",
     "example_catalogue",
     "example_drivetrain",
     "load_catalogue",
     "load_drivetrain",
+    "register_drive_metrics",
     "select_axis_motor",
     "select_motor",
     "size_axes",
+    "supply_metric",
     "with_drives",
 ]
