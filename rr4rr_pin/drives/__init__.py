@@ -14,6 +14,7 @@ from .energy import CycleEnergy, DriveCycle, drive_cycle
 from .friction import Friction
 from .metrics import copper_metric, register_drive_metrics, supply_metric
 from .motor import Motor
+from .natural import DampedResponse, damped_vibration, sustain_natural_motion
 from .selection import axis_check, select_axis_motor
 from .sizing import AxisSizing, size_axes
 from .task import DriveTask, drive_task
@@ -23,6 +24,7 @@ __all__ = [
     "AxisSizing",
     "Catalogue",
     "CycleEnergy",
+    "DampedResponse",
     "Drive",
     "DriveCycle",
     "DriveTask",
@@ -32,6 +34,7 @@ __all__ = [
     "Motor",
     "axis_check",
     "copper_metric",
+    "damped_vibration",
     "drive_cycle",
     "drive_task",
     "example_catalogue",
@@ -43,5 +46,6 @@ __all__ = [
     "select_motor",
     "size_axes",
     "supply_metric",
+    "sustain_natural_motion",
     "with_drives",
 ]

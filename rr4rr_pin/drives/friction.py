@@ -45,6 +45,15 @@ class Friction:
 
     def torque(self, speed: ArrayLike) -> np.ndarray:
         """Friction torque ``tau_f`` [N m] opposing the joint speed ``speed`` [rad/s], any shape."""
+        return self.moving(speed, np.sign(np.asarray(speed, dtype=float)))
+
+    def moving(self, speed: ArrayLike, direction: ArrayLike) -> np.ndarray:
+        """``tau_f`` [N m] with ``sign(speed)`` given as ``direction`` (+1, -1): smooth within a stroke."""
         w = np.asarray(speed, dtype=float)
         level = self.coulomb + self.stribeck * np.exp(-((w / self.stribeck_speed) ** 2))
-        return level * np.sign(w) + self.viscous * w
+        return level * np.asarray(direction, dtype=float) + self.viscous * w
+
+    @property
+    def breakaway(self) -> float:
+        """Largest static friction torque ``F_c + F_s`` [N m]: a joint at rest below it sticks."""
+        return self.coulomb + self.stribeck
