@@ -4,7 +4,8 @@ The motor turns :math:`n` times faster than the joint, :math:`\omega_m = n\dot q
 (:math:`n = 1`: direct drive). The torque the gear must deliver to the joint
 is the joint torque of the links (the robot's inverse dynamics) plus the
 joint friction. The gear transmits it with efficiency :math:`\eta_g` in the
-direction of the power flow, and the rotor adds its own inertia on the motor
+direction of the power flow (:math:`\eta_b`, the back-drive efficiency,
+equals :math:`\eta_g` unless given), and the rotor adds its own inertia on the motor
 side:
 
 .. math::
@@ -12,9 +13,10 @@ side:
     \tau_L = \tau_{links} + \tau_f(\dot q), \qquad
     \tau_m = J_m n \ddot q + \begin{cases}
         \tau_L / (n\eta_g) & \tau_L \dot q \ge 0 \ \text{(motoring)} \\
-        \tau_L\,\eta_g / n & \tau_L \dot q < 0 \ \text{(back-driven)}
+        \tau_L\,\eta_b / n & \tau_L \dot q < 0 \ \text{(back-driven)}
     \end{cases}
 
+(:math:`J_m` includes any inertia turning with the motor, ``input_inertia``).
 The rotor inertia reflected to the joint, :math:`J_r = n^2 J_m`, enters the
 robot's dynamics as Pinocchio's armature (:func:`rr4rr_pin.drives.with_drives`)
 so that the natural period and the spring tuning see it; the joint torque of
@@ -45,6 +47,13 @@ class Drive:
         gear_ratio: ``n = omega_m / q_dot`` (1 = direct drive).
         gear_efficiency: ``eta_g`` in (0, 1] (1 for a direct drive).
         friction: the joint friction (at the joint side).
+        input_inertia: inertia turning with the motor besides its rotor (coupling,
+            pulley, ball screw) [kg m^2], on the motor side of the gear.
+        backdrive_efficiency: efficiency when the load drives the motor; ``None``:
+            ``gear_efficiency`` (a ball screw's is lower, about ``2 - 1 / eta``).
+
+    A prismatic joint works the same way in its units: force [N], speed [m/s],
+    ``gear_ratio`` in [rad/m] (a ball screw of lead ``p``: ``2 pi / p``).
 
     Raises:
         ParameterError: a gear ratio that is not > 0, or an efficiency outside (0, 1].
@@ -55,15 +64,25 @@ class Drive:
     gear_ratio: float = 1.0
     gear_efficiency: float = 1.0
     friction: Friction = field(default_factory=Friction)
+    input_inertia: float = 0.0
+    backdrive_efficiency: float | None = None
 
     def __post_init__(self) -> None:
         check_number("gear_ratio", self.gear_ratio)
         check_number("gear_efficiency", self.gear_efficiency, high=1.0)
+        check_number("input_inertia", self.input_inertia, strict=False)
+        if self.backdrive_efficiency is not None:
+            check_number("backdrive_efficiency", self.backdrive_efficiency, strict=False, high=1.0)
+
+    @property
+    def rotating_inertia(self) -> float:
+        """Inertia turning at motor speed, ``J_m`` + the input inertia [kg m^2]."""
+        return self.motor.J_m + self.input_inertia
 
     @property
     def reflected_inertia(self) -> float:
         """Rotor inertia seen at the joint, ``J_r = n^2 J_m`` [kg m^2] (the robot's armature)."""
-        return self.gear_ratio**2 * self.motor.J_m
+        return self.gear_ratio**2 * self.rotating_inertia
 
     def motor_speed(self, q_dot: ArrayLike) -> np.ndarray:
         """Motor speed ``omega_m = n q_dot`` [rad/s] of joint speeds [rad/s]."""
@@ -87,8 +106,9 @@ class Drive:
         qd = np.asarray(q_dot, dtype=float)
         load = self.load_torque(tau_joint, qd, q_ddot)
         n, eta = self.gear_ratio, self.gear_efficiency
-        through = np.where(load * qd >= 0.0, load / (n * eta), load * eta / n)
-        return self.motor.J_m * n * np.asarray(q_ddot, dtype=float) + through
+        back = eta if self.backdrive_efficiency is None else self.backdrive_efficiency
+        through = np.where(load * qd >= 0.0, load / (n * eta), load * back / n)
+        return self.rotating_inertia * n * np.asarray(q_ddot, dtype=float) + through
 
     def with_motor(self, motor: Motor) -> Drive:
         """The same gear and friction with another motor."""

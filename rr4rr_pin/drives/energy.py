@@ -146,7 +146,7 @@ def drive_cycle(
     load = np.column_stack([drives[i].load_torque(tj[:, i], qd[:, i], qdd[:, i]) for i in cols])
     fric = np.column_stack([drives[i].friction.torque(qd[:, i]) for i in cols])
     n = np.array([d.gear_ratio for d in drives])
-    j_m = np.array([d.motor.J_m for d in drives])
+    j_m = np.array([d.rotating_inertia for d in drives])
     j_r = np.array([d.reflected_inertia for d in drives])
     c_cu = np.array([d.motor.copper_coefficient for d in drives])
     omega = qd * n

@@ -29,10 +29,12 @@ from .energy import DriveCycle, drive_cycle
 
 def _check_exact(drivetrain: Drivetrain) -> None:
     for i, d in enumerate(drivetrain.drives):
-        if d.motor.J_m > 0.0 and d.gear_efficiency != 1.0:
+        lossy = d.gear_efficiency != 1.0 or d.backdrive_efficiency not in (None, 1.0)
+        if d.rotating_inertia > 0.0 and lossy:
             raise ParameterError(
                 f"a map metric needs gear_efficiency = 1 on axes with a rotor (it sees no accelerations); "
-                f"J{i + 1} has gear_efficiency = {d.gear_efficiency!r} and J_m = {d.motor.J_m!r} kg m^2: "
+                f"J{i + 1} has gear_efficiency = {d.gear_efficiency!r} and J_m = {d.rotating_inertia!r} "
+                "kg m^2: "
                 "lump the gear losses into the joint friction"
             )
 
