@@ -1,4 +1,4 @@
-"""Figures of the drive models: thresholds of convenience for energy metrics (Fig. 18 redrawn).
+"""Figures of the drive models: energy thresholds (Fig. 18 redrawn), SCARA vs RR-4R-R, screw sensitivity.
 
 Nothing here computes physics: the data come from :func:`rr4rr_pin.maps.sweep`
 with the drive metrics of :mod:`rr4rr_pin.drives.metrics`.
@@ -8,9 +8,11 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
+from ..scara.compare import Comparison
 from .plots import COLORS, plt
 
 _STYLES = {0.0: "-", 0.2: "--"}
@@ -33,5 +35,38 @@ def energy_thresholds(ds: xr.Dataset, indexes: Sequence[str] = ("E_cu", "E_bus")
         ax.set(xlabel="$T_{vert}$ [s]", title=f"threshold of convenience, {index} [J]")
     axes[0][0].set(ylabel="$T_n$ [s]")
     axes[0][-1].legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    return fig
+
+
+_ROBOT_STYLES = {"SCARA": "k-", "SCARA CB": "k--", "SCARA NB": "k:"}
+
+
+def energy_vs_t_vert(comparison: Comparison) -> Figure:
+    """Energy per cycle [J] versus T_vert [s]: the SCARA (three springs) and the RR-4R-R (EB, TS, LS)."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    for label, values in comparison.supply.items():
+        style = _ROBOT_STYLES.get(label)
+        if style is None:
+            ax.plot(comparison.T_vert, values, "o-", color=COLORS[label], label=f"RR-4R-R {label}")
+        else:
+            ax.plot(comparison.T_vert, values, style, marker="s", label=label)
+    ax.set(xlabel="$T_{vert}$ [s]", ylabel="energy from the supply per cycle [J]", yscale="log")
+    ax.set_title("SCARA vs RR-4R-R, illustrative drives", fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def screw_sensitivity(leads: Sequence[float], efficiencies: Sequence[float], energy: np.ndarray) -> Figure:
+    """The SCARA's energy per cycle [J] versus screw lead [mm], one curve per efficiency."""
+    fig, ax = plt.subplots(figsize=(6.0, 4.4))
+    for j, eff in enumerate(efficiencies):
+        ax.plot(1e3 * np.asarray(leads), energy[:, j], "o-", label=f"$\\eta$ = {eff:g}")
+    ax.set(xlabel="screw lead [mm]", ylabel="energy from the supply per cycle [J]")
+    ax.set_title("SCARA: sensitivity to the ball screw", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
     fig.tight_layout()
     return fig
