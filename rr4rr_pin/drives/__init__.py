@@ -18,6 +18,7 @@ from .natural import DampedResponse, damped_vibration, sustain_natural_motion
 from .selection import axis_check, select_axis_motor
 from .sizing import AxisSizing, size_axes
 from .task import DriveTask, drive_task
+from .year import LineYear, cycles_per_year
 
 __all__ = [
     "MODES",
@@ -31,9 +32,11 @@ __all__ = [
     "Driver",
     "Drivetrain",
     "Friction",
+    "LineYear",
     "Motor",
     "axis_check",
     "copper_metric",
+    "cycles_per_year",
     "damped_vibration",
     "drive_cycle",
     "drive_task",

@@ -1,0 +1,66 @@
+r"""A line's year: energy and CO2 from explicit inputs (no default is offered as a fact).
+
+.. math::
+
+    E_{year} = N_{cycles}\,E_{cycle}\,n_{robots}, \qquad
+    m_{CO_2} = E_{year}\,c_{grid}
+
+with :math:`E_{cycle}` the supply energy of one cycle [J]
+(:attr:`~rr4rr_pin.drives.CycleEnergy.supply`), :math:`N_{cycles}` the cycles per
+year of one robot and :math:`c_{grid}` the grid's carbon intensity
+[kg CO2 / kWh]. Every input is required: cycles per year depend on the shifts
+and the availability of the line, the grid intensity on the country and year.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ._checks import check_number
+
+J_PER_KWH = 3.6e6
+
+
+@dataclass(frozen=True)
+class LineYear:
+    """The energy and CO2 of a line of robots over a year.
+
+    Attributes:
+        cycles_per_year: cycles of one robot per year [-].
+        energy_per_cycle: supply energy of one cycle [J].
+        grid_intensity: carbon intensity of the electricity [kg CO2/kWh].
+        robots: robots in the line [-].
+    """
+
+    cycles_per_year: float
+    energy_per_cycle: float
+    grid_intensity: float
+    robots: int = 1
+
+    def __post_init__(self) -> None:
+        check_number("cycles_per_year", self.cycles_per_year, strict=False)
+        check_number("energy_per_cycle", self.energy_per_cycle, strict=False)
+        check_number("grid_intensity", self.grid_intensity, strict=False)
+        check_number("robots", self.robots, low=1.0, strict=False)
+
+    @property
+    def energy_kwh(self) -> float:
+        """Energy per year [kWh]."""
+        return self.cycles_per_year * self.energy_per_cycle * self.robots / J_PER_KWH
+
+    @property
+    def co2_kg(self) -> float:
+        """CO2 per year [kg]."""
+        return self.energy_kwh * self.grid_intensity
+
+    def saving_against(self, other: LineYear) -> tuple[float, float]:
+        """``(kWh, kg CO2)`` per year that this line saves against ``other``."""
+        return other.energy_kwh - self.energy_kwh, other.co2_kg - self.co2_kg
+
+
+def cycles_per_year(cycle_time: float, hours_per_day: float, days_per_year: float) -> float:
+    """Cycles of one robot per year from its cycle time [s] and the line's hours and days [-]."""
+    check_number("cycle_time", cycle_time)
+    check_number("hours_per_day", hours_per_day, strict=False, high=24.0)
+    check_number("days_per_year", days_per_year, strict=False, high=366.0)
+    return hours_per_day * 3600.0 * days_per_year / cycle_time
