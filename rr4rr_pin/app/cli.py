@@ -1,7 +1,8 @@
 """The ``rr4rr`` command line: parses arguments, calls the API, prints.
 
 Commands: ``reproduce`` (the paper, end to end), ``tune`` (spring parameters
-for a natural period), ``simulate`` (torques of a task), ``map`` (a design
+for a natural period), ``simulate`` (torques of a task), ``energy`` (joules
+per cycle through the drives, motor sizing, a line's year), ``map`` (a design
 map to NetCDF) and ``view`` (the meshcat viewer). A user error (bad parameter,
 unreachable task, missing file) prints one line ``rr4rr: error: ...`` on
 stderr and exits with status 2, without a traceback.
@@ -216,6 +217,69 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_energy(args: argparse.Namespace) -> int:
+    from ..drives import drive_task, load_catalogue, load_drivetrain, size_axes, with_drives
+    from ..drives.drivetrain import example_drivetrain
+    from ..drives.year import LineYear
+
+    catalogue = load_catalogue(args.catalogue) if args.catalogue is not None else None
+    drives = load_drivetrain(args.drive, catalogue) if args.drive is not None else example_drivetrain()
+    params = with_drives(_robot_params(args), drives)
+    device = _balancing(args, params)  # tuned on the robot carrying the rotors (I_eq with J3's)
+    tr = _trajectory(args, params)
+    cycle = drive_task(params, tr, device, drives).cycle
+    e = cycle.energy
+    sizing = size_axes(cycle, drives)
+    data: dict[str, Any] = {
+        "trajectory": args.trajectory,
+        "t_vert": args.t_vert,
+        "t_stop": args.t_stop,
+        "balancing": args.balancing,
+        "T_n": args.tn,
+        "drive": str(args.drive) if args.drive is not None else "example (illustrative values)",
+        "driver": drives.driver.mode,
+        "cycle_s": cycle.duration,
+        "supply_J": e.supply,
+        "regenerated_J": e.regenerated,
+        "dumped_J": e.dumped,
+        "copper_J": e.copper.tolist(),
+        "friction_J": e.friction.tolist(),
+        "gear_J": e.gear.tolist(),
+        "positive_work_J": e.positive_work.tolist(),
+        "axes": [dataclasses.asdict(a) | {"passes": a.passes} for a in sizing],
+    }
+    lines = [
+        f"trajectory {args.trajectory}, T_vert = {args.t_vert:g} s, T_stop = {args.t_stop:g} s, "
+        f"{args.balancing}"
+        + (f" (T_n = {args.tn:g} s)" if args.balancing in SPRINGS else "")
+        + f", drives: {data['drive']}, driver {drives.driver.mode}",
+        f"  cycle time      : {cycle.duration:.6g} s",
+        f"  from the supply : {e.supply:.6g} J per cycle (regenerated {e.regenerated:.4g} J, "
+        f"dumped {e.dumped:.4g} J)",
+        "  copper loss     : " + ", ".join(f"J{j + 1} {v:.4g}" for j, v in enumerate(e.copper)) + " J",
+        "  friction loss   : " + ", ".join(f"J{j + 1} {v:.4g}" for j, v in enumerate(e.friction)) + " J",
+        "  gear loss       : " + ", ".join(f"J{j + 1} {v:.4g}" for j, v in enumerate(e.gear)) + " J",
+    ]
+    for j, a in enumerate(sizing):
+        verdict = "ok" if a.passes else "FAILS " + ",".join(a.failed)
+        lines.append(
+            f"  J{j + 1} {a.motor:<10}: RMS {a.rms:.4g}/{a.tau_cont:.4g} N m, peak {a.peak:.4g}/"
+            f"{a.tau_peak:.4g} N m, speed {a.speed:.4g}/{a.speed_max:.4g} rad/s, "
+            f"margins " + ", ".join(f"{k} {v:+.0%}" for k, v in a.margins.items()) + f": {verdict}"
+        )
+    if (args.cycles_per_year is None) != (args.grid_intensity is None):
+        raise Rr4rrError("a line's year needs both --cycles-per-year and --grid-intensity")
+    if args.cycles_per_year is not None:
+        year = LineYear(args.cycles_per_year, e.supply, args.grid_intensity, args.robots)
+        data["year"] = {"kWh": year.energy_kwh, "kg_CO2": year.co2_kg, "robots": args.robots}
+        lines.append(
+            f"  a line's year   : {year.energy_kwh:.6g} kWh, {year.co2_kg:.6g} kg CO2 "
+            f"({args.robots} robot(s), {args.cycles_per_year:g} cycles, {args.grid_intensity:g} kg/kWh)"
+        )
+    _emit(args, data, lines)
+    return 0
+
+
 def _cmd_map(args: argparse.Namespace) -> int:
     from ..maps.sweep import grid_from_step, infeasible_summary, save, sweep
 
@@ -341,6 +405,18 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--method", choices=("pinocchio", "closed_form"), default="pinocchio", help="dynamics")
     sim.add_argument("--csv", type=Path, help="write the time series to this CSV file")
     sim.add_argument("--json", action="store_true", help="print JSON")
+
+    en = add("energy", "energy per cycle through the drives [J], losses and motor sizing", _cmd_energy)
+    task_options(en)
+    en.add_argument("--balancing", choices=LABELS, default="LS", help="balancing device (default LS)")
+    en.add_argument("--drive", type=Path, help="drivetrain file, TOML or YAML (default: the example's)")
+    en.add_argument("--catalogue", type=Path, help="motor catalogue for the drive file's motor names")
+    en.add_argument("--cycles-per-year", type=_positive("--cycles-per-year"), help="cycles of one robot")
+    en.add_argument(
+        "--grid-intensity", type=_non_negative("--grid-intensity"), help="grid intensity [kg CO2/kWh]"
+    )
+    en.add_argument("--robots", type=int, default=1, help="robots in the line (default 1)")
+    en.add_argument("--json", action="store_true", help="print JSON")
 
     mp = add("map", "a (T_n, T_vert) design map of ICE and tau3,max, to NetCDF", _cmd_map)
     mp.add_argument(

@@ -1,0 +1,74 @@
+"""The ``rr4rr energy`` command: numbers from the API, user errors in one line with status 2."""
+
+import json
+
+import pytest
+
+from rr4rr_pin import RobotParams, sample, square_task
+from rr4rr_pin.app.cli import main
+from rr4rr_pin.balancing import LinearSpring
+from rr4rr_pin.drives import drive_task, example_drivetrain, with_drives
+
+DRIVE = """
+[driver]
+mode = "dc_bus"
+efficiency = 0.5
+[[axis]]
+motor = "SV-2.4"
+gear_ratio = 50.0
+[[axis]]
+motor = "SV-1.3"
+gear_ratio = 50.0
+[[axis]]
+motor = "DD-40"
+[[axis]]
+motor = "SV-0.3"
+gear_ratio = 20.0
+"""
+
+
+def test_energy_json_is_the_api(capsys):
+    assert main(["energy", "--t-vert", "0.8", "--t-stop", "0.16", "--dt", "4e-3", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    dt = example_drivetrain()
+    p = with_drives(RobotParams(), dt)
+    task = sample(p, square_task(0.8, 0.16), dt=4e-3)
+    e = drive_task(p, task, LinearSpring.tuned(p, 0.8), dt).cycle.energy
+    assert out["supply_J"] == pytest.approx(e.supply, rel=1e-12)  # the same computation
+    assert len(out["axes"]) == 4 and all("margins" in a for a in out["axes"])
+
+
+def test_energy_with_a_drive_file_and_a_year(tmp_path, capsys):
+    f = tmp_path / "drive.toml"
+    f.write_text(DRIVE)
+    args = [
+        "energy",
+        "--drive",
+        str(f),
+        "--dt",
+        "4e-3",
+        "--cycles-per-year",
+        "1e6",
+        "--grid-intensity",
+        "0.3",
+    ]
+    assert main([*args, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["driver"] == "dc_bus" and out["axes"][2]["motor"] == "DD-40"
+    assert out["year"]["kWh"] == pytest.approx(1e6 * out["supply_J"] / 3.6e6, rel=1e-12)
+    assert out["year"]["kg_CO2"] == pytest.approx(0.3 * out["year"]["kWh"], rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--drive", "missing.toml"], "rr4rr: error: drivetrain file not found: missing.toml\n"),
+        (
+            ["--cycles-per-year", "3"],
+            "rr4rr: error: a line's year needs both --cycles-per-year and --grid-intensity\n",
+        ),
+    ],
+)
+def test_energy_user_errors(args, message, capsys):
+    assert main(["energy", "--dt", "4e-3", *args]) == 2
+    assert capsys.readouterr().err == message
