@@ -70,3 +70,21 @@ def screw_sensitivity(leads: Sequence[float], efficiencies: Sequence[float], ene
     ax.legend(fontsize=8)
     fig.tight_layout()
     return fig
+
+
+def assumptions_table(rows: Sequence[tuple[str, str, str]]) -> Figure:
+    """The assumptions of the SCARA comparison as a table: quantity, value, source."""
+    fig, ax = plt.subplots(figsize=(12, 0.32 * len(rows) + 0.8))
+    ax.axis("off")
+    table = ax.table(
+        cellText=[list(r) for r in rows],
+        colLabels=["quantity", "value", "source"],
+        loc="center",
+        cellLoc="left",
+    )
+    table.auto_set_font_size(False)
+    table.set_fontsize(8)
+    table.auto_set_column_width([0, 1, 2])
+    ax.set_title("SCARA vs RR-4R-R: assumptions", fontsize=10)
+    fig.tight_layout()
+    return fig

@@ -34,6 +34,7 @@ from ..tasks.indexes import change_pct
 from ..tasks.simulate import simplified_tau3, simulate
 from ..tasks.trajectories import radial_task, sample, square_task
 from . import plots
+from .drives_study import drives_study
 from .plots import COLORS
 from .results import Entry, StudyResult, compared
 
@@ -355,4 +356,5 @@ STUDIES: list[tuple[str, Callable[[Robot], StudyResult]]] = [
     ("Pick-and-place torques (Sections 6-8)", tasks_study),
     ("Variable payload (Section 10)", payload_study),
     ("Design maps (Section 9)", maps_study),
+    ("Drives, joules and the SCARA (beyond the paper)", drives_study),
 ]
