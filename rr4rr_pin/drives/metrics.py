@@ -13,7 +13,10 @@ from the robot carrying the rotors, ``sweep(with_drives(params, drivetrain), ...
 At import this module registers ``E_cu`` (copper loss of the four motors) and
 ``E_bus`` (energy from a shared DC bus with a brake chopper) for the example
 drivetrain (:func:`~rr4rr_pin.drives.drivetrain.example_drivetrain`, ILLUSTRATIVE
-values); :func:`register_drive_metrics` registers them for your drives.
+values); :func:`register_drive_metrics` registers them for your drives. A
+process pool sees the metrics registered at import (``rr4rr_pin`` imports this
+module); register your own in an importable module, or sweep with
+``executor="serial"``.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Figures of the drive models: energy thresholds (Fig. 18 redrawn), SCARA vs RR-4R-R, screw sensitivity.
+"""Figures of the drive models: energy thresholds (Fig. 18), SCARA vs RR-4R-R, screw, operating points.
 
 Nothing here computes physics: the data come from :func:`rr4rr_pin.maps.sweep`
 with the drive metrics of :mod:`rr4rr_pin.drives.metrics`.
@@ -12,6 +12,8 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
+from ..drives.drivetrain import Drivetrain
+from ..drives.energy import DriveCycle
 from ..scara.compare import Comparison
 from .plots import COLORS, plt
 
@@ -86,5 +88,25 @@ def assumptions_table(rows: Sequence[tuple[str, str, str]]) -> Figure:
     table.set_fontsize(8)
     table.auto_set_column_width([0, 1, 2])
     ax.set_title("SCARA vs RR-4R-R: assumptions", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def operating_points(cycles: dict[str, DriveCycle], drivetrain: Drivetrain, axis: int) -> Figure:
+    """Speed-torque operating points of one axis [rad/s, N m] against its motor's envelope and ratings."""
+    motor = drivetrain.drives[axis].motor
+    fig, ax = plt.subplots(figsize=(6.0, 4.4))
+    for label, cycle in cycles.items():
+        ax.plot(
+            np.abs(cycle.motor_speed[:, axis]), np.abs(cycle.motor_torque[:, axis]), ".", ms=2, label=label
+        )
+    top = max(motor.speed_max, max(float(np.abs(c.motor_speed[:, axis]).max()) for c in cycles.values()))
+    w = np.linspace(0.0, 1.05 * top, 400)
+    ax.plot(w, motor.max_torque_at(w), "k-", label=f"{motor.name} envelope")
+    ax.axhline(motor.tau_cont, color="k", ls="--", lw=0.8, label="continuous torque")
+    ax.set(xlabel="|motor speed| [rad/s]", ylabel="|motor torque| [N m]")
+    ax.set_title(f"J{axis + 1} operating points", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
     fig.tight_layout()
     return fig

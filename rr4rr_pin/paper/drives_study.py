@@ -7,6 +7,8 @@ report lists every assumption of the SCARA comparison as an entry.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ..balancing.exact import ExactBalancing
@@ -34,8 +36,11 @@ def _tau_squared(run: DriveTask) -> float:
     return float(trapezoid(run.result.trajectory.t, run.result.tau**2).sum())
 
 
-def _advantage(robot: Robot) -> list[Entry]:
-    """TS minus EB at T_vert = 0.4 s with stops, T_n = T_vert, in points of WB: ICE, copper, positive work."""
+def _advantage(robot: Robot, figures: dict[str, Any] | None = None) -> list[Entry]:
+    """TS minus EB at T_vert = 0.4 s with stops, T_n = T_vert, in points of WB: ICE, copper, positive work.
+
+    With ``figures``, the J3 operating points of the runs against the motor's envelope are added to it.
+    """
     dt = example_drivetrain()
     p = with_drives(robot.params, dt)
     task = task_of(p, "S", 0.4, 0.2, 1e-3)
@@ -47,6 +52,9 @@ def _advantage(robot: Robot) -> list[Entry]:
             ("TS", TorsionalSpring.tuned(p, 0.4)),
         )
     }
+    if figures is not None:
+        cycles = {label: run.cycle for label, run in runs.items()}
+        figures["drives_j3_operating_points"] = drive_plots.operating_points(cycles, dt, 2)
     out = []
     for key, what, value in (
         ("ice", "ICE (Eq. 48)", lambda r: r.result.ice),
@@ -71,7 +79,7 @@ def _advantage(robot: Robot) -> list[Entry]:
 def drives_study(robot: Robot) -> StudyResult:
     """Joules per cycle (example drives), Fig. 18 for E_cu and E_bus, the SCARA on the same task."""
     out = StudyResult()
-    out.entries += _advantage(robot)
+    out.entries += _advantage(robot, out.figures)
     p = with_drives(robot.params, example_drivetrain())
     ds = sweep(
         p,
