@@ -20,7 +20,7 @@ from rr4rr_pin.scara.compare import (
 
 
 def test_comparison_is_the_runs():
-    c = energy_vs_t_vert([0.8], dt=5e-3, select=False)
+    c = energy_vs_t_vert([0.8], dt=5e-3, criterion="example")
     task = task_of(RobotParams(), "S", 0.8, 0.2, 5e-3)
     sp = ScaraParams()
     d = scara_drivetrain()
@@ -44,6 +44,9 @@ def test_selected_motors_pass_and_the_next_smaller_fails():
     assert check(chosen).passes
     assert not any(check(m).passes for m in cat.by_size() if m.size < chosen.size)
     assert np.isfinite(c.supply["EB"]).all()
+    least = energy_vs_t_vert([0.8], dt=5e-3, criterion="energy")
+    for label, values in least.supply.items():  # the least energy among the passing motors
+        assert values[0] <= c.supply[label][0] * (1 + 1e-12)
 
 
 def test_screw_sensitivity_and_assumptions():

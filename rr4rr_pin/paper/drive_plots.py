@@ -44,7 +44,7 @@ def energy_thresholds(ds: xr.Dataset, indexes: Sequence[str] = ("E_cu", "E_bus")
 _ROBOT_STYLES = {"SCARA": "k-", "SCARA CB": "k--", "SCARA NB": "k:"}
 
 
-def energy_vs_t_vert(comparison: Comparison) -> Figure:
+def energy_vs_t_vert(comparison: Comparison, title: str = "SCARA vs RR-4R-R, illustrative drives") -> Figure:
     """Energy per cycle [J] versus T_vert [s]: the SCARA (three springs) and the RR-4R-R (EB, TS, LS)."""
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     for label, values in comparison.supply.items():
@@ -54,7 +54,7 @@ def energy_vs_t_vert(comparison: Comparison) -> Figure:
         else:
             ax.plot(comparison.T_vert, values, style, marker="s", label=label)
     ax.set(xlabel="$T_{vert}$ [s]", ylabel="energy from the supply per cycle [J]", yscale="log")
-    ax.set_title("SCARA vs RR-4R-R, illustrative drives", fontsize=10)
+    ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
     fig.tight_layout()

@@ -94,19 +94,21 @@ def drives_study(robot: Robot) -> StudyResult:
     )
     out.figures["drives_energy_thresholds"] = drive_plots.energy_thresholds(ds, ("ICE", "E_cu", "E_bus"))
     sp = ScaraParams(robot.params)
-    comparison = energy_vs_t_vert(COMPARISON_T_VERT, robot.params, sp, dt=2e-3)
-    out.figures["drives_scara_vs_rr4rr"] = drive_plots.energy_vs_t_vert(comparison)
-    for label, values in comparison.supply.items():
-        for tv, value, motor in zip(COMPARISON_T_VERT, values, comparison.motors[label], strict=True):
-            out.entries.append(
-                Entry(
-                    f"drives.energy.{label.replace(' ', '_')}.{tv:g}",
-                    f"{label}: energy per cycle, S with stops, T_vert = {tv:g} s",
-                    "J",
-                    float(value),
-                    note=f"J3 motor {motor} (smallest passing); illustrative drives",
+    for criterion, what in (("smallest", "smallest passing"), ("energy", "least-energy passing")):
+        comparison = energy_vs_t_vert(COMPARISON_T_VERT, robot.params, sp, dt=2e-3, criterion=criterion)
+        title = f"SCARA vs RR-4R-R, J3: {what} motor (illustrative)"
+        out.figures[f"drives_scara_vs_rr4rr_{criterion}"] = drive_plots.energy_vs_t_vert(comparison, title)
+        for label, values in comparison.supply.items():
+            for tv, value, motor in zip(COMPARISON_T_VERT, values, comparison.motors[label], strict=True):
+                out.entries.append(
+                    Entry(
+                        f"drives.energy.{criterion}.{label.replace(' ', '_')}.{tv:g}",
+                        f"{label}: energy per cycle, S with stops, T_vert = {tv:g} s",
+                        "J",
+                        float(value),
+                        note=f"J3 motor {motor} ({what}); illustrative drives",
+                    )
                 )
-            )
     energy = screw_sensitivity(LEADS, EFFICIENCIES, T_vert=0.8, scara=sp, dt=2e-3)
     out.figures["drives_screw_sensitivity"] = drive_plots.screw_sensitivity(LEADS, EFFICIENCIES, energy)
     out.figures["drives_scara_assumptions"] = drive_plots.assumptions_table(assumptions(sp, EXAMPLE_SCREW))

@@ -3,10 +3,10 @@
 Both robots run the same Cartesian task with the same J1, J2, J4 drives (the
 example drivetrain, ILLUSTRATIVE values); J3 is the RR-4R-R's direct-drive
 torque motor or the SCARA's ball screw (:data:`EXAMPLE_SCREW`, ILLUSTRATIVE).
-With ``select=True`` each J3 gets the smallest motor of the catalogue that
-passes the sizing check on that task (a rotor changes the dynamics, so each
-candidate re-runs it), which is how an engineer would compare the two; a
-``NaN`` means no motor of the catalogue passes.
+Each J3 gets the smallest motor of the catalogue that passes the sizing check
+on that task (a rotor changes the dynamics, so each candidate re-runs it), or
+the passing motor of least energy (``criterion="energy"``); a ``NaN`` means
+no motor of the catalogue passes.
 
 Labels: ``SCARA`` (no spring), ``SCARA CB`` (ideal constant-force
 counterbalance), ``SCARA NB`` (counterbalance spring tuned to ``T_n = T_vert``),
@@ -24,12 +24,11 @@ from ..balancing.base import Balancing
 from ..balancing.exact import ExactBalancing
 from ..balancing.linear import LinearSpring
 from ..balancing.torsional import TorsionalSpring
-from ..drives.catalogue import Catalogue, example_catalogue, select_motor
+from ..drives.catalogue import Catalogue, example_catalogue
 from ..drives.drivetrain import Drivetrain, example_drivetrain
 from ..drives.drivetrain import with_drives as rr_with
 from ..drives.friction import Friction
 from ..drives.motor import Motor
-from ..drives.selection import axis_check
 from ..drives.sizing import AxisSizing, size_axes
 from ..drives.task import drive_task
 from ..errors import ParameterError
@@ -104,6 +103,9 @@ class Comparison:
     motors: dict[str, list[str]]
 
 
+CRITERIA = ("smallest", "energy", "example")
+
+
 def energy_vs_t_vert(
     T_vert: Sequence[float],
     params: RobotParams | None = None,
@@ -113,7 +115,7 @@ def energy_vs_t_vert(
     stop_ratio: float = 0.2,
     dt: float = 2e-3,
     catalogue: Catalogue | None = None,
-    select: bool = True,
+    criterion: str = "smallest",
 ) -> Comparison:
     """Energy per cycle [J] of the SCARA (three springs) and the RR-4R-R (EB, TS, LS) per T_vert.
 
@@ -126,8 +128,11 @@ def energy_vs_t_vert(
         stop_ratio: stops as a fraction of ``T_vert``.
         dt: time step [s].
         catalogue: motors for J3 (default: the example catalogue, ILLUSTRATIVE).
-        select: choose each J3 motor as the smallest that passes (else the example ones).
+        criterion: the J3 motor of each robot: ``"smallest"`` that passes the sizing
+            check, the passing one of least ``"energy"``, or the ``"example"`` drives' own.
     """
+    if criterion not in CRITERIA:
+        raise ParameterError(f"criterion must be one of {CRITERIA}, got {criterion!r}")
     p = params if params is not None else RobotParams()
     sp = scara if scara is not None else ScaraParams(p)
     cat = catalogue if catalogue is not None else example_catalogue()
@@ -136,41 +141,54 @@ def energy_vs_t_vert(
     motors: dict[str, list[str]] = {label: [] for label in LABELS}
     for i, tv in enumerate(T_vert):
         task = task_of(p, trajectory, float(tv), stop_ratio, dt)
+        runs: dict[str, Callable[[Motor], tuple[AxisSizing, float]]] = {}
         for label, make_spring in SCARA_SPRINGS.items():
 
-            def spring(
-                s: ScaraParams, f: Callable = make_spring, t: float = float(tv)
-            ) -> VerticalSpring | None:
-                return f(s, t)
-
-            motor = _choose(cat, scara_check(sp, task, screw, spring), select, cat[EXAMPLE_SCARA_MOTOR])
-            motors[label].append(motor.name if motor else "-")
-            if motor is not None:
+            def scara_eval(
+                motor: Motor, f: Callable = make_spring, t: float = float(tv), tr: Trajectory = task
+            ) -> tuple[AxisSizing, float]:
                 d = scara_drivetrain(screw, motor)
-                supply[label][i] = scara_run(sp, task, d, spring(with_drives(sp, d))).cycle.energy.supply
+                run = scara_run(sp, tr, d, f(with_drives(sp, d), t))
+                return size_axes(run.cycle, d)[2], run.cycle.energy.supply
+
+            runs[label] = scara_eval
         for label, make_device in RR_DEVICES.items():
 
-            def device(q: RobotParams, f: Callable = make_device, t: float = float(tv)) -> Balancing:
-                return f(q, t)
-
-            check = axis_check(p, task, device, rr_dt, 2)
-            motor = _choose(cat, check, select, rr_dt.drives[2].motor)
-            motors[label].append(motor.name if motor else "-")
-            if motor is not None:
+            def rr_eval(
+                motor: Motor, f: Callable = make_device, t: float = float(tv), tr: Trajectory = task
+            ) -> tuple[AxisSizing, float]:
                 d = rr_dt.with_drive(2, rr_dt.drives[2].with_motor(motor))
-                supply[label][i] = drive_task(p, task, device(rr_with(p, d)), d).cycle.energy.supply
+                cycle = drive_task(p, tr, f(rr_with(p, d), t), d).cycle
+                return size_axes(cycle, d)[2], cycle.energy.supply
+
+            runs[label] = rr_eval
+        for label, evaluate in runs.items():
+            default = cat[EXAMPLE_SCARA_MOTOR] if label.startswith("SCARA") else rr_dt.drives[2].motor
+            motor, energy = _choose(cat, evaluate, criterion, default)
+            motors[label].append(motor.name if motor is not None else "-")
+            supply[label][i] = energy
     return Comparison(np.asarray(T_vert, dtype=float), supply, motors)
 
 
 def _choose(
-    catalogue: Catalogue, check: Callable[[Motor], AxisSizing], select: bool, default: Motor
-) -> Motor | None:
-    if not select:
-        return default
-    try:
-        return select_motor(catalogue, check)[0]
-    except ParameterError:
-        return None
+    catalogue: Catalogue,
+    evaluate: Callable[[Motor], tuple[AxisSizing, float]],
+    criterion: str,
+    default: Motor,
+) -> tuple[Motor | None, float]:
+    """The J3 motor by ``criterion`` and its supply energy [J]; ``(None, nan)`` if none passes."""
+    if criterion == "example":
+        return default, evaluate(default)[1]
+    best: tuple[Motor | None, float] = (None, float("nan"))
+    for motor in catalogue.by_size():
+        sizing, energy = evaluate(motor)
+        if not sizing.passes:
+            continue
+        if criterion == "smallest":
+            return motor, energy
+        if best[0] is None or energy < best[1]:
+            best = (motor, energy)
+    return best
 
 
 def screw_sensitivity(
