@@ -35,6 +35,7 @@ from ..tasks.indexes import change_pct
 from ..tasks.simulate import TaskResult, simplified_tau3, simulate
 from ..tasks.trajectories import Trajectory, radial_task, sample, square_task
 from . import plots
+from .drives_study import drives_study
 from .plots import COLORS
 from .results import Entry, StudyResult, compared
 
@@ -381,4 +382,5 @@ STUDIES: list[tuple[str, Callable[[Robot], StudyResult]]] = [
     ("Pick-and-place torques (Sections 6-8)", tasks_study),
     ("Design maps (Section 9)", maps_study),
     ("Variable payload (Section 10)", payload_study),
+    ("Drives, joules and the SCARA (beyond the paper)", drives_study),
 ]

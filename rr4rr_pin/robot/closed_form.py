@@ -21,6 +21,8 @@ equations (4) give the actuator torques
         + (k_{T5} - k_{T6}) s_3 c_3 w^2 \\
     \tau_4 &= k_{T3} (\ddot\theta_1 + \ddot\theta_2 + \ddot\theta_4)
 
+plus ``armature_i * theta_i_dd``, the reflected rotor inertia of each drive
+(zero in the paper; ``I_eq = k_T4 + armature_3``),
 i.e. Eqs. (29), (30), (24)/(28) and (31), with the typo of the printed
 Eq. (29) corrected (see ``docs/errata.md``). ``tau_3el`` is the elastic torque
 of the balancing device, a function of ``theta3`` only (zero without
@@ -51,7 +53,9 @@ class DynamicConstants:
     Attributes:
         kT1 .. kT6: inertia constants [kg m^2]; ``kT7`` [kg m^2] too.
         m_eq: equivalent mass of the four-bar, Eq. (21) [kg].
-        I_eq: equivalent inertia of the four-bar, ``I_eq = k_T4`` [kg m^2].
+        I_eq: equivalent inertia of the four-bar, ``I_eq = k_T4 + J_r3`` [kg m^2].
+        J_r3: reflected rotor inertia of the J3 drive, ``params.armature[2]`` [kg m^2]
+            (zero in the paper).
 
     """
 
@@ -63,11 +67,12 @@ class DynamicConstants:
     kT6: float
     kT7: float
     m_eq: float
+    J_r3: float = 0.0
 
     @property
     def I_eq(self) -> float:  # noqa: N802 - the paper's symbol
-        """Equivalent inertia of the four-bar with J1, J2 still, ``k_T4`` [kg m^2]."""
-        return self.kT4
+        """Equivalent inertia of the four-bar with J1, J2 still, ``k_T4 + J_r3`` [kg m^2]."""
+        return self.kT4 + self.J_r3
 
 
 def constants(params: RobotParams) -> DynamicConstants:
@@ -95,6 +100,7 @@ def constants(params: RobotParams) -> DynamicConstants:
         kT6=p.IP3xx + p.IP4xx,
         kT7=2.0 * p.l1 * (p.m3 * p.lG3 + p.m4 * p.lG4 + m56 * p.l3),
         m_eq=m56 + (p.m3 * p.lG3 + p.m4 * p.lG4) / p.l3,
+        J_r3=p.armature[2],
     )
 
 
@@ -207,14 +213,17 @@ def torques(
     compiled = None if use_numba is None and len(qs) < COMPILED_MIN else kernel(_MODULE, "torques", use_numba)
     if compiled is not None:
         el = np.ascontiguousarray(np.broadcast_to(np.asarray(tau3_elastic, dtype=float), (len(qs),)))
-        return unbatch(compiled(c, qs, qds, qdds, el), single)
-    _, t2, t3, _ = qs.T
-    d1, d2, d3, _ = qds.T
-    a1, a2, a3, a4 = qdds.T
-    tau = np.empty_like(qs)
-    tau[:, 0], tau[:, 1], tau[:, 2], tau[:, 3] = torque_terms(
-        c, t2, t3, d1, d2, d3, a1, a2, a3, a4, tau3_elastic
-    )
+        tau = compiled(c, qs, qds, qdds, el)
+    else:
+        _, t2, t3, _ = qs.T
+        d1, d2, d3, _ = qds.T
+        a1, a2, a3, a4 = qdds.T
+        tau = np.empty_like(qs)
+        tau[:, 0], tau[:, 1], tau[:, 2], tau[:, 3] = torque_terms(
+            c, t2, t3, d1, d2, d3, a1, a2, a3, a4, tau3_elastic
+        )
+    if any(params.armature):  # the drives' rotors: k_T4 + armature_3 = I_eq on J3 (Eq. 17 plus the rotor)
+        tau = tau + qdds * np.asarray(params.armature)
     return unbatch(tau, single)
 
 
