@@ -1,0 +1,82 @@
+"""The result of a spring design: the device, its objective, how it was found and what binds it."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..balancing.base import Balancing
+
+
+@dataclass(frozen=True)
+class SpringDesign:
+    """A spring chosen for a task mix.
+
+    Attributes:
+        device: the spring (a :class:`~rr4rr_pin.balancing.TorsionalSpring` or
+            :class:`~rr4rr_pin.balancing.LinearSpring`).
+        objective: the objective's name (``"ICE"``).
+        unit: the objective's unit.
+        value: the objective at the design.
+        parameters: the spring's parameters by name, SI units, angles in rad.
+        references: the objective of ``"WB"``, ``"EB"`` and the spring tuned to
+            ``T_n = T_vert`` (``"tuned"``) on the same mix.
+        metrics: every metric of the objective at the design, weighted over the mix.
+        start: the objective at the least-squares start.
+        grid_best: the best objective on the brute-force grid (TS) or over the starts (LS).
+        grid_gap: ``(grid_best - value) / |value|`` [-]; >= 0 when nothing on the grid beats the design.
+        active: the constraints and bounds active at the design (names).
+        evaluations: objective evaluations (candidates) spent.
+        seconds: wall time [s].
+    """
+
+    device: Balancing
+    objective: str
+    unit: str
+    value: float
+    parameters: dict[str, float]
+    references: dict[str, float]
+    metrics: dict[str, float]
+    start: float
+    grid_best: float
+    grid_gap: float
+    active: tuple[str, ...] = ()
+    evaluations: int = 0
+    seconds: float = 0.0
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def vs_eb_pct(self) -> float:
+        """Change of the objective w.r.t. exact balancing [%] (negative: better than EB)."""
+        return 100.0 * (self.value - self.references["EB"]) / self.references["EB"]
+
+    def to_dict(self) -> dict[str, Any]:
+        """A JSON-ready summary: ``objective`` (its value), the parameters by name (SI, rad), the rest."""
+        return {
+            "spring": self.device.label,
+            "objective": self.value,
+            "objective_name": self.objective,
+            "unit": self.unit,
+            **self.parameters,
+            "parameters": dict(self.parameters),
+            "references": dict(self.references),
+            "metrics": dict(self.metrics),
+            "vs_EB_pct": self.vs_eb_pct,
+            "start": self.start,
+            "grid_best": self.grid_best,
+            "grid_gap": self.grid_gap,
+            "active": list(self.active),
+            "evaluations": self.evaluations,
+            "seconds": self.seconds,
+            **{k: _plain(v) for k, v in self.extra.items()},
+        }
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, (np.floating, np.integer)):
+        return value.item()
+    return value
