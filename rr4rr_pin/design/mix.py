@@ -255,6 +255,12 @@ class TaskMix:
         return self._cache[key]
 
 
+def mean_T_vert(dynamics: Sequence[TaskDynamics]) -> float:
+    """The weighted mean ``T_vert`` of a mix [s]: the tuning ``T_n = T_vert`` of the reference springs."""
+    w = np.array([d.weight for d in dynamics])
+    return float(w @ np.array([d.spec.T_vert for d in dynamics]) / w.sum())
+
+
 def load_mix(path: str | Path) -> TaskMix:
     """Read a task mix from a ``.toml``, ``.yaml`` or ``.yml`` file of ``[[task]]`` tables.
 

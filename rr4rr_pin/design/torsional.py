@@ -33,7 +33,7 @@ from ..balancing.base import stiffness_for_period
 from ..balancing.torsional import TorsionalSpring
 from ..errors import ParameterError
 from ..robot.model import Robot
-from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix
+from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, mean_T_vert
 from .objectives import MixEvaluator, Objective, objective
 from .result import SpringDesign
 from .search import combine, least_squares, local_search
@@ -166,7 +166,7 @@ def _design(
     device = TorsionalSpring(float(x[0]), float(x[1]))
     moments = [device.torque(d.params, d.base.theta3)[:, None] for d in dynamics]
     metrics = {k: float(v[0]) for k, v in evaluator.mix_metrics(moments).items()}
-    tuned = TorsionalSpring.tuned(dynamics[0].params, _mean_T_vert(dynamics))
+    tuned = TorsionalSpring.tuned(dynamics[0].params, mean_T_vert(dynamics))
     references = {
         "WB": evaluator.reference("WB"),
         "EB": evaluator.reference("EB"),
@@ -193,9 +193,3 @@ def _design(
         evaluations=count,
         seconds=time.perf_counter() - start_time,
     )
-
-
-def _mean_T_vert(dynamics: Sequence[TaskDynamics]) -> float:
-    """The weighted mean T_vert of the mix [s]: the tuning of the reference spring (T_n = T_vert)."""
-    w = np.array([d.weight for d in dynamics])
-    return float(w @ np.array([d.spec.T_vert for d in dynamics]) / w.sum())
