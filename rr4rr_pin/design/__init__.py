@@ -5,16 +5,29 @@
 * :mod:`~rr4rr_pin.design.torsional`: the optimal torsional spring, grid-certified;
 * :mod:`~rr4rr_pin.design.packaging`, :mod:`~rr4rr_pin.design.linear`: the optimal coil spring and
   its attachment within packaging bounds;
+* :mod:`~rr4rr_pin.design.materials`, :mod:`~rr4rr_pin.design.coil`, :mod:`~rr4rr_pin.design.sizing`,
+  :mod:`~rr4rr_pin.design.order`: a helical spring to order (Shigley's data and formulas);
 """
 
-from .mix import TaskDynamics, TaskMix, TaskSpec, load_mix
 from .linear import optimize_ls
+from .materials import MATERIALS, Material
+from .mix import TaskDynamics, TaskMix, TaskSpec, load_mix
 from .objectives import MixEvaluator, Objective, objective
+from .order import order_spring, requirements
 from .packaging import LSBounds
 from .result import SpringDesign
+from .sizing import CoilSpring, Requirements, Sizing, size_spring
 from .torsional import TSBounds, optimize_ts
 
 __all__ = [
+    "MATERIALS",
+    "CoilSpring",
+    "Material",
+    "Requirements",
+    "Sizing",
+    "order_spring",
+    "requirements",
+    "size_spring",
     "LSBounds",
     "MixEvaluator",
     "Objective",
