@@ -8,7 +8,8 @@ The layout (``docs/design.md``): :mod:`~rr4rr_pin.chain` (any closed chain:
 URDF plus loop description), :mod:`~rr4rr_pin.robot` (the RR-4R-R and its
 closed forms), :mod:`~rr4rr_pin.balancing` (the devices, their registry, the
 natural motion), :mod:`~rr4rr_pin.tasks` (trajectories, simulation, metrics),
-:mod:`~rr4rr_pin.maps` (design maps), :mod:`~rr4rr_pin.paper` (the
+:mod:`~rr4rr_pin.maps` (design maps), :mod:`~rr4rr_pin.design` (task-optimal
+springs, down to a coil spring to order), :mod:`~rr4rr_pin.paper` (the
 reproduction) and :mod:`~rr4rr_pin.app` (command line, config, viewer).
 """
 
@@ -36,6 +37,17 @@ from .balancing.natural_motion import (
     static_equilibrium,
 )
 from .chain import ClosedChain, ForceElement, JointCouple, LoopConstraint, LoopDescription, PointToPointSpring
+from .design import (
+    SpringDesign,
+    TaskMix,
+    TaskSpec,
+    design_spring,
+    load_mix,
+    optimize_ls,
+    optimize_ts,
+    order_spring,
+    size_spring,
+)
 from .errors import JointLimitError, ParameterError, Rr4rrError, ShapeError, UnreachableError
 from .maps import grid_from_step, load, save, sweep
 from .robot import (
@@ -91,6 +103,15 @@ def __getattr__(name: str) -> object:
 
 
 __all__ = [
+    "size_spring",
+    "order_spring",
+    "optimize_ts",
+    "optimize_ls",
+    "load_mix",
+    "design_spring",
+    "TaskSpec",
+    "TaskMix",
+    "SpringDesign",
     "DEVICES",
     "METRICS",
     "PAPER_ATTACHMENT",

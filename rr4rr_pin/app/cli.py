@@ -2,7 +2,8 @@
 
 Commands: ``reproduce`` (the paper, end to end), ``tune`` (spring parameters
 for a natural period), ``simulate`` (torques of a task), ``map`` (a design
-map to NetCDF) and ``view`` (the meshcat viewer). A user error (bad parameter,
+map to NetCDF), ``design`` (the task-optimal spring for a task mix) and
+``view`` (the meshcat viewer). A user error (bad parameter,
 unreachable task, missing file) prints one line ``rr4rr: error: ...`` on
 stderr and exits with status 2, without a traceback.
 """
@@ -259,6 +260,46 @@ def _cmd_map(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_design(args: argparse.Namespace) -> int:
+    from ..design.api import design_spring, load_bounds
+    from ..design.mix import load_mix
+    from ..robot.model import Robot
+
+    mix = load_mix(args.tasks)
+    bounds = None
+    if args.bounds is not None:
+        ts_bounds, ls_bounds = load_bounds(args.bounds)
+        bounds = ts_bounds if args.spring == "ts" else ls_bounds
+    design = design_spring(
+        mix,
+        args.spring,
+        args.objective,
+        robot=Robot(_robot_params(args)),
+        bounds=bounds,
+        material=args.material,
+        progress=not (args.quiet or args.json),
+    )
+    ref = design.references
+    lines = [
+        f"optimal {design.device.label} for {len(mix.tasks)} task(s), objective {design.objective}:",
+        f"  {design.objective} = {design.value:.6g} {design.unit} (WB {ref['WB']:.6g}, EB {ref['EB']:.6g}, "
+        f"tuned to T_n = T_vert {ref['tuned']:.6g}; {design.vs_eb_pct:+.1f} % vs EB)",
+        *(f"  {name:8s} = {value:.6g}" for name, value in design.parameters.items()),
+        f"  active constraints: {', '.join(design.active) or 'none'}",
+        f"  check: best of the grid/other starts {design.grid_best:.6g} (gap {design.grid_gap:+.2e})",
+    ]
+    coil = design.extra.get("coil")
+    if coil is not None:
+        c = coil["spring"]
+        lines.append(
+            f"  coil spring ({c['material']}): d = {c['d'] * 1e3:.3g} mm, D = {c['D'] * 1e3:.3g} mm, "
+            f"N_a = {c['N_a']:.3g}, L0 = {c['free_length'] * 1e3:.4g} mm, mass {c['mass']:.3g} kg, "
+            + ("feasible" if coil["feasible"] else "infeasible: " + "; ".join(c["reasons"]))
+        )
+    _emit(args, design.to_dict(), lines)
+    return 0
+
+
 def _cmd_view(args: argparse.Namespace) -> int:
     from ..robot.model import Robot
     from .viz import RobotViewer, write_html
@@ -361,6 +402,24 @@ def build_parser() -> argparse.ArgumentParser:
     mp.add_argument("--method", choices=("pinocchio", "closed_form"), default="pinocchio", help="dynamics")
     mp.add_argument("--serial", action="store_true", help="run in this process (no process pool)")
     mp.add_argument("--json", action="store_true", help="print JSON")
+
+    des = add("design", "the task-optimal spring (TS or LS and its attachment) for a task mix", _cmd_design)
+    des.add_argument("--tasks", type=Path, required=True, help="task mix, a TOML or YAML file of [[task]]")
+    des.add_argument("--spring", choices=("ts", "ls"), default="ts", help="torsional or linear (default ts)")
+    des.add_argument(
+        "--objective",
+        default="ice",
+        help="ice, tau3max, ice+tau3_max or any registered metric (default ice)",
+    )
+    des.add_argument("--bounds", type=Path, help="design bounds, a TOML or YAML file with [ts] / [ls] tables")
+    des.add_argument(
+        "--material",
+        choices=("music_wire", "hard_drawn", "stainless_302", "chrome_silicon"),
+        default="music_wire",
+        help="wire of the LS coil spring sized for the design (default music_wire)",
+    )
+    des.add_argument("--quiet", action="store_true", help="no progress bar")
+    des.add_argument("--json", action="store_true", help="print JSON")
 
     view = add("view", "the robot and a task in the meshcat browser viewer", _cmd_view)
     task_options(view)

@@ -9,6 +9,7 @@
   :mod:`~rr4rr_pin.design.order`: a helical spring to order (Shigley's data and formulas);
 """
 
+from .api import design_spring, load_bounds
 from .linear import optimize_ls
 from .materials import MATERIALS, Material
 from .mix import TaskDynamics, TaskMix, TaskSpec, load_mix
@@ -21,6 +22,8 @@ from .torsional import TSBounds, optimize_ts
 
 __all__ = [
     "MATERIALS",
+    "design_spring",
+    "load_bounds",
     "CoilSpring",
     "Material",
     "Requirements",

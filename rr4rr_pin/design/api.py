@@ -1,0 +1,109 @@
+"""One call from a task mix to a spring: ``design_spring``, and the bounds file of the command line.
+
+A bounds file (TOML or YAML) holds a ``[ts]`` table (:class:`~rr4rr_pin.design.torsional.TSBounds`)
+and/or an ``[ls]`` table (:class:`~rr4rr_pin.design.packaging.LSBounds`), SI units, angles in rad::
+
+    [ts]
+    k_ts = [20.0, 400.0]
+    theta3n = [-1.5, 0.0]
+
+    [ls]
+    xS4 = [0.1, 0.45]
+    pivot_clearance = 0.04
+    max_force = 400.0
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Sequence
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from ..errors import ParameterError
+from ..robot.model import Robot
+from .linear import optimize_ls
+from .materials import Material
+from .mix import TaskMix, TaskSpec
+from .objectives import Objective
+from .order import order_spring
+from .packaging import LSBounds
+from .result import SpringDesign
+from .torsional import TSBounds, optimize_ts
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - Python 3.10
+    import tomli as tomllib
+
+SPRINGS = ("ts", "ls")
+
+
+def load_bounds(path: str | Path) -> tuple[TSBounds, LSBounds]:
+    """The ``[ts]`` and ``[ls]`` bounds of a file (the defaults for a table left out).
+
+    Raises:
+        ParameterError: a missing or unreadable file, an unknown table or key, a bad value.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ParameterError(f"bounds file not found: {path}")
+    try:
+        if path.suffix.lower() == ".toml":
+            data: Any = tomllib.loads(path.read_text())
+        elif path.suffix.lower() in (".yaml", ".yml"):
+            import yaml
+
+            data = yaml.safe_load(path.read_text()) or {}
+        else:
+            raise ParameterError(f"bounds file must be .toml, .yaml or .yml, got {path.name!r}")
+    except tomllib.TOMLDecodeError as err:
+        raise ParameterError(f"cannot parse {path}: {err}") from None
+    if not isinstance(data, dict) or set(data) - {"ts", "ls"}:
+        raise ParameterError(f"{path}: a bounds file holds [ts] and [ls] tables only")
+    try:
+        return TSBounds.from_dict(data.get("ts", {})), LSBounds.from_dict(data.get("ls", {}))
+    except (ParameterError, TypeError, ValueError) as err:
+        raise ParameterError(f"{path}: {err}") from None
+
+
+def design_spring(
+    tasks: TaskMix | TaskSpec | Sequence[TaskSpec],
+    spring: str = "ts",
+    goal: str | Objective = "ice",
+    robot: Robot | None = None,
+    bounds: TSBounds | LSBounds | None = None,
+    material: str | Material | None = "music_wire",
+    progress: bool = False,
+) -> SpringDesign:
+    """The optimal spring of kind ``spring`` for a task mix.
+
+    Args:
+        tasks: a task mix, a task, or a list of tasks.
+        spring: ``"ts"`` (torsional) or ``"ls"`` (linear coil spring and its attachment).
+        goal: the objective (``"ice"``, ``"tau3_max"``, ``"ice+tau3_max"``, any registered metric).
+        robot: the robot (default: the paper's).
+        bounds: the design box (:class:`TSBounds` or :class:`LSBounds`).
+        material: for an LS design, the wire of the extension spring sized for it
+            (in ``extra["coil"]``); ``None`` skips the sizing.
+        progress: show a progress bar on the LS search.
+
+    Raises:
+        ParameterError: an unknown spring kind, or bounds of the other kind.
+    """
+    kind = spring.lower() if isinstance(spring, str) else spring
+    if kind not in SPRINGS:
+        raise ParameterError(f"spring must be one of {list(SPRINGS)}, got {spring!r}")
+    robot = robot if robot is not None else Robot()
+    if kind == "ts":
+        if bounds is not None and not isinstance(bounds, TSBounds):
+            raise ParameterError(f"a TS design takes TSBounds, got {type(bounds).__name__}")
+        return optimize_ts(tasks, goal, robot=robot, bounds=bounds)
+    if bounds is not None and not isinstance(bounds, LSBounds):
+        raise ParameterError(f"an LS design takes LSBounds, got {type(bounds).__name__}")
+    design = optimize_ls(tasks, goal, robot=robot, bounds=bounds, progress=progress)
+    if material is None:
+        return design
+    sizing = order_spring(design, tasks, robot, material)
+    return replace(design, extra={**design.extra, "coil": sizing.to_dict()})
