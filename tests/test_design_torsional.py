@@ -56,7 +56,7 @@ def test_no_point_of_a_fine_grid_around_the_optimum_is_better(robot, mix, design
 
 
 def test_the_global_grid_certifies_the_optimum(design):
-    assert design.grid_gap >= 0.0  # no point of the 61 x 121 grid over the whole box is better
+    assert design.grid_gap >= 0.0  # no point of the 41 x 81 grid over the whole box is better
     assert design.start >= design.value  # the least-squares start is refined, never worsened
     assert design.active == ()
 

@@ -49,9 +49,9 @@ def quadratic(
     for d, b in zip(dynamics, bases, strict=True):
         w = trapezoid_weights(d.base.t) * d.weight
         tau = d.base.tau[:, 2]
-        G += (b * w[:, None]).T @ b
-        h += (b * w[:, None]).T @ tau
-        q += float(w @ tau**2)
+        G += np.einsum("n,ni,nj->ij", w, b, b)  # einsum's own loops, no BLAS: the same bits anywhere
+        h += np.einsum("n,ni,n->i", w, b, tau)
+        q += float(np.einsum("n,n,n->", w, tau, tau))
     return G, h, q
 
 

@@ -43,7 +43,7 @@ PERIOD_BOUNDS = (0.2, 5.0)
 #: Default preload box [rad].
 THETA3N_BOUNDS = (-2.0 * math.pi, 2.0 * math.pi)
 #: Default grid (k_ts, theta3n) of the certificate.
-GRID = (61, 121)
+GRID = (41, 81)
 
 
 @dataclass(frozen=True)
