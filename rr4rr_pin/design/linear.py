@@ -281,7 +281,10 @@ def _design(
     device.check_fits(params)
     moments = [device.torque(d.params, d.base.theta3)[:, None] for d in dynamics]
     value = float(evaluator(moments)[0])
-    tuned = LinearSpring.tuned(params, mean_T_vert(dynamics))
+    try:
+        tuned: LinearSpring | None = LinearSpring.tuned(params, mean_T_vert(dynamics))
+    except ParameterError:  # no spring of this kind has T_n = T_vert here
+        tuned = None
     slack = all_constraints(a, k_ls, l_und, bounds, params)
     active = tuple(n for n, v in slack.items() if v <= ACTIVE_TOL * _scale(n, bounds))
     d_min, d_max = length_range(a, params.theta3_range)
@@ -294,7 +297,9 @@ def _design(
         references={
             "WB": evaluator.reference("WB"),
             "EB": evaluator.reference("EB"),
-            "tuned": evaluator.of_device(lambda i, d: tuned.torque(d.params, d.base.theta3)),
+            "tuned": math.nan
+            if tuned is None
+            else evaluator.of_device(lambda i, d: tuned.torque(d.params, d.base.theta3)),
         },
         metrics={k: float(v[0]) for k, v in evaluator.mix_metrics(moments).items()},
         start=start,

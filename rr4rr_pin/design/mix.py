@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 import sys
+import threading
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -196,6 +197,20 @@ class TaskDynamics:
     def weight(self) -> float:
         """The task's weight in the mix [-]."""
         return self.spec.weight
+
+
+_LOCAL = threading.local()
+
+
+def robot_for(params: RobotParams) -> Robot:
+    """One :class:`Robot` per parameter set and thread (a Pinocchio ``Data`` is not shared by threads).
+
+    Workers of an executor build their robot once and reuse it.
+    """
+    robots: dict[RobotParams, Robot] = _LOCAL.__dict__.setdefault("robots", {})
+    if params not in robots:
+        robots[params] = Robot(params)
+    return robots[params]
 
 
 def task_dynamics(robot: Robot, spec: TaskSpec, dt: float = 1e-3) -> TaskDynamics:

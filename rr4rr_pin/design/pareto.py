@@ -29,7 +29,7 @@ import numpy as np
 
 from ..robot.model import Robot
 from ..robot.params import RobotParams
-from .mix import TaskMix, TaskSpec, as_mix
+from .mix import TaskMix, TaskSpec, as_mix, robot_for
 from .objectives import MixEvaluator, Objective
 from .search import combine
 from .torsional import GRID, TSBounds, coefficients, optimize_ts, ts_bases
@@ -63,13 +63,6 @@ class ParetoFront:
     references: dict[str, tuple[float, float]]
 
 
-def _robot(params: RobotParams) -> Robot:
-    robots: dict[RobotParams, Robot] = _LOCAL.__dict__.setdefault("robots", {})
-    if params not in robots:
-        robots[params] = Robot(params)
-    return robots[params]
-
-
 def _goal(weight: float) -> Objective | str:
     if weight >= 1.0:
         return "ICE"
@@ -84,7 +77,7 @@ def _point(
     """One point of the front: (ICE, tau3_max, k_ts, theta3n) of the optimum at ``weight``."""
     mixes: dict[tuple[tuple[TaskSpec, ...], float], TaskMix] = _LOCAL.__dict__.setdefault("mixes", {})
     mix = mixes.setdefault((tasks, dt), TaskMix(tasks, dt))
-    robot = _robot(params)
+    robot = robot_for(params)
     d = optimize_ts(mix, _goal(weight), robot=robot, bounds=bounds)
     dyn = mix.dynamics(robot)
     moments = [d.device.torque(t.params, t.base.theta3)[:, None] for t in dyn]

@@ -166,11 +166,16 @@ def _design(
     device = TorsionalSpring(float(x[0]), float(x[1]))
     moments = [device.torque(d.params, d.base.theta3)[:, None] for d in dynamics]
     metrics = {k: float(v[0]) for k, v in evaluator.mix_metrics(moments).items()}
-    tuned = TorsionalSpring.tuned(dynamics[0].params, mean_T_vert(dynamics))
+    try:
+        tuned: TorsionalSpring | None = TorsionalSpring.tuned(dynamics[0].params, mean_T_vert(dynamics))
+    except ParameterError:  # no spring of this kind has T_n = T_vert here
+        tuned = None
     references = {
         "WB": evaluator.reference("WB"),
         "EB": evaluator.reference("EB"),
-        "tuned": evaluator.of_device(lambda i, d: tuned.torque(d.params, d.base.theta3)),
+        "tuned": math.nan
+        if tuned is None
+        else evaluator.of_device(lambda i, d: tuned.torque(d.params, d.base.theta3)),
     }
     names = ("k_ts", "theta3n")
     span = high - low

@@ -347,6 +347,32 @@ def maps_study(robot: Robot, executor: Executor | str = "process") -> StudyResul
     return out
 
 
+def springs_beyond_study(robot: Robot, executor: Executor | str = "process") -> StudyResult:
+    """Beyond the paper: EB vs springs tuned to T_n = T_vert vs task-optimal springs (ICE)."""
+    from ..design.plots import scenarios_figure
+    from ..design.scenarios import COLUMNS, compare_scenarios
+
+    rows = compare_scenarios(robot, executor=executor)  # type: ignore[arg-type]
+    out = StudyResult()
+    for row in rows:
+        key = f"beyond.{row.trajectory}.stop{row.stop_ratio:g}.T{row.T_vert:g}"
+        for column in COLUMNS[1:]:
+            note = ""
+            if column == "LS tuned" and row.tuned_ls_breaks:
+                note = "breaks the default packaging bounds: " + ", ".join(row.tuned_ls_breaks)
+            out.entries.append(
+                Entry(
+                    f"{key}.{column.replace(' ', '_')}",
+                    f"{row.objective} of {column}, {row.label}",
+                    "% of WB",
+                    100.0 * row.values[column] / row.values["WB"],
+                    note=note,
+                )
+            )
+    out.figures["beyond_springs_ice"] = scenarios_figure(rows)
+    return out
+
+
 #: The studies ``rr4rr reproduce`` runs, in order, with a short title each.
 STUDIES: list[tuple[str, Callable[[Robot], StudyResult]]] = [
     ("Kinematics and workspace (Sections 2-3)", kinematics_study),
@@ -355,4 +381,5 @@ STUDIES: list[tuple[str, Callable[[Robot], StudyResult]]] = [
     ("Pick-and-place torques (Sections 6-8)", tasks_study),
     ("Variable payload (Section 10)", payload_study),
     ("Design maps (Section 9)", maps_study),
+    ("Beyond the paper: task-optimal springs", springs_beyond_study),
 ]

@@ -1,0 +1,79 @@
+"""Figures of the spring designer: data in, matplotlib figure out (the edge; no physics here)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")  # no screen needed; figures are written to files
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from ..balancing.registry import DEVICES  # noqa: E402
+from .pareto import ParetoFront  # noqa: E402
+from .robustness import Robustness  # noqa: E402
+from .scenarios import COLUMNS, ScenarioRow  # noqa: E402
+
+
+def _color(column: str) -> str:
+    return DEVICES[column.split()[0]].color
+
+
+def pareto_figure(front: ParetoFront, title: str = "TS: ICE vs tau3,max") -> Figure:
+    """The front of the optimal torsional springs, the grid's non-dominated points, WB and EB."""
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    ax.plot(front.grid_tau3_max, front.grid_ice, "s", color="0.7", ms=4, label="grid, non-dominated")
+    ax.plot(front.tau3_max, front.ice, "o-", color=DEVICES["TS"].color, label="optimal TS (weighted sums)")
+    for w, x, y in zip(front.weights, front.tau3_max, front.ice, strict=True):
+        ax.annotate(f"{w:.2g}", (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
+    eb_ice, eb_peak = front.references["EB"]
+    ax.plot([eb_peak], [eb_ice], "D", color=DEVICES["EB"].color, label="EB")
+    ax.set(xlabel="tau3,max [N m]", ylabel="ICE [N$^2$ m$^2$ s]", title=title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def robustness_figure(r: Robustness, title: str = "over the payload distribution") -> Figure:
+    """The spring's and EB's objective against the payload samples."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    order = np.argsort(r.payloads)
+    ax.plot(
+        r.payloads[order], r.spring[order], ".-", label=f"spring (beats EB in {100 * r.p_beats_eb:.0f} %)"
+    )
+    ax.plot(r.payloads[order], r.eb[order], ".-", color=DEVICES["EB"].color, label="EB")
+    ax.set(xlabel="payload [kg]", ylabel="objective", title=title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def scenarios_figure(rows: Sequence[ScenarioRow]) -> Figure:
+    """Beyond the paper: each device's objective as % of WB, scenario by scenario (grouped bars)."""
+    columns = [c for c in COLUMNS if c != "WB"]
+    fig, ax = plt.subplots(figsize=(12, 4.5))
+    width = 0.8 / len(columns)
+    x = np.arange(len(rows))
+    for j, column in enumerate(columns):
+        values = [100 * r.values[column] / r.values["WB"] for r in rows]
+        hatch = "//" if column.endswith("optimal") else None
+        ax.bar(
+            x + (j - (len(columns) - 1) / 2) * width,
+            values,
+            width,
+            color=_color(column),
+            hatch=hatch,
+            label=column,
+        )
+    ax.set_xticks(x, [f"{r.trajectory} {r.stop_ratio:g}\n{r.T_vert:g} s" for r in rows], fontsize=8)
+    objective = rows[0].objective if rows else ""
+    ax.set(ylabel=f"{objective} [% of WB]", title=f"EB vs tuned vs optimal springs ({objective})")
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend(fontsize=8, ncol=5)
+    fig.tight_layout()
+    return fig
