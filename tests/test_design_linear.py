@@ -55,14 +55,22 @@ def test_the_design_beats_eb_and_the_tuned_spring(design):
     assert design.grid_gap >= -1e-12  # no other start ended lower (up to rounding of equal optima)
 
 
-def test_brute_force_over_the_spring_at_the_optimal_attachment(robot, mix, design):
-    """Fix the attachment, grid (k_ls, l_und) over the feasible set: nothing beats the design."""
+RELAXED = LSBounds(max_force=3000.0, max_stretch=3.0)
+
+
+def test_brute_force_over_the_spring_at_the_optimal_attachment(robot, mix):
+    """Fix the attachment, grid (k_ls, l_und) over the feasible set: nothing beats the design.
+
+    With the default bounds the force, stretch and slack limits pin (k_ls, l_und) to one point at
+    the optimal attachment; relaxed bounds leave a 2-D feasible set for the grid to search.
+    """
+    design = optimize_ls(mix, "ice", robot=robot, bounds=RELAXED, starts=2, refined=1)
     dyn = mix.dynamics(robot)
     a = _attachment(design)
     k0, l0 = design.parameters["k_ls"], design.parameters["l_und"]
     kk, ll = np.meshgrid(np.linspace(0.5 * k0, 1.5 * k0, 61), np.linspace(0.5 * l0, 1.5 * l0, 61))
     k, lu = kk.ravel(), ll.ravel()
-    bounds = LSBounds()
+    bounds = RELAXED
     feasible = np.array(
         [min(all_constraints(a, ki, li, bounds, robot.params).values()) >= 0 for ki, li in zip(k, lu)]
     )

@@ -32,7 +32,9 @@ def test_the_study_is_registered_and_reports_every_column(robot, monkeypatch, ro
     monkeypatch.setattr(scenarios, "SCENARIOS", (("S", 0.2, 0.7),))
     monkeypatch.setattr(scenarios, "compare_scenarios", lambda robot, executor: rows)
     out = springs_beyond_study(robot, executor="serial")
-    assert [e.id for e in out.entries] == [f"beyond.S.stop0.2.T0.7.{c.replace(' ', '_')}" for c in COLUMNS[1:]]
+    assert [e.id for e in out.entries] == [
+        f"beyond.S.stop0.2.T0.7.{c.replace(' ', '_')}" for c in COLUMNS[1:]
+    ]
     tuned_ls = out.entries[COLUMNS[1:].index("LS tuned")]
     assert "breaks the default packaging bounds" in tuned_ls.note
     assert out.figures["beyond_springs_ice"].axes[0].get_ylabel() == "ICE [% of WB]"

@@ -11,7 +11,14 @@ NOTEBOOKS = sorted((Path(__file__).resolve().parent.parent / "notebooks").glob("
 
 def test_there_are_notebooks_for_each_topic():
     names = " ".join(p.stem for p in NOTEBOOKS)
-    for topic in ("kinematics", "natural_motion", "pick_and_place", "design_maps", "viewer", "spring_designer"):
+    for topic in (
+        "kinematics",
+        "natural_motion",
+        "pick_and_place",
+        "design_maps",
+        "viewer",
+        "spring_designer",
+    ):
         assert topic in names
 
 

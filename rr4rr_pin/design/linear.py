@@ -47,7 +47,7 @@ from .packaging import (
     length_range,
 )
 from .result import SpringDesign
-from .search import combine, quadratic
+from .search import combine, quadratic, square_integral
 
 #: Sobol starts of the outer search (besides the paper's attachment and the box centre).
 STARTS = 8
@@ -133,7 +133,7 @@ def optimize_ls(
     bounds = bounds or LSBounds()
     params = dynamics[0].params
     low, span = bounds.low, bounds.high - bounds.low
-    q_ref = quadratic(dynamics, ls_bases(dynamics, np.clip(_paper(), bounds.low, bounds.high)))[2]
+    q_ref = square_integral(dynamics)
     count = 0
 
     def inner(a: np.ndarray) -> tuple[np.ndarray | None, float]:

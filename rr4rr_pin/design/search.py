@@ -45,14 +45,22 @@ def quadratic(
 ) -> tuple[np.ndarray, np.ndarray, float]:
     """``(G, h, q)`` of the integral of tau3^2 over the mix (module docstring) [N^2 m^2 s]."""
     m = bases[0].shape[1]
-    G, h, q = np.zeros((m, m)), np.zeros(m), 0.0
+    G, h = np.zeros((m, m)), np.zeros(m)
     for d, b in zip(dynamics, bases, strict=True):
         w = trapezoid_weights(d.base.t) * d.weight
         tau = d.base.tau[:, 2]
         G += np.einsum("n,ni,nj->ij", w, b, b)  # einsum's own loops, no BLAS: the same bits anywhere
         h += np.einsum("n,ni,n->i", w, b, tau)
-        q += float(np.einsum("n,n,n->", w, tau, tau))
-    return G, h, q
+    return G, h, square_integral(dynamics)
+
+
+def square_integral(dynamics: Sequence[TaskDynamics]) -> float:
+    """``q`` of :func:`quadratic`: the integral of the WB tau3^2 over the mix [N^2 m^2 s]."""
+    q = 0.0
+    for d in dynamics:
+        w = trapezoid_weights(d.base.t) * d.weight
+        q += float(np.einsum("n,n,n->", w, d.base.tau[:, 2], d.base.tau[:, 2]))
+    return q
 
 
 def least_squares(dynamics: Sequence[TaskDynamics], bases: Sequence[np.ndarray]) -> np.ndarray:
