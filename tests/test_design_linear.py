@@ -131,3 +131,20 @@ def test_bad_bounds_are_refused():
 def test_impossible_packaging_is_reported(robot, mix):
     with pytest.raises(ParameterError, match="no attachment satisfies the packaging bounds"):
         optimize_ls(mix, robot=robot, bounds=LSBounds(length=(0.7, 0.8)), starts=2, refined=1)
+
+
+def test_bounds_that_exclude_the_paper_attachment(robot, mix):
+    """A box away from the paper's attachment: the design lies in it and obeys every constraint."""
+    bounds = LSBounds(xS2=(0.08, 0.15), zS2=(0.05, 0.2), xS4=(0.2, 0.45), zS4=(0.0, 0.08))
+    d = optimize_ls(mix, "ice", robot=robot, bounds=bounds, starts=2, refined=1)
+    a = _attachment(d)
+    assert np.all(a >= bounds.low - 1e-12) and np.all(a <= bounds.high + 1e-12)  # SLSQP keeps its box
+    slack = all_constraints(a, d.parameters["k_ls"], d.parameters["l_und"], bounds, robot.params)
+    assert (
+        min(
+            v / (600.0 if n == "max force" else 2e4 if n.startswith("k_ls") else 1.0)
+            for n, v in slack.items()
+        )
+        > -1e-9
+    )
+    assert d.value < d.references["EB"]
