@@ -14,6 +14,8 @@ QUESTIONS = {
     "pick_a_spring": "image/png",
     "read_a_design_map": "image/png",
     "view_the_robot": "text/html",
+    "size_the_motors": "image/png",
+    "optimize_a_spring": "image/png",
 }
 
 
