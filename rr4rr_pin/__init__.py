@@ -37,6 +37,17 @@ from .balancing.natural_motion import (
     static_equilibrium,
 )
 from .chain import ClosedChain, ForceElement, JointCouple, LoopConstraint, LoopDescription, PointToPointSpring
+from .design import (
+    SpringDesign,
+    TaskMix,
+    TaskSpec,
+    design_spring,
+    load_mix,
+    optimize_ls,
+    optimize_ts,
+    order_spring,
+    size_spring,
+)
 from .drives import (
     Drive,
     Driver,
@@ -53,17 +64,6 @@ from .drives import (
     select_motor,
     size_axes,
     with_drives,
-)
-from .design import (
-    SpringDesign,
-    TaskMix,
-    TaskSpec,
-    design_spring,
-    load_mix,
-    optimize_ls,
-    optimize_ts,
-    order_spring,
-    size_spring,
 )
 from .errors import JointLimitError, ParameterError, Rr4rrError, ShapeError, UnreachableError
 from .maps import grid_from_step, load, save, sweep
