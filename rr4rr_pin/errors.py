@@ -27,3 +27,7 @@ class JointLimitError(Rr4rrError, ValueError):
 
 class ShapeError(Rr4rrError, ValueError):
     """An array argument does not have the expected shape."""
+
+
+class OutputError(Rr4rrError, OSError):
+    """An output path cannot be written without replacing something the package did not write."""

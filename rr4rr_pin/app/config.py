@@ -52,20 +52,30 @@ class Config:
     attachment: Attachment = PAPER_ATTACHMENT
 
 
+#: Largest params file read [bytes]: a robot's parameters fit in a few kB.
+MAX_FILE_BYTES = 1_000_000
+
+
 def _read(path: Path) -> Any:
     if not path.is_file():
         raise ParameterError(f"params file not found: {path}")
     suffix = path.suffix.lower()
-    try:
-        if suffix == ".toml":
-            return tomllib.loads(path.read_text())
-        if suffix in (".yaml", ".yml"):
-            import yaml
-
-            return yaml.safe_load(path.read_text())
+    if suffix not in (".toml", ".yaml", ".yml"):
         raise ParameterError(f"params file must be .toml, .yaml or .yml, got {path.name!r}")
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
-        raise ParameterError(f"cannot parse {path}: {err}") from None
+    size = path.stat().st_size
+    if size > MAX_FILE_BYTES:
+        raise ParameterError(f"params file {path} is {size} bytes, above the limit of {MAX_FILE_BYTES}")
+    try:
+        text = path.read_text(encoding="utf-8")
+        if suffix == ".toml":
+            return tomllib.loads(text)
+        import yaml
+
+        return yaml.safe_load(text)
+    except RecursionError:
+        raise ParameterError(f"cannot parse {path}: nested too deeply") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError, ValueError) as err:
+        raise ParameterError(f"cannot parse {path}: {' '.join(str(err).split())}") from None
     except Exception as err:
         if type(err).__module__.startswith("yaml"):
             raise ParameterError(f"cannot parse {path}: {' '.join(str(err).split())}") from None

@@ -7,13 +7,20 @@ and a task's end-effector path as a line. An animation plays a task at real
 speed; :meth:`RobotViewer.static_html` packs scene and animation into one
 self-contained HTML file that opens offline.
 
-The meshcat server binds 127.0.0.1 only.
+The live viewer's server (:mod:`rr4rr_pin.app.meshcat_server`) listens on
+127.0.0.1 only, its web page included (meshcat's own server would serve the
+page on every interface); ``web_host`` opens it deliberately. A static page
+is built without any server: the scene commands are recorded in this process
+by meshcat's own scene tree (:class:`_OfflineWindow`).
 """
 
 from __future__ import annotations
 
 import atexit
+import subprocess
 from pathlib import Path
+from types import SimpleNamespace
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
@@ -21,13 +28,19 @@ from numpy.typing import ArrayLike
 
 from ..balancing import Balancing, LinearSpring
 from ..chain.forces import PointToPointSpring
+from ..files import write_text
 from ..robot.model import Robot
 from ..tasks.trajectories import Trajectory
+from . import meshcat_server
 
 try:  # optional at import time: the science does not need a viewer
     import meshcat
     import meshcat.animation
     import meshcat.geometry as mg
+    import umsgpack
+    from meshcat.servers.tree import SceneTree
+    from meshcat.servers.zmqserver import ZMQWebSocketBridge
+    from meshcat.visualizer import ViewerWindow
     from pinocchio.visualize import MeshcatVisualizer
     from pinocchio.visualize.meshcat_visualizer import applyScalingOnHomegeneousTransform
 except ImportError as err:  # pragma: no cover - meshcat is a declared dependency
@@ -41,24 +54,81 @@ SPRING_COLOR = 0xD62728
 PATH_COLOR = 0x1F77B4
 
 
+class _Reply:
+    """Stands for the bridge's ZMQ socket: keeps the last reply."""
+
+    reply = b""
+
+    def send(self, data: bytes) -> None:
+        self.reply = data
+
+
+class _OfflineWindow:
+    """A meshcat window without a server: meshcat's bridge logic run on an in-process scene tree."""
+
+    server_proc = None
+    web_url = ""
+
+    def __init__(self) -> None:
+        self._bridge = SimpleNamespace(
+            tree=SceneTree(), websocket_pool=set(), zmq_socket=_Reply(), forward_to_websockets=lambda f: None
+        )
+
+    def _call(self, frames: list[bytes]) -> bytes:
+        ZMQWebSocketBridge.handle_zmq(self._bridge, frames)
+        return bytes(self._bridge.zmq_socket.reply)
+
+    def send(self, command: Any) -> None:
+        data = command.lower()
+        self._call([data["type"].encode("utf-8"), data["path"].encode("utf-8"), umsgpack.packb(data)])
+
+    def get_scene(self) -> str:
+        return self._call([b"get_scene"]).decode("utf-8")
+
+
+def _served_window(web_host: str) -> tuple[Any, subprocess.Popen[bytes]]:
+    """A meshcat window on a new loopback server (:mod:`rr4rr_pin.app.meshcat_server`)."""
+    proc, zmq_url, web_url = meshcat_server.start(web_host)
+    window = ViewerWindow.__new__(ViewerWindow)  # its __init__ would start meshcat's own server
+    window.server_proc, window.zmq_url, window.web_url = proc, zmq_url, web_url
+    window.connect_zmq()
+    return window, proc
+
+
 class RobotViewer:
     """A meshcat viewer of a robot.
 
     Args:
         robot: the robot to draw; ``None`` is the paper's.
         spring: a linear spring to draw between S2 and S4 (other devices draw nothing).
-        zmq_url: an existing meshcat server; ``None`` starts one on 127.0.0.1.
+        zmq_url: an existing meshcat server; ``None`` starts one (``serve``) or none.
+        serve: start a server on loopback; ``False`` builds the scene in this process only
+            (for :meth:`static_html`; nothing listens).
+        web_host: the address the web page is served on; the default 127.0.0.1 is reachable
+            from this machine only, ``"0.0.0.0"`` opens it to the network.
     """
 
     def __init__(
-        self, robot: Robot | None = None, spring: Balancing | None = None, zmq_url: str | None = None
+        self,
+        robot: Robot | None = None,
+        spring: Balancing | None = None,
+        zmq_url: str | None = None,
+        serve: bool = True,
+        web_host: str = meshcat_server.LOOPBACK,
     ):
         self.robot = robot if robot is not None else Robot()
         self.spring = spring if isinstance(spring, LinearSpring) else None
         visual = pin.buildGeomFromUrdfString(self.robot.model, self.robot.urdf, pin.GeometryType.VISUAL)
         self.viz = MeshcatVisualizer(self.robot.model, visual, visual)
-        self.viewer = meshcat.Visualizer(zmq_url=zmq_url)
-        atexit.register(self.close)  # never leave a server behind
+        self._server: subprocess.Popen[bytes] | None = None
+        if zmq_url is not None:
+            self.viewer = meshcat.Visualizer(zmq_url=zmq_url)
+        elif serve:
+            window, self._server = _served_window(web_host)
+            atexit.register(self.close)  # never leave a server behind
+            self.viewer = meshcat.Visualizer(window=window)
+        else:
+            self.viewer = meshcat.Visualizer(window=_OfflineWindow())
         self.viz.initViewer(viewer=self.viewer)
         self.viz.loadViewerModel(rootNodeName=ROOT)
         if self.spring is not None:
@@ -82,7 +152,7 @@ class RobotViewer:
 
     @property
     def url(self) -> str:
-        """The address of the viewer in a browser (on 127.0.0.1)."""
+        """The address of the viewer in a browser (on 127.0.0.1); empty without a server."""
         return str(self.viewer.url())
 
     def display(self, theta: ArrayLike) -> None:
@@ -129,12 +199,17 @@ class RobotViewer:
         return str(self.viewer.static_html())
 
     def close(self) -> None:
-        """Stop the meshcat server this viewer started."""
-        window = self.viewer.window
-        proc = getattr(window, "server_proc", None)
+        """Stop the meshcat server this viewer started (if any)."""
+        proc = self._server
         if proc is not None and proc.poll() is None:
-            proc.kill()
-            proc.wait()
+            proc.terminate()
+            try:
+                proc.wait(timeout=5)
+            except subprocess.TimeoutExpired:  # pragma: no cover - a server that ignores SIGTERM
+                proc.kill()
+                proc.wait()
+        if proc is not None and proc.stdout is not None:
+            proc.stdout.close()
 
     def _extras(self, q: np.ndarray) -> list[tuple[str, np.ndarray]]:
         if self.spring is None:
@@ -166,14 +241,18 @@ def write_html(
     robot: Robot | None = None,
     spring: Balancing | None = None,
 ) -> Path:
-    """Write a static HTML page of the robot (animating ``trajectory`` if given) [path]."""
-    viewer = RobotViewer(robot, spring)
-    try:
-        if trajectory is not None:
-            viewer.animate(trajectory)
-        html = viewer.static_html()
-    finally:
-        viewer.close()
-    path = Path(path)
-    path.write_text(html)
-    return path
+    """Write a static HTML page of the robot (animating ``trajectory`` if given) [path].
+
+    No server is started. The file is written safely (:func:`rr4rr_pin.files.write_text`).
+
+    Raises:
+        OutputError: ``path`` exists and is not a regular file, or its folder is not writable.
+    """
+    from ..files import check_target
+
+    check_target(path, "html file")
+    viewer = RobotViewer(robot, spring, serve=False)
+    if trajectory is not None:
+        viewer.animate(trajectory)
+    write_text(path, viewer.static_html(), "html file")
+    return Path(path)

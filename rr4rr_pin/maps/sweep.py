@@ -27,7 +27,9 @@ from __future__ import annotations
 
 import json
 import math
+import numbers
 import os
+import signal
 import threading
 from collections.abc import Mapping, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
@@ -50,6 +52,10 @@ DEFAULT_GRID = np.round(np.arange(0.4, 2.2 + 1e-9, 0.05), 10)
 STOP_RATIOS = (0.0, 0.2)
 #: The indexes of the paper's maps (names of :data:`rr4rr_pin.tasks.METRICS`).
 INDEXES = ("ICE", "tau3_max")
+#: Most map cells (T_n x T_vert x trajectories x stop ratios) unless the caller raises ``max_cells``.
+MAX_CELLS = 200_000
+#: Most points of a grid made by :func:`grid_from_step`.
+MAX_GRID_POINTS = 10_000
 
 _LOCAL = threading.local()
 
@@ -146,6 +152,7 @@ def sweep(
     devices: Sequence[str] = LABELS,
     indexes: Sequence[str] = INDEXES,
     options: Mapping[str, Mapping[str, Any]] | None = None,
+    max_cells: int = MAX_CELLS,
 ) -> xr.Dataset:
     """The (T_n, T_vert) maps of ICE and tau3,max for WB, EB, TS, LS (Figs. 14-19).
 
@@ -169,6 +176,8 @@ def sweep(
             WB and EB are always included (the maps are relative to them).
         indexes: names of registered metrics (:data:`rr4rr_pin.tasks.METRICS`).
         options: per-device factory options, e.g. ``{"LS": {"attachment": a}}``.
+        max_cells: the most cells (``len(T_n) * len(T_vert) * len(trajectories) *
+            len(stop_ratios)``) computed; a larger map is refused before it starts.
 
     Returns:
         A labelled data set: ``value`` and ``pct_of_wb`` over (trajectory,
@@ -190,9 +199,14 @@ def sweep(
             raise ParameterError(f"{name} must be at least two finite periods > 0 s, got {grid!r}")
         if np.any(np.diff(grid) <= 0):
             raise ParameterError(f"{name} must be increasing, got {grid!r}")
-    for tr in trajectories:
-        if tr not in TRAJECTORIES:
-            raise ParameterError(f"trajectory must be one of {TRAJECTORIES}, got {tr!r}")
+    check_scenarios(trajectories, stop_ratios)
+    cells = len(tn) * len(tv) * len(trajectories) * len(stop_ratios)
+    if cells > max_cells:
+        raise ParameterError(
+            f"the map has {len(tn)} T_n x {len(tv)} T_vert x {len(trajectories)} trajectories x "
+            f"{len(stop_ratios)} stop ratios = {cells} cells, above max_cells = {max_cells}"
+        )
+    check_map_step(trajectories, stop_ratios, tv, dt)
     if method not in METHODS:
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
     labels = tuple(dict.fromkeys(("WB", "EB", *devices)))
@@ -210,7 +224,7 @@ def sweep(
     if executor == "serial":
         pool = None
     elif own_pool:
-        pool = ProcessPoolExecutor(max_workers=os.cpu_count() or 1)
+        pool = ProcessPoolExecutor(max_workers=os.cpu_count() or 1, initializer=_worker_init)
     elif isinstance(executor, Executor):
         pool = executor
     else:
@@ -234,6 +248,10 @@ def sweep(
             for future in as_completed(futures):
                 results.append(future.result())
                 bar.update()
+    except BaseException:  # an error, Ctrl-C or SIGTERM: end the pool's workers now, not after their tasks
+        if own_pool and isinstance(pool, ProcessPoolExecutor):
+            stop_pool(pool)
+        raise
     finally:
         bar.close()
         if own_pool and pool is not None:
@@ -241,6 +259,60 @@ def sweep(
     ok, why = feasibility(p, tn, labels, opts)
     axes = _Grid(list(trajectories), [float(s) for s in stop_ratios], tv, tn, labels, names)
     return _assemble(results, axes, ok, why, p, dt, method, __version__)
+
+
+def _worker_init() -> None:
+    """In a pool worker: leave Ctrl-C to the parent, which ends the workers (no traceback per worker)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def stop_pool(pool: ProcessPoolExecutor) -> None:
+    """Cancel the pending tasks of a process pool and terminate its workers (they may be mid-task)."""
+    processes = list(getattr(pool, "_processes", None) or {})
+    workers = [pool._processes[pid] for pid in processes] if processes else []  # type: ignore[attr-defined]
+    pool.shutdown(wait=False, cancel_futures=True)
+    for worker in workers:
+        worker.terminate()
+    for worker in workers:
+        worker.join(timeout=10)
+
+
+def check_scenarios(trajectories: Sequence[str], stop_ratios: Sequence[float]) -> None:
+    """Refuse unknown or repeated trajectories and stop ratios that are not finite, >= 0 and distinct.
+
+    Raises:
+        ParameterError: naming the value.
+    """
+    if isinstance(trajectories, str) or not len(trajectories):
+        raise ParameterError(f"trajectories must be a non-empty list of {TRAJECTORIES}, got {trajectories!r}")
+    for tr in trajectories:
+        if tr not in TRAJECTORIES:
+            raise ParameterError(f"trajectory must be one of {TRAJECTORIES}, got {tr!r}")
+    if len(set(trajectories)) != len(trajectories):
+        raise ParameterError(f"trajectories must be distinct, got {list(trajectories)}")
+    if not len(stop_ratios):
+        raise ParameterError("stop_ratios must hold at least one ratio")
+    for sr in stop_ratios:
+        if isinstance(sr, bool) or not isinstance(sr, numbers.Real) or not (math.isfinite(sr) and sr >= 0):
+            raise ParameterError(f"a stop ratio must be a finite number >= 0, got {sr!r}")
+    if len(set(stop_ratios)) != len(stop_ratios):
+        raise ParameterError(f"stop ratios must be distinct, got {list(stop_ratios)}")
+
+
+def check_map_step(
+    trajectories: Sequence[str], stop_ratios: Sequence[float], T_vert: np.ndarray, dt: float
+) -> None:
+    """Refuse, before any cell runs, a step that does not resolve the fastest move or gives too many samples.
+
+    Raises:
+        ParameterError: see :func:`rr4rr_pin.tasks.trajectories.check_step`.
+    """
+    from ..tasks.trajectories import check_step, radial_task, square_task
+
+    for tr in trajectories:
+        make = square_task if tr == "S" else radial_task
+        check_step(make(float(T_vert.min()), 0.0), dt)
+        check_step(make(float(T_vert.max()), max(stop_ratios) * float(T_vert.max())), dt)
 
 
 @dataclass(frozen=True)
@@ -356,9 +428,29 @@ def robot_params(ds: xr.Dataset) -> RobotParams:
     return RobotParams.from_dict(json.loads(ds.attrs["robot_params"]))
 
 
-def grid_from_step(step: float, low: float = 0.4, high: float = 2.2) -> np.ndarray:
-    """A grid ``low, low + step, ..., high`` [s] (the ends included)."""
-    if not (math.isfinite(step) and step > 0):
-        raise ParameterError(f"step must be > 0 s, got {step!r}")
-    n = int(round((high - low) / step))
+def grid_from_step(
+    step: float, low: float = 0.4, high: float = 2.2, max_points: int = MAX_GRID_POINTS
+) -> np.ndarray:
+    """A grid ``low, low + step, ..., high`` [s] (the ends included), at most ``max_points`` long.
+
+    Raises:
+        ParameterError: a step, low or high that is not finite and > 0, ``low >= high``,
+            or more than ``max_points`` points.
+    """
+    for name, value in (("step", step), ("low", low), ("high", high)):
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, numbers.Real)
+            or not (math.isfinite(value) and value > 0)
+        ):
+            raise ParameterError(f"{name} must be a finite period > 0 s, got {value!r}")
+    if low >= high:
+        raise ParameterError(f"low must be below high, got low = {low!r} s, high = {high!r} s")
+    count = (high - low) / step + 1
+    if count > max_points:
+        raise ParameterError(
+            f"step = {step!r} s from {low!r} to {high!r} s gives {count:.3g} points, "
+            f"above max_points = {max_points}"
+        )
+    n = max(int(round((high - low) / step)), 1)
     return np.round(np.linspace(low, high, n + 1), 12)

@@ -1,16 +1,17 @@
 """``rr4rr reproduce``: run every study, write figures, ``results.json`` and ``report.html``.
 
-The output folder is written atomically: everything goes to a temporary
-folder beside it, which replaces the target only when the run has finished,
-so an interrupted run leaves nothing half-written.
+The output folder holds only what the package wrote
+(:class:`rr4rr_pin.files.OutputFolder`): a non-empty folder without the
+package's manifest is refused before anything is computed; the new files are
+written to a hidden staging folder inside it and replace only the files of
+the previous run (listed in the manifest) when the run has finished, so an
+interrupted run leaves the previous outputs intact.
 """
 
 from __future__ import annotations
 
 import html
 import json
-import shutil
-import tempfile
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -19,11 +20,15 @@ import matplotlib.pyplot as plt
 from tqdm.auto import tqdm
 
 from .. import __version__
+from ..files import OutputFolder
 from ..maps.sweep import save
 from ..robot.model import Robot
 from .errata import ERRATA
 from .results import Entry, StudyResult
 from .studies import STUDIES
+
+#: The files every run writes beside the figures and data sets.
+FIXED_OUTPUTS = ("results.json", "report.html")
 
 
 def run_studies(
@@ -55,18 +60,24 @@ def reproduce(out: str | Path = "results", progress: bool | None = None, robot: 
     """Reproduce the paper into folder ``out``; return the path of ``report.html``.
 
     Args:
-        out: output folder [path]; replaced when the run completes.
+        out: output folder [path]: new, empty, or written by an earlier run (its manifest);
+            the files of that run are replaced when this one completes, nothing else is touched.
+
         progress: progress bar (``None``: only on a terminal).
         robot: the robot; ``None`` is the paper's.
+
+    Raises:
+        OutputError: ``out`` is a file, not writable, or a non-empty folder the package did not write.
     """
-    out = Path(out).resolve()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}-", dir=out.parent))
+    folder = OutputFolder(out, "--out")  # refuses a foreign or unwritable folder before the run
+    folder.check_names(list(FIXED_OUTPUTS))
+    done = run_studies(robot, progress=progress)
+    tmp = folder.staging()
     try:
-        done = run_studies(robot, progress=progress)
         entries: list[Entry] = []
         figures: list[tuple[str, str]] = []
         validation: dict[str, float] = {}
+        written: list[str] = []
         for _, result, _ in done:
             entries += result.entries
             validation.update(result.validation)
@@ -74,18 +85,19 @@ def reproduce(out: str | Path = "results", progress: bool | None = None, robot: 
                 fig.savefig(tmp / f"{name}.png", dpi=110)
                 plt.close(fig)
                 figures.append((name, f"{name}.png"))
+                written.append(f"{name}.png")
             for name, dataset in result.data.items():
                 save(dataset, tmp / f"{name}.nc")
+                written.append(f"{name}.nc")
         entries += [Entry(f"validation.{k}", k.replace("_", " "), "", v) for k, v in validation.items()]
-        (tmp / "results.json").write_text(json.dumps([e.to_dict() for e in entries], indent=2) + "\n")
+        results = json.dumps([e.to_dict() for e in entries], indent=2, allow_nan=False)  # valid JSON only
+        (tmp / "results.json").write_text(results + "\n")
         timings = [(title, seconds) for title, _, seconds in done]
         (tmp / "report.html").write_text(_html(entries, figures, timings))
-        if out.exists():
-            shutil.rmtree(out)
-        tmp.rename(out)
+        folder.commit(tmp, [*written, *FIXED_OUTPUTS])
     finally:
-        if tmp.exists():
-            shutil.rmtree(tmp)
+        folder.discard(tmp)
+    return folder.path / "report.html"
     return out / "report.html"
 
 

@@ -17,7 +17,7 @@ import warnings
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import JointLimitError, UnreachableError
+from ..errors import JointLimitError, ParameterError, UnreachableError
 from ..samples import as_samples, unbatch
 from .params import RobotParams
 
@@ -185,6 +185,16 @@ def vertical_range(params: RobotParams) -> tuple[float, float]:
     return bottom, top
 
 
+def check_elbow(elbow: object) -> None:
+    """Refuse an IK branch other than ``+1`` or ``-1``.
+
+    Raises:
+        ParameterError: naming the value.
+    """
+    if isinstance(elbow, bool) or elbow not in (1, -1):
+        raise ParameterError(f"elbow must be +1 or -1, got {elbow!r}")
+
+
 def ik(params: RobotParams, x: ArrayLike, elbow: int = 1, check_limits: bool = True) -> np.ndarray:
     r"""Inverse position analysis, Eq. (2).
 
@@ -217,8 +227,7 @@ def ik(params: RobotParams, x: ArrayLike, elbow: int = 1, check_limits: bool = T
             (``|sin(theta2)| < 1e-6``); the angles returned are finite.
 
     """
-    if elbow not in (1, -1):
-        raise ValueError(f"elbow must be +1 or -1, got {elbow!r}")
+    check_elbow(elbow)
     pts, single = as_samples(x, "x")
     px, py, pz, orient = pts.T
     l1, l3 = params.l1, params.l3

@@ -57,6 +57,8 @@ _INERTIAS = ("IG1", "IG2", "IG5", "IG6")
 _PRINCIPAL = {"L3": ("IP3xx", "IP3yy", "IP3zz"), "L4": ("IP4xx", "IP4yy", "IP4zz")}
 _COMS = (("lG1", "l1"), ("lG3", "l3"), ("lG4", "l3"))
 _RANGES = ("theta1_range", "theta2_range", "theta3_range", "theta4_range")
+#: Largest accepted magnitudes: far beyond any robot, small enough that no product overflows.
+LIMITS = {"length": 1e3, "mass": 1e6, "inertia": 1e6, "g": 1e3, "angle": 8 * math.pi}
 
 
 @dataclass(frozen=True)
@@ -111,7 +113,14 @@ class RobotParams:
             if f.name in _RANGES:
                 _check_range(f.name, value)
             elif not _is_finite_number(value):
-                raise ParameterError(f"{f.name} must be a finite number, got {value!r}")
+                raise ParameterError(f"{f.name} must be a finite number, got {_show(value)}")
+            else:
+                kind = _kind(f.name)
+                if abs(value) > LIMITS[kind]:
+                    raise ParameterError(
+                        f"{f.name} must be at most {LIMITS[kind]:g} in magnitude ({kind}, SI units), "
+                        f"got {_show(value)}"
+                    )
         for name in _LENGTHS + _MASSES + _INERTIAS:
             value = getattr(self, name)
             if value <= 0.0:
@@ -181,22 +190,48 @@ class RobotParams:
         data = dict(data)
         for name in _RANGES:
             if name in data:
+                if not isinstance(data[name], (list, tuple)):
+                    raise ParameterError(f"{name} must be a (low, high) pair [rad], got {_show(data[name])}")
                 data[name] = tuple(data[name])
         return cls().replace(**data)
 
 
+def _kind(name: str) -> str:
+    if name == "g":
+        return "g"
+    if name.startswith("l"):
+        return "length"
+    if name.startswith("m"):
+        return "mass"
+    return "inertia"
+
+
+def _show(value: Any) -> str:
+    """``repr`` of a value, a huge integer shortened to its size."""
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 10**20:
+        return f"an integer of {len(str(abs(value)))} digits"
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
 def _is_finite_number(value: Any) -> bool:
-    return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
+    if not isinstance(value, numbers.Real) or isinstance(value, bool):
+        return False
+    try:
+        return math.isfinite(value)
+    except OverflowError:  # an integer too large for a float
+        return False
 
 
 def _check_range(name: str, value: Any) -> None:
     ok = (
         isinstance(value, tuple)
         and len(value) == 2
-        and all(_is_finite_number(v) for v in value)
+        and all(_is_finite_number(v) and abs(v) <= LIMITS["angle"] for v in value)
         and value[0] < value[1]
     )
     if not ok:
         raise ParameterError(
-            f"{name} must be a (low, high) pair of finite angles with low < high [rad], got {value!r}"
+            f"{name} must be a (low, high) pair of angles with low < high, within "
+            f"+-{LIMITS['angle']:.6g} rad, got {_show(value)}"
         )

@@ -24,7 +24,7 @@ import shapely
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
-from ..errors import UnreachableError
+from ..errors import ParameterError, UnreachableError
 from .kinematics import vertical_range
 from .params import RobotParams
 
@@ -136,7 +136,7 @@ def workspace_volume(params: RobotParams, robot: str = "rr4rr", n: int = STROKE_
     if robot == "scara":
         return scara_workspace(params).area * (top - bottom)
     if robot != "rr4rr":
-        raise ValueError(f"robot must be 'rr4rr' or 'scara', got {robot!r}")
+        raise ParameterError(f"robot must be 'rr4rr' or 'scara', got {robot!r}")
     from scipy.integrate import simpson
 
     theta3 = np.linspace(*params.theta3_range, n | 1)
@@ -158,7 +158,7 @@ def vertical_section(params: RobotParams, robot: str = "rr4rr", n: int = EDGE_SA
         n: number of points along each boundary.
     """
     if robot not in ("rr4rr", "scara"):
-        raise ValueError(f"robot must be 'rr4rr' or 'scara', got {robot!r}")
+        raise ParameterError(f"robot must be 'rr4rr' or 'scara', got {robot!r}")
     theta3 = np.linspace(*params.theta3_range, n)
     z = params.l0 - params.l5 - params.l3 * np.sin(theta3)
     rho = params.l3 * (np.cos(theta3) if robot == "rr4rr" else np.ones_like(theta3))

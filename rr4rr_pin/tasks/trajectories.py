@@ -28,6 +28,7 @@ starts at A1, and the R directions start along +x.
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
@@ -35,7 +36,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import JointLimitError, ParameterError, UnreachableError
-from ..robot.kinematics import ik, jacobian_derivative, solve_jacobian
+from ..robot.kinematics import check_elbow, ik, jacobian_derivative, solve_jacobian
 from ..robot.params import RobotParams
 
 #: Defaults of the paper's tasks (Section 6).
@@ -45,6 +46,10 @@ RISE = 0.2  # h_t [m]
 RADIAL_DIRECTIONS = 12
 #: Velocity [m/s] below which a payload may change.
 REST_TOL = 1e-9
+#: Fewest time steps a move may be sampled with: the step must resolve every move.
+MIN_STEPS_PER_MOVE = 20
+#: Most samples a task may have unless the caller raises the limit (``max_samples``).
+MAX_SAMPLES = 1_000_000
 
 
 @dataclass(frozen=True)
@@ -141,10 +146,17 @@ class Trajectory:
         return replace(self, payload=payload)
 
 
+def _real(value: object, name: str) -> float:
+    """A real number (numpy scalars included, bools not) as a float; a ParameterError naming it."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ParameterError(f"{name} must be a number, got {value!r}")
+    return float(value)
+
+
 def _as_list(value: float | Sequence[float], n: int, name: str) -> list[float]:
-    if isinstance(value, (int, float)):
-        return [float(value)] * n
-    values = [float(v) for v in value]
+    if isinstance(value, numbers.Real) or np.ndim(value) == 0:
+        return [_real(value, name)] * n
+    values = [_real(v, name) for v in np.ravel(np.asarray(value, dtype=object))]
     if len(values) != n:
         raise ParameterError(f"{name} needs 1 or {n} values, got {len(values)}")
     return values
@@ -194,8 +206,10 @@ def radial_task(
     Each movement C B_i C lasts ``2 T_vert`` with two vertical rises; the stop
     ``T_stop`` follows the return to C.
     """
-    if directions < 1:
-        raise ParameterError(f"directions must be >= 1, got {directions!r}")
+    if isinstance(directions, bool) or not isinstance(directions, numbers.Integral) or directions < 1:
+        raise ParameterError(f"directions must be an integer >= 1, got {directions!r}")
+    T_vert, T_stop = _real(T_vert, "T_vert"), _real(T_stop, "T_stop")
+    payload = None if payload is None else _real(payload, "payload")
     xc, yc, zc = centre
     c = (xc, yc, zc, 0.0)
     moves = []
@@ -223,7 +237,17 @@ def waypoint_task(
         payload: payload during each move [kg], one value or K - 1; ``None`` keeps ``m_p``.
         rise: vertical rise of each move [m].
     """
-    pts = [tuple(float(v) for v in (list(p) + [0.0])[:4]) for p in points]
+    try:
+        arr = np.asarray(points, dtype=float)
+    except (TypeError, ValueError):
+        raise ParameterError(f"points must be K rows [x, y, z] or [x, y, z, theta], got {points!r}") from None
+    if arr.ndim != 2 or arr.shape[1] not in (3, 4):
+        raise ParameterError(
+            f"points must have shape (K, 3) or (K, 4) [m, m, m, rad], got {np.shape(points)}"
+        )
+    if not np.all(np.isfinite(arr)):
+        raise ParameterError(f"points must be finite, got {arr.tolist()}")
+    pts = [tuple(float(v) for v in (list(p) + [0.0])[:4]) for p in arr]
     if len(pts) < 2:
         raise ParameterError(f"a task needs at least 2 waypoints, got {len(pts)}")
     n = len(pts) - 1
@@ -264,8 +288,47 @@ def _reach(params: RobotParams, point: tuple[float, ...] | ArrayLike, elbow: int
         raise UnreachableError(f"{what} is unreachable: {err}") from None
 
 
+def _steps(duration: float, dt: float) -> float:
+    """Steps of one segment (a float: a huge duration gives ``inf``, not an OverflowError)."""
+    with np.errstate(over="ignore"):
+        return max(float(np.rint(np.float64(duration) / dt)), 1.0)
+
+
+def sample_count(moves: Sequence[Move], dt: float) -> float:
+    """Number of samples :func:`sample` gives a task at step ``dt`` [s], before sampling it."""
+    return sum(_steps(m.T, dt) + 1 + (_steps(m.stop, dt) + 1 if m.stop else 0.0) for m in moves)
+
+
+def check_step(moves: Sequence[Move], dt: float, max_samples: int = MAX_SAMPLES) -> None:
+    """Refuse a step that does not resolve every move, or a task above ``max_samples`` samples.
+
+    Raises:
+        ParameterError: ``dt`` not finite and > 0, fewer than :data:`MIN_STEPS_PER_MOVE`
+            steps in a move, or more than ``max_samples`` samples (the estimate in the message).
+    """
+    if not (isinstance(dt, (int, float, np.floating, np.integer)) and math.isfinite(dt) and dt > 0):
+        raise ParameterError(f"dt must be a finite step > 0 s, got {dt!r}")
+    shortest = min(m.T for m in moves)
+    if shortest / dt < MIN_STEPS_PER_MOVE:
+        raise ParameterError(
+            f"dt = {dt!r} s resolves the shortest move (T = {shortest:g} s) in {shortest / dt:.3g} steps; "
+            f"at least {MIN_STEPS_PER_MOVE} are needed (dt <= {shortest / MIN_STEPS_PER_MOVE:.3g} s)"
+        )
+    count = sample_count(moves, dt)
+    if count > max_samples:
+        raise ParameterError(
+            f"the task ({sum(m.T + m.stop for m in moves):.6g} s) at dt = {dt!r} s has {count:.3g} samples, "
+            f"above the limit max_samples = {max_samples}; raise the limit or the step"
+        )
+
+
 def sample(
-    params: RobotParams, moves: Sequence[Move], dt: float = 1e-3, elbow: int = 1, label: str = ""
+    params: RobotParams,
+    moves: Sequence[Move],
+    dt: float = 1e-3,
+    elbow: int = 1,
+    label: str = "",
+    max_samples: int = MAX_SAMPLES,
 ) -> Trajectory:
     """Sample a task over one cycle at a step close to ``dt`` [s].
 
@@ -280,15 +343,18 @@ def sample(
         dt: time step [s]; each segment gets ``round(length / dt)`` steps.
         elbow: IK branch, +1 or -1 (Eq. 2).
         label: a name for the trajectory.
+        max_samples: the most samples allowed (:data:`MAX_SAMPLES`), checked before sampling.
 
     Raises:
         UnreachableError: a waypoint or a point of the path is out of reach.
-        ParameterError: a bad step.
+        ParameterError: a bad step (see :func:`check_step`), elbow or move.
     """
     if not moves:
         raise ParameterError("a task needs at least one move")
-    if not (math.isfinite(dt) and dt > 0):
-        raise ParameterError(f"dt must be > 0 s, got {dt!r}")
+    if not all(isinstance(m, Move) for m in moves):
+        raise ParameterError(f"moves must be Move objects, got {[type(m).__name__ for m in moves]}")
+    check_elbow(elbow)
+    check_step(moves, dt, max_samples)
     check_reachable(params, moves, elbow)
     times, phases, moving_parts, local = [], [], [], []
     start = 0.0
@@ -296,7 +362,7 @@ def sample(
         for duration, is_move in ((m.T, True), (m.stop, False)):
             if duration == 0.0:
                 continue
-            n = max(int(round(duration / dt)), 1)
+            n = int(_steps(duration, dt))
             grid = np.linspace(0.0, duration, n + 1)
             times.append(start + grid)
             local.append(grid if is_move else np.full(n + 1, m.T))
