@@ -32,7 +32,8 @@ def _describe(mode: int) -> str:
         (stat.S_ISFIFO, "a named pipe"),
         (stat.S_ISSOCK, "a socket"),
     )
-    return next((text for test, text in kinds if test(mode)), "not a regular file")
+    default = "a file" if stat.S_ISREG(mode) else "not a regular file"
+    return next((text for test, text in kinds if test(mode)), default)
 
 
 def check_target(path: str | Path, what: str = "output") -> Path:

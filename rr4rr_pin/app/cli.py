@@ -4,7 +4,10 @@ Commands: ``reproduce`` (the paper, end to end), ``tune`` (spring parameters
 for a natural period), ``simulate`` (torques of a task), ``map`` (a design
 map to NetCDF) and ``view`` (the meshcat viewer). A user error (bad parameter,
 unreachable task, missing file) prints one line ``rr4rr: error: ...`` on
-stderr and exits with status 2, without a traceback.
+stderr and exits with status 2, without a traceback, before anything is
+computed or written where that can be known. Ctrl-C exits 130 and SIGTERM
+143 (pool workers ended, temporary files removed, the viewer's server
+stopped, earlier outputs intact); a closed pipe (``| head``) ends quietly.
 """
 
 from __future__ import annotations
@@ -14,8 +17,8 @@ import dataclasses
 import json
 import math
 import os
+import signal
 import sys
-import tempfile
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -25,9 +28,19 @@ import numpy as np
 
 from .. import __version__
 from ..balancing.registry import LABELS, SPRINGS
-from ..errors import Rr4rrError
+from ..errors import ParameterError, Rr4rrError
+from ..files import write_atomic
+from ..maps.sweep import MAX_CELLS
+from ..tasks.trajectories import MAX_SAMPLES as MAX_TASK_SAMPLES
 
 EXIT_USER_ERROR = 2
+EXIT_SIGINT = 128 + signal.SIGINT
+EXIT_SIGTERM = 128 + signal.SIGTERM
+EXIT_SIGPIPE = 128 + signal.SIGPIPE
+
+
+class _Terminated(BaseException):
+    """SIGTERM, raised in the main thread so that ``finally`` blocks clean up."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -37,28 +50,50 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USER_ERROR, f"rr4rr: error: {message} (see '{self.prog} --help')\n")
 
 
-def _number(kind: str, strict: bool) -> Callable[[str], float]:
-    """An argparse type: a finite number, > 0 (``strict``) or >= 0."""
-    bound = "> 0" if strict else ">= 0"
+def _number(kind: str, low: float, high: float, strict: bool) -> Callable[[str], float]:
+    """An argparse type: a finite number in ``(low, high]`` (``strict``) or ``[low, high]``."""
+    bound = f"{'(' if strict else '['}{low:g}, {high:g}]"
 
     def parse(text: str) -> float:
         try:
             value = float(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{kind} must be a number, got {text!r}") from None
-        if not math.isfinite(value) or value < 0 or (strict and value == 0):
-            raise argparse.ArgumentTypeError(f"{kind} must be {bound}, got {text!r}")
+        if not (math.isfinite(value) and low <= value <= high) or (strict and value == low):
+            raise argparse.ArgumentTypeError(f"{kind} must be in {bound}, got {text!r}")
         return value
 
     return parse
 
 
-def _positive(kind: str) -> Callable[[str], float]:
-    return _number(kind, strict=True)
+def _positive(kind: str, high: float) -> Callable[[str], float]:
+    return _number(kind, 0.0, high, strict=True)
 
 
-def _non_negative(kind: str) -> Callable[[str], float]:
-    return _number(kind, strict=False)
+def _non_negative(kind: str, high: float) -> Callable[[str], float]:
+    return _number(kind, 0.0, high, strict=False)
+
+
+def _count(kind: str, high: int) -> Callable[[str], int]:
+    """An argparse type: an integer in [1, high]."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text) if len(text) < 30 else -1
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{kind} must be an integer, got {text!r}") from None
+        if not 1 <= value <= high:
+            raise argparse.ArgumentTypeError(f"{kind} must be an integer in [1, {high}], got {text!r}")
+        return value
+
+    return parse
+
+
+#: Bounds of the command-line options, in SI units: generous for any robot, small enough for any arithmetic.
+MAX_PERIOD = 100.0  # --t-vert, --tn, --min, --max [s]
+MAX_STOP = 1000.0  # --t-stop [s]
+MAX_PAYLOAD = 1000.0  # --payload [kg]
+MAX_DT = 1.0  # --dt [s]; the step must also resolve every move
 
 
 def _config(args: argparse.Namespace) -> Any:
@@ -80,32 +115,47 @@ def _device_options(args: argparse.Namespace) -> dict[str, dict[str, Any]]:
 
 
 def _emit(args: argparse.Namespace, data: dict[str, Any], lines: Sequence[str]) -> None:
-    if getattr(args, "json", False):
-        print(json.dumps(data, indent=2))
-    else:
-        print("\n".join(lines))
-
-
-def _write_atomic(path: Path, write: Callable[[Path], Any]) -> None:
-    """Write through a temporary file beside ``path`` so a failure leaves nothing half-written."""
-    path = path.resolve()
-    if not path.parent.is_dir():
-        raise Rr4rrError(f"cannot write {path}: folder {path.parent} does not exist")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}-", suffix=path.suffix, dir=path.parent)
-    os.close(fd)
     try:
-        write(Path(tmp))
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+        text = json.dumps(data, indent=2, allow_nan=False)  # valid JSON: never NaN or Infinity
+    except ValueError:
+        raise ParameterError("a result is not finite (NaN or inf); check the inputs") from None
+    print(text if getattr(args, "json", False) else "\n".join(lines))
+
+
+def _check_task(args: argparse.Namespace, moves: Sequence[Any]) -> None:
+    """The step resolves every move and the task fits ``--max-samples``, before sampling (option names)."""
+    from ..tasks.trajectories import MIN_STEPS_PER_MOVE, sample_count
+
+    shortest = min(m.T for m in moves)
+    if shortest / args.dt < MIN_STEPS_PER_MOVE:
+        raise ParameterError(
+            f"--dt {args.dt:g} resolves a move of --t-vert {shortest:g} s in {shortest / args.dt:.3g} steps; "
+            f"at least {MIN_STEPS_PER_MOVE} are needed (--dt <= {shortest / MIN_STEPS_PER_MOVE:.3g})"
+        )
+    count = sample_count(moves, args.dt)
+    limit = getattr(args, "max_samples", None)
+    if limit is not None and count > limit:
+        raise ParameterError(
+            f"--t-vert {args.t_vert:g} --t-stop {args.t_stop:g} --dt {args.dt:g} give a task of {count:.3g} "
+            f"samples, above --max-samples {limit}; raise --dt or --max-samples"
+        )
+
+
+def _check_output(path: Path | None, option: str) -> None:
+    """Refuse up front an output that is not a regular file or cannot be written."""
+    if path is not None:
+        from ..files import check_target
+
+        check_target(path, option)
 
 
 # ---------------------------------------------------------------------------------------------- commands
 def _cmd_reproduce(args: argparse.Namespace) -> int:
+    from ..files import OutputFolder
     from ..paper.report import reproduce
     from ..robot.model import Robot
 
+    OutputFolder(args.out, "--out")  # refused before the robot is even built
     robot = Robot(_robot_params(args)) if args.params is not None else None
     report = reproduce(args.out, progress=False if args.quiet else None, robot=robot)
     print(f"wrote {report}")
@@ -171,13 +221,17 @@ def _trajectory(args: argparse.Namespace, params: Any) -> Any:
     from ..tasks.trajectories import radial_task, sample, square_task
 
     make = square_task if args.trajectory == "S" else radial_task
-    return sample(params, make(args.t_vert, args.t_stop), dt=args.dt, label=args.trajectory)
+    moves = make(args.t_vert, args.t_stop)
+    _check_task(args, moves)
+    limit = getattr(args, "max_samples", None) or MAX_TASK_SAMPLES
+    return sample(params, moves, dt=args.dt, label=args.trajectory, max_samples=limit)
 
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
     from ..robot.model import Robot
     from ..tasks.simulate import simulate
 
+    _check_output(args.csv, "--csv")
     params = _robot_params(args)
     device = _balancing(args, params)
     tr = _trajectory(args, params)
@@ -209,7 +263,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         header = "t_s,x_m,y_m,z_m," + ",".join(f"theta{j}_rad" for j in range(1, 5)) + ","
         header += ",".join(f"tau{j}_Nm" for j in range(1, 5)) + "," + ",".join(f"P{j}_W" for j in range(1, 5))
         header += ",payload_kg"
-        _write_atomic(args.csv, lambda p: np.savetxt(p, columns, delimiter=",", header=header, comments=""))
+        write_atomic(
+            args.csv, lambda p: np.savetxt(p, columns, delimiter=",", header=header, comments=""), "--csv"
+        )
         lines.append(f"  time series    : {args.csv}")
         data["csv"] = str(args.csv)
     _emit(args, data, lines)
@@ -217,10 +273,29 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _cmd_map(args: argparse.Namespace) -> int:
-    from ..maps.sweep import grid_from_step, infeasible_summary, save, sweep
+    from ..maps.sweep import MAX_GRID_POINTS, check_map_step, grid_from_step, infeasible_summary, save, sweep
 
-    params = _robot_params(args)
+    _check_output(args.out, "--out")
+    if len(set(args.trajectory)) != len(args.trajectory):
+        raise ParameterError(f"--trajectory lists a trajectory twice: {' '.join(args.trajectory)}")
+    if len(set(args.stop_ratio)) != len(args.stop_ratio):
+        raise ParameterError(f"--stop-ratio lists a ratio twice: {' '.join(map(str, args.stop_ratio))}")
+    if args.min >= args.max:
+        raise ParameterError(f"--min {args.min:g} must be below --max {args.max:g}")
+    points = (args.max - args.min) / args.step + 1
+    cells = points**2 * len(args.trajectory) * len(args.stop_ratio)
+    if points > MAX_GRID_POINTS or cells > args.max_cells:
+        raise ParameterError(
+            f"--step {args.step:g} from --min {args.min:g} to --max {args.max:g} gives {points:.3g} periods "
+            f"per axis, {cells:.3g} map cells, above --max-cells {args.max_cells}"
+            + (f" (and above {MAX_GRID_POINTS} points per axis)" if points > MAX_GRID_POINTS else "")
+        )
     grid = grid_from_step(args.step, args.min, args.max)
+    try:
+        check_map_step(args.trajectory, args.stop_ratio, grid, args.dt)
+    except ParameterError as err:
+        raise ParameterError(f"--dt {args.dt:g} with periods {args.min:g} to {args.max:g} s: {err}") from None
+    params = _robot_params(args)
     t0 = time.perf_counter()
     ds = sweep(
         params,
@@ -233,8 +308,9 @@ def _cmd_map(args: argparse.Namespace) -> int:
         executor="serial" if args.serial else "process",
         progress=False if args.json else None,
         options=_device_options(args),
+        max_cells=args.max_cells,
     )
-    _write_atomic(args.out, lambda p: save(ds, p))
+    write_atomic(args.out, lambda p: save(ds, p), "--out")
     res = ds["resonance"].sel(T_vert=grid[0])
     data = {
         "out": str(args.out),
@@ -263,15 +339,19 @@ def _cmd_view(args: argparse.Namespace) -> int:
     from ..robot.model import Robot
     from .viz import RobotViewer, write_html
 
+    _check_output(args.html, "--html")
     params = _robot_params(args)
     robot = Robot(params)
     spring = _balancing(args, params)
     tr = _trajectory(args, params)
-    if args.html is not None:
-        _write_atomic(args.html, lambda p: write_html(p, tr, robot, spring))
+    if args.html is not None:  # no server at all: the scene is built in this process
+        write_html(args.html, tr, robot, spring)
         print(f"wrote {args.html}")
         return 0
-    viewer = RobotViewer(robot, spring)
+    host = "0.0.0.0" if args.listen_all else "127.0.0.1"
+    if args.listen_all:
+        print("rr4rr: warning: --listen-all serves the viewer to the whole network", file=sys.stderr)
+    viewer = RobotViewer(robot, spring, web_host=host)
     try:
         viewer.animate(tr)
         print(f"meshcat viewer: {viewer.url} (Ctrl-C to stop)", flush=True)
@@ -307,15 +387,32 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument(
             "--trajectory", choices=("S", "R"), default="S", help="square S or radial R (default S)"
         )
-        p.add_argument("--t-vert", type=_positive("--t-vert"), default=1.0, help="vertical period T_vert [s]")
         p.add_argument(
-            "--t-stop", type=_non_negative("--t-stop"), default=0.0, help="stop after each move [s]"
+            "--t-vert", type=_positive("--t-vert", MAX_PERIOD), default=1.0, help="vertical period T_vert [s]"
         )
         p.add_argument(
-            "--tn", type=_positive("--tn"), help="natural period T_n of TS/LS [s] (default: T_vert)"
+            "--t-stop", type=_non_negative("--t-stop", MAX_STOP), default=0.0, help="stop after each move [s]"
         )
-        p.add_argument("--payload", type=_non_negative("--payload"), help="payload mass m_p [kg]")
-        p.add_argument("--dt", type=_positive("--dt"), default=1e-3, help="time step [s] (default 1e-3)")
+        p.add_argument(
+            "--tn",
+            type=_number("--tn", 1e-3, MAX_PERIOD, strict=False),
+            help="natural period T_n of TS/LS [s] (default: T_vert)",
+        )
+        p.add_argument(
+            "--payload", type=_non_negative("--payload", MAX_PAYLOAD), help="payload mass m_p [kg]"
+        )
+        p.add_argument(
+            "--dt",
+            type=_number("--dt", 1e-6, MAX_DT, strict=False),
+            default=1e-3,
+            help="time step [s] (default 1e-3; at least 20 steps per move)",
+        )
+        p.add_argument(
+            "--max-samples",
+            type=_count("--max-samples", 10**9),
+            default=MAX_TASK_SAMPLES,
+            help=f"refuse a task of more samples (default {MAX_TASK_SAMPLES}; about 1.5 kB each)",
+        )
 
     rep = add(
         "reproduce",
@@ -326,9 +423,14 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--quiet", action="store_true", help="no progress bar")
 
     tune = add("tune", "spring parameters for a wanted natural period", _cmd_tune)
-    tune.add_argument("--tn", type=_positive("--tn"), required=True, help="natural period T_n [s]")
     tune.add_argument(
-        "--payload", type=_non_negative("--payload"), help="payload mass m_p [kg] (default 0.5)"
+        "--tn",
+        type=_number("--tn", 1e-3, MAX_PERIOD, strict=False),
+        required=True,
+        help="natural period T_n [s]",
+    )
+    tune.add_argument(
+        "--payload", type=_non_negative("--payload", MAX_PAYLOAD), help="payload mass m_p [kg] (default 0.5)"
     )
     tune.add_argument(
         "--spring", choices=("ts", "ls", "both"), default="both", help="which spring (default both)"
@@ -346,18 +448,35 @@ def build_parser() -> argparse.ArgumentParser:
     mp.add_argument(
         "--out", type=Path, default=Path("design_map.nc"), help="NetCDF file (default design_map.nc)"
     )
-    mp.add_argument("--step", type=_positive("--step"), default=0.05, help="grid step [s] (default 0.05)")
-    mp.add_argument("--min", type=_positive("--min"), default=0.4, help="smallest period [s] (default 0.4)")
-    mp.add_argument("--max", type=_positive("--max"), default=2.2, help="largest period [s] (default 2.2)")
+    mp.add_argument(
+        "--step", type=_positive("--step", MAX_PERIOD), default=0.05, help="grid step [s] (default 0.05)"
+    )
+    mp.add_argument(
+        "--min", type=_positive("--min", MAX_PERIOD), default=0.4, help="smallest period [s] (default 0.4)"
+    )
+    mp.add_argument(
+        "--max", type=_positive("--max", MAX_PERIOD), default=2.2, help="largest period [s] (default 2.2)"
+    )
     mp.add_argument("--trajectory", nargs="+", choices=("S", "R"), default=["S", "R"], help="trajectories")
     mp.add_argument(
         "--stop-ratio",
         nargs="+",
-        type=_non_negative("--stop-ratio"),
+        type=_non_negative("--stop-ratio", 10.0),
         default=[0.0, 0.2],
         help="stops as fractions of T_vert (default 0 0.2)",
     )
-    mp.add_argument("--dt", type=_positive("--dt"), default=1e-3, help="time step [s] (default 1e-3)")
+    mp.add_argument(
+        "--dt",
+        type=_number("--dt", 1e-6, MAX_DT, strict=False),
+        default=1e-3,
+        help="time step [s] (default 1e-3)",
+    )
+    mp.add_argument(
+        "--max-cells",
+        type=_count("--max-cells", 10**9),
+        default=MAX_CELLS,
+        help=f"refuse a map of more cells, T_n x T_vert x trajectories x stop ratios (default {MAX_CELLS})",
+    )
     mp.add_argument("--method", choices=("pinocchio", "closed_form"), default="pinocchio", help="dynamics")
     mp.add_argument("--serial", action="store_true", help="run in this process (no process pool)")
     mp.add_argument("--json", action="store_true", help="print JSON")
@@ -366,8 +485,27 @@ def build_parser() -> argparse.ArgumentParser:
     task_options(view)
     view.add_argument("--balancing", choices=LABELS, default="LS", help="device drawn (default LS)")
     view.add_argument("--html", type=Path, help="write a self-contained HTML animation instead of serving")
-    view.add_argument("--seconds", type=_positive("--seconds"), help="serve for this long, then stop")
+    view.add_argument("--seconds", type=_positive("--seconds", 1e7), help="serve for this long, then stop")
+    view.add_argument(
+        "--listen-all",
+        action="store_true",
+        help="serve the viewer on every network interface (default: 127.0.0.1 only; a warning is printed)",
+    )
     return parser
+
+
+def _raise_terminated(signum: int, frame: Any) -> NoReturn:
+    raise _Terminated
+
+
+def _quiet_stdout() -> None:
+    """After a closed pipe: point stdout at /dev/null so the interpreter's final flush is silent."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):  # pragma: no cover - stdout without a descriptor
+        pass
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -376,11 +514,36 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if getattr(args, "tn", None) is None and getattr(args, "balancing", "WB") in SPRINGS:
         args.tn = args.t_vert  # resonance by default
+    previous = None
+    if threading_main():
+        previous = signal.signal(signal.SIGTERM, _raise_terminated)
     try:
         return int(args.func(args))
     except (Rr4rrError, ValueError, OSError) as err:
-        print(f"rr4rr: error: {err}", file=sys.stderr)
+        if isinstance(err, BrokenPipeError):
+            _quiet_stdout()
+            return EXIT_SIGPIPE
+        print(f"rr4rr: error: {' '.join(str(err).split())}", file=sys.stderr)
         return EXIT_USER_ERROR
+    except MemoryError:
+        print("rr4rr: error: out of memory; ask for less (--max-samples, --max-cells)", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except KeyboardInterrupt:
+        print("rr4rr: interrupted", file=sys.stderr)
+        return EXIT_SIGINT
+    except _Terminated:
+        print("rr4rr: terminated", file=sys.stderr)
+        return EXIT_SIGTERM
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+
+
+def threading_main() -> bool:
+    """Whether this is the main thread (only it may set signal handlers)."""
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
 
 
 if __name__ == "__main__":

@@ -66,7 +66,8 @@ def simulate(
         method: ``"pinocchio"`` or ``"closed_form"``.
 
     Raises:
-        ParameterError: an unknown method, or a device that does not fit the robot.
+        ParameterError: an unknown method, a device that does not fit the robot, or
+            torques that overflow (never a result with NaN or inf inside).
     """
     if method not in METHODS:
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
@@ -82,6 +83,12 @@ def simulate(
         else:
             p = carrying.params
             tau[rows] = torques(p, theta, theta_d, theta_dd, balancing.torque(p, theta[:, 2]))
+    if not np.all(np.isfinite(tau)):
+        bad = int(np.argwhere(~np.isfinite(tau))[0, 0])
+        raise ParameterError(
+            f"the torques are not finite (overflow) at t = {tr.t[bad]:.6g} s with payload "
+            f"{tr.payload[bad]!r} kg and {balancing.label}: the inputs are out of any physical range"
+        )
     return TaskResult(
         tr,
         balancing,
