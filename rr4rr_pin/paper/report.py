@@ -56,7 +56,12 @@ def run_studies(
     return done
 
 
-def reproduce(out: str | Path = "results", progress: bool | None = None, robot: Robot | None = None) -> Path:
+def reproduce(
+    out: str | Path = "results",
+    progress: bool | None = None,
+    robot: Robot | None = None,
+    studies: Sequence[tuple[str, Callable[[Robot], StudyResult]]] = STUDIES,
+) -> Path:
     """Reproduce the paper into folder ``out``; return the path of ``report.html``.
 
     Args:
@@ -65,13 +70,14 @@ def reproduce(out: str | Path = "results", progress: bool | None = None, robot: 
 
         progress: progress bar (``None``: only on a terminal).
         robot: the robot; ``None`` is the paper's.
+        studies: ``(title, function)`` pairs (default: every study of the paper).
 
     Raises:
         OutputError: ``out`` is a file, not writable, or a non-empty folder the package did not write.
     """
     folder = OutputFolder(out, "--out")  # refuses a foreign or unwritable folder before the run
     folder.check_names(list(FIXED_OUTPUTS))
-    done = run_studies(robot, progress=progress)
+    done = run_studies(robot, studies, progress=progress)
     tmp = folder.staging()
     try:
         entries: list[Entry] = []
