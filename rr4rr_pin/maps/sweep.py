@@ -262,8 +262,13 @@ def sweep(
 
 
 def _worker_init() -> None:
-    """In a pool worker: leave Ctrl-C to the parent, which ends the workers (no traceback per worker)."""
+    """In a pool worker: leave Ctrl-C to the parent, which ends the workers; SIGTERM ends one at once.
+
+    A forked worker inherits the parent's handlers (the CLI turns SIGTERM into an
+    exception); restoring the default makes a terminated worker end without a traceback.
+    """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def stop_pool(pool: ProcessPoolExecutor) -> None:
