@@ -52,7 +52,10 @@ def test_map_interrupted_ends_its_workers_and_keeps_the_old_map(tmp_path, sig, s
     finally:
         run.kill()
     assert run.returncode == status, err
-    assert "Traceback" not in err and err.strip().splitlines()[-1] in ("rr4rr: terminated", "rr4rr: interrupted")
+    assert "Traceback" not in err and err.strip().splitlines()[-1] in (
+        "rr4rr: terminated",
+        "rr4rr: interrupted",
+    )
     assert gone(workers), "pool workers outlived the command"
     assert old.read_text() == "previous map"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["design_map.nc"]  # no temporary left

@@ -50,6 +50,11 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USER_ERROR, f"rr4rr: error: {message} (see '{self.prog} --help')\n")
 
 
+def _shown(text: str) -> str:
+    """The user's text for a message, shortened if long (a 400-digit number)."""
+    return repr(text) if len(text) <= 40 else repr(text[:20] + "...") + f" ({len(text)} characters)"
+
+
 def _number(kind: str, low: float, high: float, strict: bool) -> Callable[[str], float]:
     """An argparse type: a finite number in ``(low, high]`` (``strict``) or ``[low, high]``."""
     bound = f"{'(' if strict else '['}{low:g}, {high:g}]"
@@ -58,9 +63,9 @@ def _number(kind: str, low: float, high: float, strict: bool) -> Callable[[str],
         try:
             value = float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{kind} must be a number, got {text!r}") from None
+            raise argparse.ArgumentTypeError(f"{kind} must be a number, got {_shown(text)}") from None
         if not (math.isfinite(value) and low <= value <= high) or (strict and value == low):
-            raise argparse.ArgumentTypeError(f"{kind} must be in {bound}, got {text!r}")
+            raise argparse.ArgumentTypeError(f"{kind} must be in {bound}, got {_shown(text)}")
         return value
 
     return parse
@@ -81,9 +86,9 @@ def _count(kind: str, high: int) -> Callable[[str], int]:
         try:
             value = int(text) if len(text) < 30 else -1
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{kind} must be an integer, got {text!r}") from None
+            raise argparse.ArgumentTypeError(f"{kind} must be an integer, got {_shown(text)}") from None
         if not 1 <= value <= high:
-            raise argparse.ArgumentTypeError(f"{kind} must be an integer in [1, {high}], got {text!r}")
+            raise argparse.ArgumentTypeError(f"{kind} must be an integer in [1, {high}], got {_shown(text)}")
         return value
 
     return parse
@@ -233,8 +238,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
     _check_output(args.csv, "--csv")
     params = _robot_params(args)
+    tr = _trajectory(args, params)  # the task's options are checked before the device is tuned
     device = _balancing(args, params)
-    tr = _trajectory(args, params)
     result = simulate(Robot(params), tr, device, args.method)
     peaks = np.abs(result.tau).max(axis=0)
     data = {
@@ -341,9 +346,9 @@ def _cmd_view(args: argparse.Namespace) -> int:
 
     _check_output(args.html, "--html")
     params = _robot_params(args)
+    tr = _trajectory(args, params)
     robot = Robot(params)
     spring = _balancing(args, params)
-    tr = _trajectory(args, params)
     if args.html is not None:  # no server at all: the scene is built in this process
         write_html(args.html, tr, robot, spring)
         print(f"wrote {args.html}")

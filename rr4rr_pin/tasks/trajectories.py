@@ -75,11 +75,13 @@ class Move:
 
     def __post_init__(self) -> None:
         for name in ("T", "rise", "stop"):
-            value = getattr(self, name)
+            value = _real(getattr(self, name), name)
             if not math.isfinite(value) or value < 0 or (name == "T" and value == 0):
                 bound = "> 0" if name == "T" else ">= 0"
                 raise ParameterError(f"{name} must be finite and {bound}, got {value!r}")
-        if self.payload is not None and not (math.isfinite(self.payload) and self.payload >= 0):
+        if self.payload is not None and not (
+            math.isfinite(_real(self.payload, "payload")) and self.payload >= 0
+        ):
             raise ParameterError(f"payload must be >= 0 kg, got {self.payload!r}")
 
 
@@ -148,9 +150,13 @@ class Trajectory:
 
 def _real(value: object, name: str) -> float:
     """A real number (numpy scalars included, bools not) as a float; a ParameterError naming it."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ParameterError(f"{name} must be a number, got {value!r}")
-    return float(value)
+    try:
+        if isinstance(value, bool) or not isinstance(value, numbers.Real):
+            raise TypeError
+        return float(value)
+    except (TypeError, OverflowError):
+        shown = repr(value) if len(repr(value)) < 40 else repr(value)[:37] + "..."
+        raise ParameterError(f"{name} must be a finite number, got {shown}") from None
 
 
 def _as_list(value: float | Sequence[float], n: int, name: str) -> list[float]:
@@ -306,7 +312,7 @@ def check_step(moves: Sequence[Move], dt: float, max_samples: int = MAX_SAMPLES)
         ParameterError: ``dt`` not finite and > 0, fewer than :data:`MIN_STEPS_PER_MOVE`
             steps in a move, or more than ``max_samples`` samples (the estimate in the message).
     """
-    if not (isinstance(dt, (int, float, np.floating, np.integer)) and math.isfinite(dt) and dt > 0):
+    if not (math.isfinite(_real(dt, "dt")) and dt > 0):
         raise ParameterError(f"dt must be a finite step > 0 s, got {dt!r}")
     shortest = min(m.T for m in moves)
     if shortest / dt < MIN_STEPS_PER_MOVE:
