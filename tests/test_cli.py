@@ -31,6 +31,10 @@ def test_reproduce_writes_report_json_and_figures(reproduced):
     ids = {e["id"] for e in entries}
     assert "sec6.theta3C_deg" in ids
     assert "<table>" in (reproduced / "report.html").read_text()
+    manifest = json.loads((reproduced / ".rr4rr-manifest.json").read_text())  # what the package owns there
+    assert sorted(manifest["files"]) == sorted(
+        p.name for p in reproduced.iterdir() if p.name != ".rr4rr-manifest.json"
+    )
     pngs = list(reproduced.glob("*.png"))
     assert len(pngs) >= 2
     for png in pngs:
@@ -145,7 +149,7 @@ def test_params_from_toml_and_yaml(tmp_path):
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["tune", "--tn", "0"], "argument --tn: --tn must be > 0, got '0'"),
+        (["tune", "--tn", "0"], "argument --tn: --tn must be in [0.001, 100], got '0'"),
         (["tune"], "the following arguments are required: --tn"),
         (["simulate", "--trajectory", "Q"], "invalid choice: 'Q'"),
         (["simulate", "--t-vert", "abc"], "--t-vert must be a number, got 'abc'"),
@@ -156,7 +160,7 @@ def test_params_from_toml_and_yaml(tmp_path):
         ),
         (
             ["simulate", "--csv", "/no/such/folder/x.csv"],
-            "cannot write /no/such/folder/x.csv: folder /no/such/folder",
+            "--csv '/no/such/folder/x.csv': folder '/no/such/folder' does not exist",
         ),
         (["frobnicate"], "invalid choice: 'frobnicate'"),
     ],

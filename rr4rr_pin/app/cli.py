@@ -222,55 +222,91 @@ def _balancing(args: argparse.Namespace, params: Any) -> Any:
     return device.make(params, args.tn if device.tuned else None, **options)
 
 
-def _trajectory(args: argparse.Namespace, params: Any) -> Any:
-    from ..tasks.trajectories import radial_task, sample, square_task
+def _moves(args: argparse.Namespace, params: Any) -> list[Any]:
+    """The task of the options, its step and size checked, its waypoints reachable."""
+    from ..tasks.trajectories import check_reachable, radial_task, square_task
 
     make = square_task if args.trajectory == "S" else radial_task
     moves = make(args.t_vert, args.t_stop)
     _check_task(args, moves)
+    check_reachable(params, moves)
+    return moves
+
+
+def _trajectory(args: argparse.Namespace, params: Any) -> Any:
+    from ..tasks.trajectories import sample
+
+    moves = _moves(args, params)
     limit = getattr(args, "max_samples", None) or MAX_TASK_SAMPLES
     return sample(params, moves, dt=args.dt, label=args.trajectory, max_samples=limit)
 
 
+_CSV_HEADER = (
+    "t_s,x_m,y_m,z_m,"
+    + ",".join(f"theta{j}_rad" for j in range(1, 5))
+    + ","
+    + ",".join(f"tau{j}_Nm" for j in range(1, 5))
+    + ","
+    + ",".join(f"P{j}_W" for j in range(1, 5))
+    + ",payload_kg"
+)
+
+
 def _cmd_simulate(args: argparse.Namespace) -> int:
     from ..robot.model import Robot
-    from ..tasks.simulate import simulate
+    from ..tasks.stream import simulate_stream
 
     _check_output(args.csv, "--csv")
     params = _robot_params(args)
-    tr = _trajectory(args, params)  # the task's options are checked before the device is tuned
+    moves = _moves(args, params)  # the task's options are checked before the device is tuned
     device = _balancing(args, params)
-    result = simulate(Robot(params), tr, device, args.method)
-    peaks = np.abs(result.tau).max(axis=0)
+    robot = Robot(params)
+
+    def run(csv: Path | None) -> Any:  # chunk by chunk: memory stays bounded on any task length
+        if csv is None:
+            return simulate_stream(robot, moves, device, args.dt, args.method, max_samples=args.max_samples)
+        with open(csv, "w", encoding="utf-8") as handle:
+            handle.write(_CSV_HEADER + "\n")
+
+            def write(start: float, result: Any) -> None:
+                tr = result.trajectory
+                rows = (start + tr.t, tr.x[:, :3], tr.theta, result.tau, result.power, tr.payload)
+                np.savetxt(handle, np.column_stack(rows), delimiter=",")
+
+            return simulate_stream(
+                robot, moves, device, args.dt, args.method, max_samples=args.max_samples, on_chunk=write
+            )
+
+    found: list[Any] = []
+    if args.csv is None:
+        found.append(run(None))
+    else:
+        write_atomic(args.csv, lambda p: found.append(run(p)), "--csv")
+    summary = found[0]
     data = {
         "trajectory": args.trajectory,
         "t_vert": args.t_vert,
         "t_stop": args.t_stop,
         "balancing": args.balancing,
         "T_n": args.tn,
-        "cycle_s": tr.duration,
-        "samples": len(tr.t),
-        "ice": result.ice,
-        "tau3_max": result.tau3_max,
-        "tau_peak": peaks.tolist(),
-        "power_peak": np.abs(result.power).max(axis=0).tolist(),
+        "cycle_s": summary.duration,
+        "samples": summary.samples,
+        "ice": summary.ice,
+        "tau3_max": summary.tau3_max,
+        "tau_peak": summary.tau_peak.tolist(),
+        "power_peak": summary.power_peak.tolist(),
     }
     lines = [
         f"trajectory {args.trajectory}, T_vert = {args.t_vert:g} s, T_stop = {args.t_stop:g} s, "
         f"{args.balancing}" + (f" (T_n = {args.tn:g} s)" if args.balancing in SPRINGS else ""),
-        f"  cycle time     : {tr.duration:.6g} s ({len(tr.t)} samples, {args.method})",
-        f"  ICE (Eq. 48)   : {result.ice:.6g} N^2 m^2 s",
-        f"  tau3,max       : {result.tau3_max:.6g} N m",
-        "  peak torques   : " + ", ".join(f"tau{j + 1} {v:.4g}" for j, v in enumerate(peaks)) + " N m",
+        f"  cycle time     : {summary.duration:.6g} s ({summary.samples} samples, {args.method})",
+        f"  ICE (Eq. 48)   : {summary.ice:.6g} N^2 m^2 s",
+        f"  tau3,max       : {summary.tau3_max:.6g} N m",
+        "  peak torques   : "
+        + ", ".join(f"tau{j + 1} {v:.4g}" for j, v in enumerate(summary.tau_peak))
+        + " N m",
     ]
     if args.csv is not None:
-        columns = np.column_stack((tr.t, tr.x[:, :3], tr.theta, result.tau, result.power, tr.payload))
-        header = "t_s,x_m,y_m,z_m," + ",".join(f"theta{j}_rad" for j in range(1, 5)) + ","
-        header += ",".join(f"tau{j}_Nm" for j in range(1, 5)) + "," + ",".join(f"P{j}_W" for j in range(1, 5))
-        header += ",payload_kg"
-        write_atomic(
-            args.csv, lambda p: np.savetxt(p, columns, delimiter=",", header=header, comments=""), "--csv"
-        )
         lines.append(f"  time series    : {args.csv}")
         data["csv"] = str(args.csv)
     _emit(args, data, lines)

@@ -313,7 +313,7 @@ def check_step(moves: Sequence[Move], dt: float, max_samples: int = MAX_SAMPLES)
             steps in a move, or more than ``max_samples`` samples (the estimate in the message).
     """
     if not (math.isfinite(_real(dt, "dt")) and dt > 0):
-        raise ParameterError(f"dt must be a finite step > 0 s, got {dt!r}")
+        raise ParameterError(f"dt must be > 0 s, got {dt!r}")
     shortest = min(m.T for m in moves)
     if shortest / dt < MIN_STEPS_PER_MOVE:
         raise ParameterError(
