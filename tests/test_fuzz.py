@@ -260,3 +260,13 @@ def test_sweep_refuses_unknown_executor_and_too_large_maps():
         grid_from_step(1e-308)
     with pytest.raises(ParameterError, match="trajectories must be distinct"):
         sweep(T_n=[1.0, 1.1], T_vert=[1.0, 1.1], trajectories=["S", "S"], executor="serial")
+
+
+@pytest.mark.parametrize("T_n", [1e-308, 10**400, math.nan, 0.0, "1"])
+@pytest.mark.parametrize("kind", ["TS", "LS"])
+def test_tuning_names_the_period(kind, T_n):
+    from rr4rr_pin.balancing import TorsionalSpring
+
+    device = TorsionalSpring if kind == "TS" else LinearSpring
+    with pytest.raises(ParameterError, match="T_n"):
+        device.tuned(RobotParams(), T_n)

@@ -146,6 +146,12 @@ def _check_task(args: argparse.Namespace, moves: Sequence[Any]) -> None:
         )
 
 
+def _finite_or_none(value: Any) -> float | None:
+    """A number for JSON: ``None`` (null) where the map holds NaN (an infeasible tuning)."""
+    number = float(value)
+    return number if math.isfinite(number) else None
+
+
 def _check_output(path: Path | None, option: str) -> None:
     """Refuse up front an output that is not a regular file or cannot be written."""
     if path is not None:
@@ -357,8 +363,10 @@ def _cmd_map(args: argparse.Namespace) -> int:
         "out": str(args.out),
         "seconds": time.perf_counter() - t0,
         "grid": grid.tolist(),
-        "resonance_at_fastest": {
-            f"{tr}/{sr:g}/{sp}/{ix}": float(res.sel(trajectory=tr, stop_ratio=sr, spring=sp, index=ix))
+        "resonance_at_fastest": {  # null where the tuning does not exist (NaN in the map)
+            f"{tr}/{sr:g}/{sp}/{ix}": _finite_or_none(
+                res.sel(trajectory=tr, stop_ratio=sr, spring=sp, index=ix)
+            )
             for tr in res["trajectory"].values
             for sr in res["stop_ratio"].values
             for sp in res["spring"].values
@@ -371,7 +379,10 @@ def _cmd_map(args: argparse.Namespace) -> int:
     for label, count, why in infeasible:
         lines.append(f"  {label}: {count} of {len(grid)} T_n infeasible (NaN in the map): {why}")
     lines += [f"  at T_vert = {grid[0]:g} s, spring - EB [% of WB]:"]
-    lines += [f"    {k:24s} {v:8.2f}" for k, v in data["resonance_at_fastest"].items()]
+    lines += [
+        f"    {k:24s} " + ("infeasible" if v is None else f"{v:8.2f}")
+        for k, v in data["resonance_at_fastest"].items()
+    ]
     _emit(args, data, lines)
     return 0
 

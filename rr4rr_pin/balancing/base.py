@@ -84,7 +84,10 @@ def check_period(T_n: object, name: str = "T_n") -> float:
     """``T_n`` as a float, or a :class:`ParameterError` naming it: a finite period > 0 s."""
     if isinstance(T_n, bool) or not isinstance(T_n, (int, float, np.integer, np.floating)):
         raise ParameterError(f"{name} must be a finite period > 0 s, got {T_n!r}")
-    value = float(T_n)
+    try:
+        value = float(T_n)
+    except OverflowError:
+        raise ParameterError(f"{name} must be a finite period > 0 s, got an integer too large") from None
     if not (math.isfinite(value) and value > 0):
         raise ParameterError(f"{name} must be a finite period > 0 s, got {T_n!r}")
     return value
@@ -92,7 +95,17 @@ def check_period(T_n: object, name: str = "T_n") -> float:
 
 def stiffness_for_period(params: RobotParams, T_n: float) -> float:
     """Torsional stiffness [N m/rad] whose linearized natural period is ``T_n`` [s], Eq. (41)."""
-    return constants(params).I_eq * (2.0 * math.pi / check_period(T_n)) ** 2
+    period = check_period(T_n)
+    try:
+        k = constants(params).I_eq * (2.0 * math.pi / period) ** 2
+    except OverflowError:
+        k = math.inf
+    if not (math.isfinite(k) and k > 0):
+        raise ParameterError(
+            f"T_n = {period!r} s needs a stiffness of {k!r} N m/rad: out of any physical range; "
+            "choose a period of the order of the task's (0.1 to 10 s)"
+        )
+    return k
 
 
 def period_for_stiffness(params: RobotParams, k: float) -> float:
@@ -104,7 +117,11 @@ def check_finite(**values: float) -> None:
     """Raise :class:`ParameterError` naming the first value that is not a finite number."""
     for name, value in values.items():
         ok = isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
-        if not ok or not math.isfinite(value):
+        try:
+            ok = ok and math.isfinite(value)
+        except OverflowError:  # an integer too large for a float
+            ok = False
+        if not ok:
             raise ParameterError(f"{name} must be a finite number, got {value!r}")
 
 
