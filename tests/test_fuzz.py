@@ -75,6 +75,9 @@ CASES = [
     (["map", "--method", "x"], "--method"),
     (["reproduce", "--out", "/dev/null"], "--out"),
     (["reproduce", "--out", "occupied"], "--out"),
+    (["reproduce", "--out", "."], "--out"),  # the working folder is never wiped
+    (["reproduce", "--out", "params.json"], "--out"),  # a file: refused at once, not after the run
+    (["reproduce", "--out", "params.json/sub"], "--out"),
     (["view", "--html", "/dev/null"], "--html"),
     (["view", "--seconds", "0"], "--seconds"),
     (["view", "--seconds", "nan"], "--seconds"),
