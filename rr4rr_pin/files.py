@@ -161,6 +161,7 @@ class OutputFolder:
         self.what = what
         self.path = Path(path).absolute()
         self.owned: set[str] = set()
+        self._created = False
         if os.path.lexists(self.path):
             if not self.path.is_dir():
                 mode = os.lstat(self.path).st_mode
@@ -221,6 +222,7 @@ class OutputFolder:
 
     def staging(self) -> Path:
         """Create the folder if needed and a hidden staging folder inside it (removed by :meth:`discard`)."""
+        self._created = not os.path.lexists(self.path)
         make_folder(self.path)
         while True:
             tmp = self.path / f"{TEMP_PREFIX}{secrets.token_hex(4)}"
@@ -254,14 +256,14 @@ class OutputFolder:
         self.owned = set(names)
         write_text(self.path / MANIFEST, manifest(self.owned), self.what)
 
-    @staticmethod
-    def discard(staged: Path) -> None:
-        """Remove a staging folder (only the files the package put there)."""
-        if not staged.is_dir():
-            return
-        for entry in os.listdir(staged):
-            os.remove(staged / entry)
-        staged.rmdir()
+    def discard(self, staged: Path) -> None:
+        """Remove a staging folder (only what the package put there), and the folder if new and empty."""
+        if staged.is_dir():
+            for entry in os.listdir(staged):
+                os.remove(staged / entry)
+            staged.rmdir()
+        if self._created and not os.listdir(self.path):
+            self.path.rmdir()
 
 
 def _plain_name(name: str) -> bool:

@@ -147,3 +147,13 @@ def test_unwritable_folder_is_refused_up_front(tmp_path):
         OutputFolder(locked / "results")
     with pytest.raises(OutputError, match="not writable"):
         check_target(locked / "x.csv")
+
+
+def test_a_failed_run_removes_the_folder_it_created(tmp_path, robot):
+    def broken(robot):
+        return StudyResult(entries=[Entry("x.nan", "nan", "", float("nan"))])  # results.json refuses NaN
+
+    out = tmp_path / "new" / "results"
+    with pytest.raises(ValueError, match="not JSON compliant"):
+        reproduce(out, progress=False, robot=robot, studies=[("broken", broken)])
+    assert not out.exists()
