@@ -87,10 +87,8 @@ def listening(pids):
     return found
 
 
-@pytest.mark.parametrize("listen_all", [False, True])
-def test_viewer_listens_on_loopback_only_and_stops_its_server(listen_all):
-    extra = ["--listen-all"] if listen_all else []
-    run = start("view", "--seconds", "60", *extra)
+def test_viewer_listens_on_loopback_only_and_stops_its_server():
+    run = start("view", "--seconds", "60")
     try:
         line = ""
         deadline = time.monotonic() + 90
@@ -100,18 +98,32 @@ def test_viewer_listens_on_loopback_only_and_stops_its_server(listen_all):
         server = psutil.Process(run.pid).children(recursive=True)
         addresses = listening({p.pid for p in server} | {run.pid})
         assert len(addresses) >= 2  # the web page and the ZMQ socket
-        if listen_all:
-            assert "0.0.0.0" in addresses  # opened deliberately: the web page only, ZMQ stays local
-            assert "127.0.0.1" in addresses
-        else:
-            assert set(addresses) <= {"127.0.0.1", "::1"}, addresses
+        assert set(addresses) <= {"127.0.0.1", "::1"}, addresses
         run.send_signal(signal.SIGTERM)
         _, err = run.communicate(timeout=30)
     finally:
         run.kill()
     assert run.returncode == 143 and "Traceback" not in err, err
-    assert ("--listen-all serves the viewer" in err) == listen_all
     assert gone(server), "the meshcat server outlived the viewer"
+
+
+def test_listen_all_is_deliberate_and_warned(monkeypatch, capsys):
+    # not started for real: a test must not open a port to the network of a shared machine
+    from rr4rr_pin.app import meshcat_server
+    from rr4rr_pin.app.cli import main
+
+    hosts = []
+
+    def fake_start(web_host="127.0.0.1"):
+        hosts.append(web_host)
+        raise OSError("not started in tests")
+
+    monkeypatch.setattr(meshcat_server, "start", fake_start)
+    assert main(["view", "--seconds", "1"]) == 2
+    assert main(["view", "--seconds", "1", "--listen-all"]) == 2
+    assert hosts == ["127.0.0.1", "0.0.0.0"]
+    err = capsys.readouterr().err
+    assert err.count("--listen-all serves the viewer to the whole network") == 1
 
 
 def test_static_html_starts_no_server(tmp_path):
