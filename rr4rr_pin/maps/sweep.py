@@ -273,6 +273,10 @@ def _worker_init() -> None:
 
 def stop_pool(pool: ProcessPoolExecutor) -> None:
     """Cancel the pending tasks of a process pool and terminate its workers (they may be mid-task)."""
+    terminate = getattr(pool, "terminate_workers", None)  # Python >= 3.14
+    if terminate is not None:
+        terminate()
+        return
     processes = list(getattr(pool, "_processes", None) or {})
     workers = [pool._processes[pid] for pid in processes] if processes else []  # type: ignore[attr-defined]
     pool.shutdown(wait=False, cancel_futures=True)
