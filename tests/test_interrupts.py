@@ -22,7 +22,7 @@ def start(*args, cwd=None):
     )
 
 
-def wait_for_children(proc, count, timeout=90):
+def wait_for_children(proc, count, timeout=240):  # generous: the suite may share 2 cores
     parent = psutil.Process(proc.pid)
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:

@@ -581,14 +581,32 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("rr4rr: error: out of memory; ask for less (--max-samples, --max-cells)", file=sys.stderr)
         return EXIT_USER_ERROR
     except KeyboardInterrupt:
-        print("rr4rr: interrupted", file=sys.stderr)
-        return EXIT_SIGINT
+        return _interrupted("interrupted", EXIT_SIGINT, argv is None)
     except _Terminated:
-        print("rr4rr: terminated", file=sys.stderr)
-        return EXIT_SIGTERM
+        return _interrupted("terminated", EXIT_SIGTERM, argv is None)
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
+
+
+def _interrupted(what: str, status: int, leave_now: bool) -> int:
+    """Report an interrupt; from the command line, end the process at once.
+
+    Every cleanup of the package has run in its ``finally`` blocks by now (workers
+    terminated, temporary files removed, servers stopped). The interpreter's own exit
+    would then join the process pool's manager thread, which can deadlock once its
+    workers were terminated (CPython 3.11), so the command ends with ``os._exit``.
+    Called in-process (``main(argv)``), it returns the status.
+    """
+    print(f"rr4rr: {what}", file=sys.stderr)
+    if not leave_now:
+        return status
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # pragma: no cover - a closed stream
+            pass
+    os._exit(status)
 
 
 def threading_main() -> bool:

@@ -251,6 +251,7 @@ def sweep(
     except BaseException:  # an error, Ctrl-C or SIGTERM: end the pool's workers now, not after their tasks
         if own_pool and isinstance(pool, ProcessPoolExecutor):
             stop_pool(pool)
+            own_pool = False  # stopped: do not wait for it below
         raise
     finally:
         bar.close()
@@ -283,7 +284,10 @@ def stop_pool(pool: ProcessPoolExecutor) -> None:
     for worker in workers:
         worker.terminate()
     for worker in workers:
-        worker.join(timeout=10)
+        worker.join(timeout=5)
+        if worker.is_alive():  # pragma: no cover - a worker that ignores SIGTERM
+            worker.kill()
+            worker.join(timeout=5)
 
 
 def check_scenarios(trajectories: Sequence[str], stop_ratios: Sequence[float]) -> None:
