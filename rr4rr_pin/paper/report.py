@@ -8,17 +8,18 @@ another robot than the paper's the printed values are shown as a reference
 only: nothing is flagged against them and the notes written for the paper's
 robot are left out.
 
-The output folder is written atomically: everything goes to a temporary
-folder beside it, which replaces the target only when the run has finished,
-so an interrupted run leaves nothing half-written.
+The output folder holds only what the package wrote
+(:class:`rr4rr_pin.files.OutputFolder`): a non-empty folder without the
+package's manifest is refused before anything is computed; the new files are
+written to a hidden staging folder inside it and replace only the files of
+the previous run (listed in the manifest) when the run has finished, so an
+interrupted run leaves the previous outputs intact.
 """
 
 from __future__ import annotations
 
 import datetime
 import json
-import shutil
-import tempfile
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -30,6 +31,7 @@ from threadpoolctl import threadpool_limits
 from tqdm.auto import tqdm
 
 from .. import __version__
+from ..files import OutputFolder
 from ..maps.sweep import save
 from ..robot.model import Robot
 from ..robot.params import RobotParams
@@ -89,6 +91,10 @@ class Report:
     def all_sections(self) -> list[Section]:
         """The paper's sections and the validation section."""
         return [*self.sections, self.validation]
+
+
+#: The files every run writes beside the figures and data sets.
+FIXED_OUTPUTS = ("results.json", "report.html")
 
 
 def run_studies(
@@ -177,25 +183,30 @@ def reproduce(
     """Reproduce the paper into folder ``out``; return the path of ``report.html``.
 
     Args:
-        out: output folder [path]; replaced when the run completes.
+        out: output folder [path]: new, empty, or written by an earlier run (its manifest);
+            the files of that run are replaced when this one completes, nothing else is touched.
+
         progress: progress bar (``None``: only on a terminal).
         robot: the robot; ``None`` is the paper's.
         name: what to call another robot in the report's title (e.g. its parameters file).
         studies: ``(title, function)`` pairs to run (default: every study of the paper).
+
+    Raises:
+        OutputError: ``out`` is a file, not writable, or a non-empty folder the package did not write.
     """
-    out = Path(out).resolve()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}-", dir=out.parent))
+    folder = OutputFolder(out, "--out")  # refuses a foreign or unwritable folder before the run
+    folder.check_names(list(FIXED_OUTPUTS))
+    with threadpool_limits(1, user_api="blas"):  # thin products only: see maps.sweep.single_threaded_blas
+        done = run_studies(robot, studies, progress=progress)
+    tmp = folder.staging()
     try:
-        with threadpool_limits(1, user_api="blas"):  # thin products only: see maps.sweep.single_threaded_blas
-            done = run_studies(robot, studies, progress=progress)
-        report = build_report(done, tmp, robot.params if robot is not None else None, name)
-        (tmp / "results.json").write_text(json.dumps(report.to_dict(), indent=2) + "\n")
+        with threadpool_limits(1, user_api="blas"):
+            report = build_report(done, tmp, robot.params if robot is not None else None, name)
+        results = json.dumps(report.to_dict(), indent=2, allow_nan=False)  # valid JSON only
+        (tmp / "results.json").write_text(results + "\n")
         (tmp / "report.html").write_text(render(report))
-        if out.exists():
-            shutil.rmtree(out)
-        tmp.rename(out)
+        written = sorted(path.name for path in tmp.iterdir())
+        folder.commit(tmp, written)
     finally:
-        if tmp.exists():
-            shutil.rmtree(tmp)
-    return out / "report.html"
+        folder.discard(tmp)
+    return folder.path / "report.html"
