@@ -14,6 +14,9 @@ nav:
       - balancing: api/balancing.md
       - tasks: api/tasks.md
       - maps: api/maps.md
+      - design: api/design.md
+      - drives: api/drives.md
+      - scara: api/scara.md
       - paper: api/paper.md
       - app: api/app.md
 theme:

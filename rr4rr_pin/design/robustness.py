@@ -52,7 +52,7 @@ class Robustness:
 
 
 def payload_samples(low: float, high: float, n: int = 200, seed: int = 0) -> np.ndarray:
-    """``n`` payloads uniform in [low, high] [kg] (a fixed seed: the same samples every run)."""
+    """``n`` payloads [kg] uniform between ``low`` and ``high`` (a fixed seed: the same samples every run)."""
     if not (0.0 <= low <= high):
         raise ParameterError(f"payload range must satisfy 0 <= low <= high kg, got {(low, high)!r}")
     return np.random.default_rng(seed).uniform(low, high, n)
