@@ -190,6 +190,10 @@ def factor_window(field: str) -> tuple[float, float]:
 def perturbed(draw: st.DrawFn, field: str) -> RobotParams:
     """The paper robot with ``field`` scaled by a factor (each bound of a range by its own)."""
     value = getattr(P, field)
+    if field == "armature":  # the paper's rotors are massless (zeros): draw reflected inertias instead
+        new = tuple(draw(st.floats(0.0, 0.05)) for _ in range(4))  # [kg m^2], up to ~3 % of I_eq
+        assume(max(new) >= 1e-3)
+        return P.replace(armature=new)
     if isinstance(value, tuple):  # a range: scale each bound
         factors = st.floats(*FACTORS)
         new = (value[0] * draw(factors), value[1] * draw(factors))

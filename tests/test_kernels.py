@@ -77,8 +77,8 @@ def test_cell_indexes_equal_the_registry_reference(robot):
         got = base.indexes(label, periods)
         cols = base.columns(label, periods)
         tau3 = base.tau[:, 2:3] + cols.moment[:, cols.feasible]
-        for name, m in METRICS.items():
-            ref = m.evaluate(base.t, base.tau, base.theta_d, tau3)
+        for name in ("ICE", "tau3_max"):  # the metrics with a fused kernel (others register later)
+            ref = METRICS[name].evaluate(base.t, base.tau, base.theta_d, tau3)
             assert relative(got[name][cols.feasible], ref) < REL
             assert np.all(np.isnan(got[name][~cols.feasible]))
 
