@@ -279,3 +279,12 @@ def test_every_command_has_help():
     for command in ("reproduce", "tune", "simulate", "map", "view"):
         run = rr4rr(command, "--help")
         assert run.returncode == 0 and "--params" in run.stdout
+
+
+def test_reproduce_refuses_a_spring_table_it_would_ignore(tmp_path):
+    """The paper's studies use the paper's attachment: a user's [spring] table is refused, not dropped."""
+    params = tmp_path / "mine.toml"
+    params.write_text("[robot]\nl3 = 0.5\n\n[spring]\nxS4 = 0.3\n")
+    run = rr4rr("reproduce", "--params", str(params), "--out", str(tmp_path / "out"))
+    assert run.returncode == 2 and "a [spring] table is used by tune, simulate, energy and map" in run.stderr
+    assert not (tmp_path / "out").exists()

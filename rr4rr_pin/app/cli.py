@@ -29,6 +29,7 @@ from typing import Any, NoReturn
 import numpy as np
 
 from .. import __version__
+from ..balancing.linear import PAPER_ATTACHMENT
 from ..balancing.registry import LABELS, SPRINGS
 from ..errors import ParameterError, Rr4rrError
 from ..files import write_atomic
@@ -188,6 +189,11 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     from ..robot.model import Robot
 
     OutputFolder(args.out, "--out")  # refused before the robot is even built
+    if args.params is not None and _config(args).attachment != PAPER_ATTACHMENT:
+        raise ParameterError(
+            f"--params {args.params}: reproduce runs the paper's studies with the paper's spring "
+            "attachment; a [spring] table is used by tune, simulate, energy and map, not by reproduce"
+        )
     robot = Robot(_robot_params(args)) if args.params is not None else None
     name = f"the robot of {args.params.name}" if args.params is not None else None
     report = reproduce(args.out, progress=False if args.quiet else None, robot=robot, name=name)
