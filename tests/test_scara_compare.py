@@ -31,6 +31,16 @@ def test_comparison_is_the_runs():
     assert c.supply["SCARA NB"][0] == pytest.approx(nb, rel=1e-12)
     assert c.supply["LS"][0] == pytest.approx(ls.cycle.energy.supply, rel=1e-12)
     assert c.supply["SCARA CB"][0] < c.supply["SCARA"][0]
+    # the task-optimal TS of the spring designer, driven like the tuned springs
+    from rr4rr_pin.design import TaskMix, TaskSpec, design_spring
+    from rr4rr_pin.robot.model import Robot
+
+    mix = TaskMix((TaskSpec("S", T_vert=0.8, T_stop=0.16),), dt=5e-3)
+    best = design_spring(mix, "ts", "ice", robot=Robot()).device
+    opt = drive_task(RobotParams(), task, best, rr)
+    # two runs of the optimizer land within its tolerance of the flat optimum (~1e-8 relative here)
+    assert c.supply["TS opt"][0] == pytest.approx(opt.cycle.energy.supply, rel=1e-6)
+    assert c.supply["TS opt"][0] < c.supply["TS"][0]  # optimal for ICE, and cheaper in joules too here
 
 
 def test_selected_motors_pass_and_the_next_smaller_fails():

@@ -45,12 +45,14 @@ _ROBOT_STYLES = {"SCARA": "k-", "SCARA CB": "k--", "SCARA NB": "k:"}
 
 
 def energy_vs_t_vert(comparison: Comparison, title: str = "SCARA vs RR-4R-R, illustrative drives") -> Figure:
-    """Energy per cycle [J] versus T_vert [s]: the SCARA (three springs) and the RR-4R-R (EB, TS, LS)."""
+    """Energy per cycle [J] vs T_vert [s]: SCARA (three springs), RR-4R-R (EB, TS, LS, optimal TS)."""
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     for label, values in comparison.supply.items():
         style = _ROBOT_STYLES.get(label)
         if style is None:
-            ax.plot(comparison.T_vert, values, "o-", color=COLORS[label], label=f"RR-4R-R {label}")
+            device, _, variant = label.partition(" ")  # "TS opt": the task-optimal TS, dashed
+            line = "o--" if variant else "o-"
+            ax.plot(comparison.T_vert, values, line, color=COLORS[device], label=f"RR-4R-R {label}")
         else:
             ax.plot(comparison.T_vert, values, style, marker="s", label=label)
     ax.set(xlabel="$T_{vert}$ [s]", ylabel="energy from the supply per cycle [J]", yscale="log")

@@ -45,7 +45,7 @@ EXAMPLE_SCREW = BallScrew(lead=0.02, efficiency=0.9, screw_inertia=1.5e-5, frict
 #: The J3 motor of the SCARA when no selection is made (from the example catalogue).
 EXAMPLE_SCARA_MOTOR = "SV-0.6"
 
-LABELS = ("SCARA", "SCARA CB", "SCARA NB", "EB", "TS", "LS")
+LABELS = ("SCARA", "SCARA CB", "SCARA NB", "EB", "TS", "LS", "TS opt")
 SCARA_SPRINGS: dict[str, Callable[[ScaraParams, float], VerticalSpring | None]] = {
     "SCARA": lambda sp, tv: None,
     "SCARA CB": lambda sp, tv: VerticalSpring.counterbalance(sp),
@@ -56,6 +56,29 @@ RR_DEVICES: dict[str, Callable[[RobotParams, float], Balancing]] = {
     "TS": lambda p, tv: TorsionalSpring.tuned(p, tv),
     "LS": lambda p, tv: LinearSpring.tuned(p, tv),
 }
+
+
+def _optimal_ts(
+    params: RobotParams, trajectory: str, stop_ratio: float, dt: float
+) -> Callable[[RobotParams, float], Balancing]:
+    """The task-optimal torsional spring for ICE (:func:`rr4rr_pin.design.design_spring`), once per T_vert.
+
+    The spring is designed on the robot without rotors (the designer's robot) and then driven
+    like the tuned ones; its objective is ICE (Eq. 48), not the drive energy.
+    """
+    from ..design import TaskMix, TaskSpec, design_spring
+    from ..robot.model import Robot
+
+    robot = Robot(params)
+    cache: dict[float, Balancing] = {}
+
+    def make(_with_rotors: RobotParams, t_vert: float) -> Balancing:
+        if t_vert not in cache:
+            mix = TaskMix((TaskSpec(trajectory, T_vert=t_vert, T_stop=stop_ratio * t_vert),), dt=dt)
+            cache[t_vert] = design_spring(mix, "ts", "ice", robot=robot).device
+        return cache[t_vert]
+
+    return make
 
 
 def scara_drivetrain(screw: BallScrew = EXAMPLE_SCREW, motor: Motor | None = None) -> Drivetrain:
@@ -139,6 +162,7 @@ def energy_vs_t_vert(
     rr_dt = example_drivetrain()
     supply = {label: np.full(len(T_vert), np.nan) for label in LABELS}
     motors: dict[str, list[str]] = {label: [] for label in LABELS}
+    devices = dict(RR_DEVICES) | {"TS opt": _optimal_ts(p, trajectory, stop_ratio, dt)}
     for i, tv in enumerate(T_vert):
         task = task_of(p, trajectory, float(tv), stop_ratio, dt)
         runs: dict[str, Callable[[Motor], tuple[AxisSizing, float]]] = {}
@@ -152,7 +176,7 @@ def energy_vs_t_vert(
                 return size_axes(run.cycle, d)[2], run.cycle.energy.supply
 
             runs[label] = scara_eval
-        for label, make_device in RR_DEVICES.items():
+        for label, make_device in devices.items():
 
             def rr_eval(
                 motor: Motor, f: Callable = make_device, t: float = float(tv), tr: Trajectory = task
