@@ -22,19 +22,14 @@ coil spring belongs to the spring, in a ``[spring]`` table
 from __future__ import annotations
 
 import dataclasses
-import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from ..balancing.linear import PAPER_ATTACHMENT, Attachment
 from ..errors import ParameterError
+from ..files import read_table
 from ..robot.params import RobotParams
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - Python 3.10
-    import tomli as tomllib
 
 _SPRING_FIELDS = tuple(f.name for f in dataclasses.fields(Attachment))
 
@@ -52,34 +47,8 @@ class Config:
     attachment: Attachment = PAPER_ATTACHMENT
 
 
-#: Largest params file read [bytes]: a robot's parameters fit in a few kB.
-MAX_FILE_BYTES = 1_000_000
-
-
 def _read(path: Path) -> Any:
-    if not path.is_file():
-        raise ParameterError(f"params file not found: {path}")
-    suffix = path.suffix.lower()
-    if suffix not in (".toml", ".yaml", ".yml"):
-        raise ParameterError(f"params file must be .toml, .yaml or .yml, got {path.name!r}")
-    size = path.stat().st_size
-    if size > MAX_FILE_BYTES:
-        raise ParameterError(f"params file {path} is {size} bytes, above the limit of {MAX_FILE_BYTES}")
-    try:
-        text = path.read_text(encoding="utf-8")
-        if suffix == ".toml":
-            return tomllib.loads(text)
-        import yaml
-
-        return yaml.safe_load(text)
-    except RecursionError:
-        raise ParameterError(f"cannot parse {path}: nested too deeply") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError, ValueError) as err:
-        raise ParameterError(f"cannot parse {path}: {' '.join(str(err).split())}") from None
-    except Exception as err:
-        if type(err).__module__.startswith("yaml"):
-            raise ParameterError(f"cannot parse {path}: {' '.join(str(err).split())}") from None
-        raise
+    return read_table(path, "params")
 
 
 def load_config(path: str | Path) -> Config:

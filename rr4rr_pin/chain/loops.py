@@ -21,17 +21,12 @@ Every joint that is not actuated is passive: it follows from the loop closure.
 
 from __future__ import annotations
 
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from ..errors import ParameterError
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - Python 3.10
-    import tomli as tomllib
+from ..files import read_table
 
 LOOP_TYPES = ("point", "weld")
 
@@ -137,25 +132,7 @@ class LoopDescription:
             ParameterError: missing or unparsable file, or an invalid description.
         """
         path = Path(path)
-        if not path.is_file():
-            raise ParameterError(f"loop description not found: {path}")
-        text = path.read_text()
-        suffix = path.suffix.lower()
-        try:
-            if suffix == ".toml":
-                data: Any = tomllib.loads(text)
-            elif suffix in (".yaml", ".yml"):
-                import yaml
-
-                data = yaml.safe_load(text)
-            else:
-                raise ParameterError(f"loop description must be .toml, .yaml or .yml, got {path.name!r}")
-        except tomllib.TOMLDecodeError as err:
-            raise ParameterError(f"cannot parse {path}: {err}") from None
-        except Exception as err:
-            if type(err).__module__.startswith("yaml"):
-                raise ParameterError(f"cannot parse {path}: {err}") from None
-            raise
+        data = read_table(path, "loop description")
         return cls.from_dict(data, path.parent, str(path))
 
     def to_toml(self) -> str:

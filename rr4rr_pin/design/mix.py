@@ -27,7 +27,6 @@ spring then changes only tau3 (:mod:`rr4rr_pin.design.objectives`).
 from __future__ import annotations
 
 import math
-import sys
 import threading
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -38,15 +37,11 @@ import numpy as np
 
 from ..balancing.base import gravity_moment
 from ..errors import ParameterError
+from ..files import read_table
 from ..maps.cell import BaseDynamics
 from ..robot.model import Robot
 from ..robot.params import RobotParams
 from ..tasks.trajectories import Move, Trajectory, radial_task, sample, square_task, waypoint_task
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - Python 3.10
-    import tomli as tomllib
 
 #: The named trajectories of the paper.
 NAMED = ("S", "R")
@@ -286,25 +281,7 @@ def load_mix(path: str | Path) -> TaskMix:
             (the message names the task and the key).
     """
     path = Path(path)
-    if not path.is_file():
-        raise ParameterError(f"task mix file not found: {path}")
-    suffix = path.suffix.lower()
-    text = path.read_text()
-    try:
-        if suffix == ".toml":
-            data: Any = tomllib.loads(text)
-        elif suffix in (".yaml", ".yml"):
-            import yaml
-
-            data = yaml.safe_load(text)
-        else:
-            raise ParameterError(f"task mix file must be .toml, .yaml or .yml, got {path.name!r}")
-    except tomllib.TOMLDecodeError as err:
-        raise ParameterError(f"cannot parse {path}: {err}") from None
-    except Exception as err:
-        if type(err).__module__.startswith("yaml"):
-            raise ParameterError(f"cannot parse {path}: {' '.join(str(err).split())}") from None
-        raise
+    data = read_table(path, "task mix")
     if not isinstance(data, dict) or not isinstance(data.get("task"), list) or not data["task"]:
         raise ParameterError(f"{path} must hold at least one [[task]] table (a list 'task' in YAML)")
     unknown = sorted(set(data) - {"task", "dt"})

@@ -23,39 +23,17 @@ Motor fields), ``gear_ratio``, ``gear_efficiency`` and a ``friction`` table
 from __future__ import annotations
 
 import dataclasses
-import sys
 from pathlib import Path
 from typing import Any
 
 from ..errors import ParameterError
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - Python 3.10
-    import tomli as tomllib
+from ..files import read_table
 
 
 def read_file(path: str | Path, what: str) -> dict[str, Any]:
     """The mapping in a ``.toml``, ``.yaml`` or ``.yml`` file; a :class:`ParameterError` naming it."""
     p = Path(path)
-    if not p.is_file():
-        raise ParameterError(f"{what} file not found: {p}")
-    suffix = p.suffix.lower()
-    if suffix not in (".toml", ".yaml", ".yml"):
-        raise ParameterError(f"{what} file must be .toml, .yaml or .yml, got {p.name!r}")
-    try:
-        if suffix == ".toml":
-            data = tomllib.loads(p.read_text())
-        else:
-            import yaml
-
-            data = yaml.safe_load(p.read_text())
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
-        raise ParameterError(f"cannot parse {p}: {err}") from None
-    except Exception as err:
-        if type(err).__module__.startswith("yaml"):
-            raise ParameterError(f"cannot parse {p}: {' '.join(str(err).split())}") from None
-        raise
+    data = read_table(p, what)
     if not isinstance(data, dict):
         raise ParameterError(f"{what} file {p} must hold a mapping, got {type(data).__name__}")
     return data
