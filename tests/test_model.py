@@ -113,6 +113,14 @@ def test_force_list_and_array_forms_agree(robot):
     assert np.abs(a - torques(robot.params, q, qd, qdd)).max() > 1e-3  # the forces do act
 
 
+def test_one_force_array_applies_to_every_sample(robot):
+    q, qd, qdd = random_states(robot.params, 3, seed=39)
+    arr = np.random.default_rng(1).normal(size=(robot.model.njoints, 6))
+    once = robot.inverse_dynamics(q, qd, qdd, fext=arr)
+    each = robot.inverse_dynamics(q, qd, qdd, fext=np.repeat(arr[None], 3, axis=0))
+    assert np.abs(once - each).max() < 1e-13
+
+
 def test_bad_external_forces(robot):
     q = np.zeros(4)
     with pytest.raises(ShapeError, match=r"fext must have shape \(7, 6\) or \(1, 7, 6\), got \(1, 6, 6\)"):

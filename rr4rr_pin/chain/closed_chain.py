@@ -292,12 +292,12 @@ class ClosedChain:
             return None
         nj = self.model.njoints
         if isinstance(fext, np.ndarray):
-            arr = fext[None] if fext.ndim == 2 else fext
-            if arr.shape != (n, nj, 6):
+            if fext.shape == (nj, 6):  # one set of forces for every sample
+                arr = np.broadcast_to(np.asarray(fext, dtype=float), (n, nj, 6))
+            elif fext.shape == (n, nj, 6):
+                arr = np.asarray(fext, dtype=float)
+            else:
                 raise ShapeError(f"fext must have shape ({nj}, 6) or ({n}, {nj}, 6), got {fext.shape}")
-            arr = np.asarray(arr, dtype=float)
-            if arr.shape[0] == 1 and n != 1:
-                arr = np.broadcast_to(arr, (n, nj, 6))
         else:
             forces = list(fext)
             if len(forces) != nj:
