@@ -32,8 +32,9 @@ from ..drives.motor import Motor
 from ..drives.sizing import AxisSizing, size_axes
 from ..drives.task import drive_task
 from ..errors import ParameterError
+from ..maps.cell import task_trajectory
 from ..robot.params import RobotParams
-from ..tasks.trajectories import Trajectory, radial_task, sample, square_task
+from ..tasks.trajectories import Trajectory
 from .ballscrew import BallScrew
 from .params import ScaraParams, with_drives
 from .spring import VerticalSpring
@@ -88,11 +89,11 @@ def scara_drivetrain(screw: BallScrew = EXAMPLE_SCREW, motor: Motor | None = Non
 
 
 def task_of(params: RobotParams, trajectory: str, T_vert: float, stop_ratio: float, dt: float) -> Trajectory:
-    """Task S or R at ``T_vert`` [s] with stops ``stop_ratio T_vert``, sampled at ``dt`` [s]."""
-    if trajectory not in ("S", "R"):
-        raise ParameterError(f"trajectory must be 'S' or 'R', got {trajectory!r}")
-    make = square_task if trajectory == "S" else radial_task
-    return sample(params, make(T_vert, stop_ratio * T_vert), dt=dt, label=trajectory)
+    """Task S or R at ``T_vert`` [s] with stops ``stop_ratio T_vert``, sampled at ``dt`` [s].
+
+    The maps' scenario (:func:`rr4rr_pin.maps.cell.task_trajectory`), in this module's argument order.
+    """
+    return task_trajectory(params, trajectory, stop_ratio, T_vert, dt)
 
 
 def scara_check(
