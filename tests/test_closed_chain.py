@@ -87,3 +87,28 @@ def test_a_mechanism_that_cannot_close_is_refused():
     model = pin.buildModelFromXML(text)
     with pytest.raises(ParameterError, match="does not assemble at its reference configuration"):
         ClosedChain(model, LoopDescription.load(EXAMPLES / "four_bar.loop.toml"))
+
+
+def test_affine_map_memo_is_keyed_by_kinematics_only():
+    """Robots that differ in inertia, payload or armature share the verified map; other geometry does not."""
+    import dataclasses
+
+    from rr4rr_pin.chain import closed_chain as cc
+    from rr4rr_pin.chain.closed_chain import kinematic_key
+    from rr4rr_pin.robot.model import Robot
+    from rr4rr_pin.robot.params import RobotParams
+
+    paper = RobotParams()
+    heavy = dataclasses.replace(paper.with_payload(4.0), armature=(1e-3, 2e-3, 3e-3, 4e-4))
+    longer = dataclasses.replace(paper, l3=paper.l3 * 1.1)
+    robots = {name: Robot(p) for name, p in (("paper", paper), ("heavy", heavy), ("longer", longer))}
+    keys = {
+        name: kinematic_key(r.model, r.description, r.reference, 6) for name, r in robots.items()
+    }
+    assert keys["paper"] == keys["heavy"] != keys["longer"]
+    cc._AFFINE_CACHE.clear()  # the memo gives what a fresh check gives, bit for bit
+    for name, r in robots.items():
+        fresh = r._check_affine_map(6)
+        assert fresh is not None
+        assert all(np.array_equal(a, b) for a, b in zip(fresh, r.affine_map)), name
+    assert not robots["paper"].affine_map[1].flags.writeable

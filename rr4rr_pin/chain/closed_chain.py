@@ -28,6 +28,8 @@ motions (:math:`J_c S = 0`).
 
 from __future__ import annotations
 
+import hashlib
+from collections import OrderedDict
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Literal
@@ -56,6 +58,33 @@ CONTINUATION_STEP = 0.1
 BATCH_MIN = 8
 
 Method = Literal["auto", "newton"]
+
+#: Most verified affine maps kept per process (:func:`kinematic_key` -> ``(c, G)`` or ``None``).
+AFFINE_CACHE_SIZE = 256
+_AFFINE_CACHE: OrderedDict[str, tuple[np.ndarray, np.ndarray] | None] = OrderedDict()
+
+
+def kinematic_key(model: pin.Model, description: LoopDescription, reference: np.ndarray, n: int) -> str:
+    """A digest of everything the affine-map check reads, and nothing else.
+
+    The check (:meth:`ClosedChain._check_affine_map`) depends on the joint
+    types, parents and placements, the position limits it samples within,
+    the frames the loops close, the loop description, the reference
+    configuration and the sample count: the kinematics. Masses, inertias,
+    armature and gravity do not enter it, so robots that differ only in those
+    (another payload, other motors) share one verified map.
+    """
+    h = hashlib.sha256()
+    for j in range(model.njoints):
+        h.update(f"{model.joints[j].shortname()}|{model.parents[j]}|".encode())
+        h.update(np.ascontiguousarray(model.jointPlacements[j].homogeneous).tobytes())
+    for frame in model.frames:
+        h.update(f"{frame.name}|{frame.parentJoint}|".encode())
+        h.update(np.ascontiguousarray(frame.placement.homogeneous).tobytes())
+    for arr in (model.lowerPositionLimit, model.upperPositionLimit, reference):
+        h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
+    h.update(f"{description.actuated!r}|{description.loops!r}|{n}".encode())
+    return h.hexdigest()
 METHODS = ("auto", "newton")
 
 
@@ -110,7 +139,7 @@ class ClosedChain:
         self.passive_joints = [j for j in range(1, model.njoints) if j not in ids and model.nvs[j] > 0]
         self._fd: ConstrainedDynamics | None = None
         self.reference = self._reference(reference)
-        self.affine_map = self._check_affine_map(affine_samples) if affine_samples else None
+        self.affine_map = self._cached_affine_map(affine_samples) if affine_samples else None
 
     @classmethod
     def from_files(
@@ -457,6 +486,21 @@ class ClosedChain:
         lo = self.model.lowerPositionLimit[self.actuated_q]
         hi = self.model.upperPositionLimit[self.actuated_q]
         return np.column_stack((lo, hi))
+
+    def _cached_affine_map(self, n_samples: int) -> tuple[np.ndarray, np.ndarray] | None:
+        """:meth:`_check_affine_map`, run once per :func:`kinematic_key` in this process (an exact memo)."""
+        key = kinematic_key(self.model, self.description, self.reference, n_samples)
+        if key in _AFFINE_CACHE:
+            _AFFINE_CACHE.move_to_end(key)
+        else:
+            found = self._check_affine_map(n_samples)
+            if found is not None:
+                for arr in found:
+                    arr.setflags(write=False)  # shared by every chain of these kinematics
+            _AFFINE_CACHE[key] = found
+            if len(_AFFINE_CACHE) > AFFINE_CACHE_SIZE:
+                _AFFINE_CACHE.popitem(last=False)
+        return _AFFINE_CACHE[key]
 
     def _check_affine_map(self, n_samples: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray] | None:
         """Verify on sampled configurations that ``q_p = c + G theta``; return ``(c, G)`` or ``None``.
