@@ -46,6 +46,28 @@ def test_kernels_equal_the_reference(use_numba):
     assert relative(peak, np.abs(tau3).max(axis=0)) < REL
 
 
+@pytest.mark.parametrize("use_numba", PATHS)
+@pytest.mark.parametrize("n, k", [(1, 1), (2, 1), (5, 3), (300, 1), (300, 7)])
+def test_kernels_on_small_shapes_and_nan_candidates(use_numba, n, k):
+    """Every shape the sweep and the designer give (one candidate, one sample), and a NaN candidate.
+
+    A NaN torque is what the reference makes of it: no positive power for ICE, NaN for the peak.
+    """
+    t, tau3_wb, theta_d3, basis, coefficients, _ = synthetic(n=max(n, 20), k=k, seed=n + k)
+    t, tau3_wb, theta_d3, basis = t[:n], tau3_wb[:n], theta_d3[:n], basis[:n]
+    coefficients = coefficients.copy()
+    coefficients[0, -1] = np.nan if k > 1 else coefficients[0, -1]
+    tau3 = tau3_wb[:, None] + sum(basis[:, j : j + 1] * coefficients[j] for j in range(3))
+    ice = kernels.ice_columns(t, tau3_wb, theta_d3, basis, coefficients, use_numba=use_numba)
+    peak = kernels.peak_columns(tau3_wb, basis, coefficients, use_numba=use_numba)
+    ok = np.isfinite(coefficients).all(axis=0)
+    assert np.array_equal(np.isnan(peak), ~ok)
+    assert np.allclose(ice, ice_integral(t, tau3, theta_d3[:, None]), rtol=REL, atol=0.0)
+    assert np.allclose(
+        peak[ok], np.maximum(tau3[:, ok].max(axis=0), -tau3[:, ok].min(axis=0)), rtol=REL, atol=0
+    )
+
+
 def test_numpy_path_in_chunks_equals_one_pass(monkeypatch):
     t, tau3_wb, theta_d3, basis, coefficients, tau3 = synthetic(k=25)
     whole = kernels.ice_columns(t, tau3_wb, theta_d3, basis, coefficients, use_numba=False)
@@ -109,3 +131,15 @@ def test_a_metric_needs_both_parts_of_its_kernel():
         ParameterError, match="metric 'x': give both prepare and evaluate_moments, or neither"
     ):
         Metric("x", "-", "x", lambda *a: a[0], prepare=lambda *a: None)
+
+
+def test_the_two_compiled_layouts_give_the_same_bits():
+    """Candidates in a vector loop (K >= VECTOR_MIN) or one at a time: the same operations, in order."""
+    from rr4rr_pin.tasks import _compiled
+
+    t, tau3_wb, theta_d3, basis, coefficients, _ = synthetic(k=2 * _compiled.VECTOR_MIN)
+    args = (np.ascontiguousarray(basis), np.ascontiguousarray(coefficients))
+    assert np.array_equal(
+        _compiled.ice(t, tau3_wb, theta_d3, *args), _compiled._ice_by_candidate(t, tau3_wb, theta_d3, *args)
+    )
+    assert np.array_equal(_compiled.peak(tau3_wb, *args), _compiled._peak_by_candidate(tau3_wb, *args))

@@ -25,9 +25,9 @@ def small():
 
 @pytest.fixture(scope="module")
 def coarse():
-    """A 13 x 13 map of every scenario (closed form; equal to Pinocchio by test_pinocchio_and_closed_form_maps)."""
+    """A 13 x 13 map of every scenario (the default closed form; equal to Pinocchio by test_pinocchio_and_closed_form_maps)."""
     grid = grid_from_step(0.15)
-    return sweep(P, T_n=grid, T_vert=grid, method="closed_form", progress=False)
+    return sweep(P, T_n=grid, T_vert=grid, progress=False)
 
 
 def test_separated_map_value_equals_the_direct_computation(robot, small):
@@ -45,9 +45,16 @@ def test_separated_map_value_equals_the_direct_computation(robot, small):
 
 
 def test_pinocchio_and_closed_form_maps(small):
-    cf = sweep(P, **SMALL, method="closed_form", executor="serial", progress=False)
-    assert np.abs(cf["value"] / small["value"] - 1).max() < 1e-9
-    assert np.nanmax(np.abs(cf["threshold"] - small["threshold"])) < 1e-6
+    """The default map (the compiled closed form) against Pinocchio, the referee.
+
+    1e-9 relative: the torques agree to ~1e-14 N m; ICE integrates their squares and the
+    thresholds are Brent roots to 1e-10 s of a difference of indexes (1e-6 s bound).
+    """
+    assert small.attrs["method"] == "closed_form"
+    pin_map = sweep(P, **SMALL, method="pinocchio", executor="serial", progress=False)
+    assert pin_map.attrs["method"] == "pinocchio"
+    assert np.abs(pin_map["value"] / small["value"] - 1).max() < 1e-9
+    assert np.nanmax(np.abs(pin_map["threshold"] - small["threshold"])) < 1e-6
 
 
 def test_wb_is_100_percent_and_eb_does_not_depend_on_tn(small):

@@ -803,7 +803,12 @@ def build_parser() -> argparse.ArgumentParser:
         default=MAX_CELLS,
         help=f"refuse a map of more cells, T_n x T_vert x trajectories x stop ratios (default {MAX_CELLS})",
     )
-    mp.add_argument("--method", choices=("pinocchio", "closed_form"), default="pinocchio", help="dynamics")
+    mp.add_argument(
+        "--method",
+        choices=("pinocchio", "closed_form"),
+        default="closed_form",
+        help="dynamics: the compiled closed form (default) or Pinocchio, the referee (equal to 1e-9)",
+    )
     mp.add_argument("--serial", action="store_true", help="run in this process (no process pool)")
     mp.add_argument("--json", action="store_true", help="print JSON")
 

@@ -85,6 +85,8 @@ def kinematic_key(model: pin.Model, description: LoopDescription, reference: np.
         h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
     h.update(f"{description.actuated!r}|{description.loops!r}|{n}".encode())
     return h.hexdigest()
+
+
 METHODS = ("auto", "newton")
 
 

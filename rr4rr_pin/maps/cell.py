@@ -7,8 +7,10 @@ that depends on :math:`\theta_3` alone:
 
     \tau_3^{X}(t) = \tau_3^{WB}(t) + \tau_{3el}^{X}(\theta_3(t))
 
-:class:`BaseDynamics` holds the WB dynamics of one task (Pinocchio by
-default, the closed form as cross-check) and evaluates any registered device
+:class:`BaseDynamics` holds the WB dynamics of one task (the compiled closed
+form of Eqs. 29-31 by default, Pinocchio's constrained RNEA as the referee:
+``tests/test_sweep.py`` and ``tests/test_consistency.py`` hold them equal to
+1e-9 relative over random robots) and evaluates any registered device
 (:data:`rr4rr_pin.balancing.DEVICES`) at any number of natural periods, for
 any registered metric (:data:`rr4rr_pin.tasks.METRICS`). The elastic moment of
 each device is ``moment_basis(theta3) @ moment_coefficients`` (exactly its
@@ -216,10 +218,10 @@ def base_dynamics(
     stop_ratio: float,
     T_vert: float,
     dt: float = 1e-3,
-    method: Method = "pinocchio",
+    method: Method = "closed_form",
     options: Mapping[str, Mapping[str, Any]] | None = None,
 ) -> BaseDynamics:
-    """WB dynamics of a scenario, through Pinocchio or the closed form."""
+    """WB dynamics of a scenario, through the closed form (default) or Pinocchio (the referee)."""
     tr = task_trajectory(robot.params, trajectory, stop_ratio, T_vert, dt)
     if method == "pinocchio":
         tau = robot.inverse_dynamics(tr.theta, tr.theta_d, tr.theta_dd)

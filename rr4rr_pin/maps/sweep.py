@@ -9,8 +9,9 @@ elastic moment that depends on :math:`\theta_3` alone:
 
 So for each scenario (trajectory, stop ratio) and each :math:`T_{vert}` the
 robot dynamics is computed once and every :math:`T_n` is a vectorized
-evaluation (:class:`rr4rr_pin.separated.BaseDynamics`; Pinocchio by default,
-the closed form as cross-check).
+evaluation (:class:`rr4rr_pin.maps.cell.BaseDynamics`; the compiled closed
+form by default, Pinocchio with ``method="pinocchio"``, the two held equal by
+``tests/test_sweep.py``).
 
 Thresholds of convenience (Fig. 18) are the roots in :math:`T_n` of
 ``index_X(T_n) - index_EB``, bracketed on the grid and refined by Brent's
@@ -157,7 +158,7 @@ def sweep(
     trajectories: Sequence[str] = TRAJECTORIES,
     stop_ratios: Sequence[float] = STOP_RATIOS,
     dt: float = 1e-3,
-    method: Method = "pinocchio",
+    method: Method = "closed_form",
     executor: Executor | Literal["process", "serial"] = "process",
     progress: bool | None = None,
     devices: Sequence[str] = LABELS,
@@ -178,7 +179,8 @@ def sweep(
         trajectories: any of ``"S"``, ``"R"``.
         stop_ratios: stop phases as fractions of ``T_vert`` (the paper: 0 and 0.2).
         dt: time step of the trajectories [s].
-        method: robot dynamics through ``"pinocchio"`` or the ``"closed_form"``.
+        method: robot dynamics through the ``"closed_form"`` (Eqs. 29-31, compiled; the default)
+            or ``"pinocchio"`` (constrained RNEA, the referee: same values to 1e-9 relative).
         executor: ``"process"`` (a local process pool over the available cores),
             ``"serial"`` (this process), or any ``concurrent.futures.Executor``
             (e.g. ``dask.distributed.Client(...).get_executor()``).

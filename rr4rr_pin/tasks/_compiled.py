@@ -5,6 +5,10 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+#: Fewer candidates than this run one at a time (a loop over samples); more share each sample's
+#: loop (a vector loop over the candidates). The two give the same bits.
+VECTOR_MIN = 4
+
 
 @numba.njit(cache=True, nogil=True)
 def _torque(tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray, i: int, k: int) -> float:
@@ -15,10 +19,10 @@ def _torque(tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray, i:
 
 
 @numba.njit(cache=True, nogil=True)
-def ice(
+def _ice_by_candidate(
     t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
-) -> np.ndarray:  # pragma: no cover - compiled; tested through kernels.ice_columns
-    """ICE of each candidate: trapezoids of sigma tau^2, the sign-change steps integrated exactly."""
+) -> np.ndarray:
+    """:func:`ice` one candidate at a time (fewer than :data:`VECTOR_MIN` candidates)."""
     n, k = len(t), coefficients.shape[1]
     weight = np.zeros(n)
     for i in range(n - 1):
@@ -52,10 +56,8 @@ def ice(
 
 
 @numba.njit(cache=True, nogil=True)
-def peak(
-    tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
-) -> np.ndarray:  # pragma: no cover - compiled; tested through kernels.peak_columns
-    """``max_i |tau3^(k)_i|`` of each candidate."""
+def _peak_by_candidate(tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+    """:func:`peak` one candidate at a time."""
     n, k = len(tau3_wb), coefficients.shape[1]
     out = np.empty(k)
     for c in range(k):
@@ -68,6 +70,98 @@ def peak(
                     break
         out[c] = best
     return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _moments(basis: np.ndarray, coefficients: np.ndarray, i: int, out: np.ndarray) -> None:
+    """``out[c] = sum_j basis[i, j] * coefficients[j, c]`` for every candidate c (a SIMD loop over c)."""
+    k = coefficients.shape[1]
+    for c in range(k):
+        out[c] = 0.0
+    for j in range(basis.shape[1]):
+        b = basis[i, j]
+        for c in range(k):
+            out[c] += b * coefficients[j, c]
+
+
+@numba.njit(cache=True, nogil=True)
+def ice(
+    t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
+) -> np.ndarray:  # pragma: no cover - compiled; tested through kernels.ice_columns
+    """ICE of each candidate: trapezoids of sigma tau^2, the sign-change steps integrated exactly.
+
+    Samples outside, candidates inside: each sample updates all K candidates in
+    one vector loop, and the rare sign changes run a second, scalar loop. Every
+    candidate sees the same operations in the same order as the reference (and
+    as :func:`_ice_by_candidate`, which fewer than :data:`VECTOR_MIN` candidates take).
+    """
+    n, k = len(t), coefficients.shape[1]
+    if k < VECTOR_MIN:
+        return _ice_by_candidate(t, tau3_wb, theta_d3, basis, coefficients)
+    total, correction = np.zeros(k), np.zeros(k)
+    tau, p, sq = np.empty(k), np.empty(k), np.empty(k)
+    tau0, p0, sq0 = np.zeros(k), np.zeros(k), np.zeros(k)
+    sigma, sigma0 = np.zeros(k, dtype=np.bool_), np.zeros(k, dtype=np.bool_)
+    for i in range(n):
+        weight = 0.0  # the trapezoid weights: half of each neighbouring step
+        if i > 0:
+            weight += 0.5 * (t[i] - t[i - 1])
+        if i < n - 1:
+            weight += 0.5 * (t[i + 1] - t[i])
+        _moments(basis, coefficients, i, tau)
+        wb, speed = tau3_wb[i], theta_d3[i]
+        changed = False
+        for c in range(k):
+            x = wb + tau[c]
+            tau[c] = x
+            pc = x * speed
+            p[c] = pc
+            s = pc >= 0.0
+            sigma[c] = s
+            q = x * x if s else 0.0
+            sq[c] = q
+            total[c] += weight * q
+            changed |= s != sigma0[c]
+        if i > 0 and changed:
+            h = t[i] - t[i - 1]
+            for c in range(k):
+                if sigma[c] != sigma0[c]:
+                    frac = p0[c] / (p0[c] - p[c])
+                    tc = tau0[c] + frac * (tau[c] - tau0[c])
+                    if sigma0[c]:
+                        exact = 0.5 * h * frac * (tau0[c] * tau0[c] + tc * tc)
+                    else:
+                        exact = 0.5 * h * (1.0 - frac) * (tc * tc + tau[c] * tau[c])
+                    correction[c] += exact - 0.5 * h * (sq0[c] + sq[c])
+        for c in range(k):
+            tau0[c], p0[c], sq0[c], sigma0[c] = tau[c], p[c], sq[c], sigma[c]
+    out = np.empty(k)
+    for c in range(k):
+        out[c] = total[c] + correction[c]
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def peak(
+    tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
+) -> np.ndarray:  # pragma: no cover - compiled; tested through kernels.peak_columns
+    """``max_i |tau3^(k)_i|`` of each candidate; NaN where a torque is NaN, as ``np.max`` gives."""
+    n, k = len(tau3_wb), coefficients.shape[1]
+    if k < VECTOR_MIN:
+        return _peak_by_candidate(tau3_wb, basis, coefficients)
+    best, tau = np.zeros(k), np.empty(k)
+    nan = np.zeros(k, dtype=np.bool_)
+    for i in range(n):
+        _moments(basis, coefficients, i, tau)
+        wb = tau3_wb[i]
+        for c in range(k):
+            a = abs(wb + tau[c])
+            best[c] = a if a > best[c] else best[c]
+            nan[c] |= a != a
+    for c in range(k):
+        if nan[c]:
+            best[c] = np.nan
+    return best
 
 
 KERNELS = {"ice": ice, "peak": peak}
