@@ -29,5 +29,12 @@ def test_importing_the_package_loads_no_dependency():
 def test_the_command_line_loads_only_what_its_commands_share():
     """``rr4rr map`` and ``rr4rr tune`` start without the report, the designer, the drives or plotting."""
     loaded = loaded_after("import rr4rr_pin.app.cli")
-    for module in ("matplotlib", "scipy.integrate", "scipy.stats", "dask", "rr4rr_pin.paper", "rr4rr_pin.design"):
+    for module in (
+        "matplotlib",
+        "scipy.integrate",
+        "scipy.stats",
+        "dask",
+        "rr4rr_pin.paper",
+        "rr4rr_pin.design",
+    ):
         assert module not in loaded, module

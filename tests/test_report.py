@@ -100,3 +100,34 @@ def test_report_of_another_robot_compares_nothing_and_drops_the_papers_notes(tmp
     page = render(report)
     assert PAPER_TITLE not in page and "written for the paper's robot" not in page
     assert "paper's robot (reference)" in page and "unexplained" not in page.split("</style>")[1]
+
+
+def test_studies_side_by_side_give_what_one_after_another_gives(tmp_path):
+    """The pool of ``reproduce`` (jobs=2) and the serial run (jobs=1): the same entries, the same PNG bytes."""
+    from rr4rr_pin.paper.studies import kinematics_study, payload_study
+
+    studies = [("Kinematics", kinematics_study), *STUDIES, ("Variable payload", payload_study)]
+    runs = {}
+    for jobs in (1, 2):
+        out = tmp_path / f"jobs{jobs}"
+        reproduce(out, progress=False, studies=studies, jobs=jobs)
+        data = json.loads((out / "results.json").read_text())
+        pngs = {p.name: p.read_bytes() for p in sorted(out.glob("*.png"))}
+        runs[jobs] = (data["entries"], data["summary"], pngs)
+    assert runs[1][0] == runs[2][0] and runs[1][1] == runs[2][1]
+    assert runs[1][2].keys() == runs[2][2].keys() and len(runs[1][2]) >= 5
+    for name, png in runs[1][2].items():
+        assert png == runs[2][2][name], name
+
+
+def test_studies_that_cannot_be_pickled_run_in_this_process(tmp_path):
+    """A closure cannot go to a worker: it runs here, and the report is complete."""
+    marker = []
+
+    def closure(robot):
+        marker.append(robot.params.m1)
+        return _validation_only(robot)
+
+    reproduce(tmp_path / "out", progress=False, studies=[("closure", closure), *STUDIES], jobs=2)
+    assert marker == [RobotParams().m1]  # ran in this process
+    assert (tmp_path / "out" / "validation_closed_form.png").read_bytes()[:4] == b"\x89PNG"

@@ -196,7 +196,9 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
         )
     robot = Robot(_robot_params(args)) if args.params is not None else None
     name = f"the robot of {args.params.name}" if args.params is not None else None
-    report = reproduce(args.out, progress=False if args.quiet else None, robot=robot, name=name)
+    report = reproduce(
+        args.out, progress=False if args.quiet else None, robot=robot, name=name, jobs=args.jobs
+    )
     print(f"wrote {report}")
     return 0
 
@@ -723,6 +725,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     rep.add_argument("--out", type=Path, default=Path("results"), help="output folder (default: results/)")
     rep.add_argument("--quiet", action="store_true", help="no progress bar")
+    rep.add_argument(
+        "--jobs",
+        type=_count("--jobs", 1024),
+        help="studies run side by side in this many processes (default: RR4RR_WORKERS, else the cores)",
+    )
 
     tune = add("tune", "spring parameters for a wanted natural period", _cmd_tune)
     tune.add_argument(

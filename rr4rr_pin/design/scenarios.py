@@ -14,7 +14,7 @@ bounds, the optimal one is: each row names the bounds the tuned LS breaks.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Literal
 
@@ -23,6 +23,7 @@ import numpy as np
 from ..balancing.linear import LinearSpring
 from ..robot.model import Robot
 from ..robot.params import RobotParams
+from ..workers import process_pool, worker_count
 from .linear import optimize_ls
 from .mix import TaskMix, TaskSpec, robot_for
 from .packaging import LSBounds, all_constraints
@@ -100,9 +101,9 @@ def compare_scenarios(
     """Every scenario's row, on an executor (``"serial"``, ``"process"`` or any executor)."""
     params = (robot if robot is not None else Robot()).params
     args = [(params, s, goal) for s in scenarios]
-    if executor == "serial":
+    if executor == "serial" or (executor == "process" and worker_count() == 1):
         return [scenario_row(*a) for a in args]
     if executor == "process":
-        with ProcessPoolExecutor() as pool:
+        with process_pool() as pool:
             return list(pool.map(scenario_row, *zip(*args, strict=True)))
     return list(executor.map(scenario_row, *zip(*args, strict=True)))

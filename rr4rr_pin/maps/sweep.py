@@ -29,8 +29,6 @@ from __future__ import annotations
 import json
 import math
 import numbers
-import os
-import signal
 import threading
 from collections.abc import Mapping, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
@@ -47,6 +45,7 @@ from ..balancing.registry import LABELS, SPRINGS
 from ..errors import ParameterError
 from ..robot.model import Robot
 from ..robot.params import RobotParams
+from ..workers import process_pool, stop_pool, worker_count
 from .cell import METHODS, TRAJECTORIES, BaseDynamics, Method, base_dynamics, thresholds
 
 #: The default grid of T_n and T_vert [s] (Figs. 14-17): 0.4 to 2.2 s by 0.05 s.
@@ -60,16 +59,6 @@ MAX_CELLS = 200_000
 MAX_GRID_POINTS = 10_000
 
 _LOCAL = threading.local()
-
-
-def single_threaded_blas() -> None:
-    """Limit BLAS to one thread in this process (a pool worker's initializer).
-
-    The products of a map cell are thin ((N, 4) by (4, k)); threaded by
-    OpenBLAS while other processes hold the cores they run up to 60x slower
-    (``benchmarks/bench_blas.py``); on one thread these are never slower.
-    """
-    threadpool_limits(1, user_api="blas")
 
 
 def _robot(params: RobotParams) -> Robot:
@@ -232,12 +221,12 @@ def sweep(
     jobs = [(tr, float(sr), float(t)) for tr in trajectories for sr in stop_ratios for t in tv]
     jobs.sort(key=lambda j: -(j[2] * (1 + j[1]) * (12 if j[0] == "R" else 2)))  # longest first
 
-    own_pool = executor == "process"
+    own_pool = executor == "process" and worker_count() > 1
     pool: Executor | None
-    if executor == "serial":
+    if executor in ("serial", "process") and not own_pool:
         pool = None
     elif own_pool:
-        pool = ProcessPoolExecutor(max_workers=os.cpu_count() or 1, initializer=_worker_init)
+        pool = process_pool()
     elif isinstance(executor, Executor):
         pool = executor
     else:
@@ -274,35 +263,6 @@ def sweep(
     ok, why = feasibility(p, tn, labels, opts)
     axes = _Grid(list(trajectories), [float(s) for s in stop_ratios], tv, tn, labels, names)
     return _assemble(results, axes, ok, why, p, dt, method, __version__)
-
-
-def _worker_init() -> None:
-    """In a pool worker: Ctrl-C left to the parent, SIGTERM ends it at once, BLAS on one thread.
-
-    A forked worker inherits the parent's handlers (the CLI turns SIGTERM into an
-    exception); restoring the default makes a terminated worker end without a traceback.
-    """
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    single_threaded_blas()
-
-
-def stop_pool(pool: ProcessPoolExecutor) -> None:
-    """Cancel the pending tasks of a process pool and terminate its workers (they may be mid-task)."""
-    terminate = getattr(pool, "terminate_workers", None)  # Python >= 3.14
-    if terminate is not None:
-        terminate()
-        return
-    processes = list(getattr(pool, "_processes", None) or {})
-    workers = [pool._processes[pid] for pid in processes] if processes else []  # type: ignore[attr-defined]
-    pool.shutdown(wait=False, cancel_futures=True)
-    for worker in workers:
-        worker.terminate()
-    for worker in workers:
-        worker.join(timeout=5)
-        if worker.is_alive():  # pragma: no cover - a worker that ignores SIGTERM
-            worker.kill()
-            worker.join(timeout=5)
 
 
 def check_scenarios(trajectories: Sequence[str], stop_ratios: Sequence[float]) -> None:

@@ -19,10 +19,13 @@ interrupted run leaves the previous outputs intact.
 from __future__ import annotations
 
 import datetime
+import io
 import json
+import pickle
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from concurrent.futures import as_completed
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +38,7 @@ from ..files import OutputFolder
 from ..maps.sweep import save
 from ..robot.model import Robot
 from ..robot.params import RobotParams
+from ..workers import process_pool, stop_pool, worker_count
 from .captions import caption, is_validation
 from .html import render
 from .results import Entry, StudyResult, summary
@@ -95,6 +99,10 @@ class Report:
 
 #: The files every run writes beside the figures and data sets.
 FIXED_OUTPUTS = ("results.json", "report.html")
+#: Resolution of the report's figures [dots per inch].
+FIGURE_DPI = 110
+
+Study = Callable[[Robot], StudyResult]
 
 
 def run_studies(
@@ -131,7 +139,8 @@ def build_report(
     """Write the studies' figures and data into ``folder`` and assemble the :class:`Report`.
 
     Args:
-        done: ``(title, result, seconds)`` of each study, as :func:`run_studies` returns.
+        done: ``(title, result, seconds)`` of each study, as :func:`run_studies` returns; a
+            figure is a matplotlib figure or its PNG bytes (:func:`render_figures`).
         folder: where the figures (``.png``) and data sets (``.nc``) go [path].
         params: the robot's parameters; ``None`` or the paper's gives the paper comparison.
         name: what to call another robot in the title (e.g. its parameters file).
@@ -145,8 +154,11 @@ def build_report(
     for title, result, seconds in done:
         figures: list[tuple[str, str, str]] = []
         for fig_name, fig in result.figures.items():
-            fig.savefig(folder / f"{fig_name}.png", dpi=110)
-            plt.close(fig)
+            if isinstance(fig, bytes):  # rendered already (:func:`render_figures`)
+                (folder / f"{fig_name}.png").write_bytes(fig)
+            else:
+                fig.savefig(folder / f"{fig_name}.png", dpi=FIGURE_DPI)
+                plt.close(fig)
             item = (fig_name, f"{fig_name}.png", caption(fig_name))
             (val_figures if is_validation(fig_name) else figures).append(item)
         for data_name, dataset in result.data.items():
@@ -173,12 +185,96 @@ def _validation_unit(key: str) -> str:
     return ""
 
 
+def render_figures(result: StudyResult) -> StudyResult:
+    """The study's result with each figure rendered to PNG bytes (as :func:`build_report` writes it)."""
+    rendered = {}
+    for name, fig in result.figures.items():
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format="png", dpi=FIGURE_DPI)
+        plt.close(fig)
+        rendered[name] = buffer.getvalue()
+    return replace(result, figures=rendered)
+
+
+def _rendered_study(title: str, study: Study, params: RobotParams) -> tuple[str, StudyResult, float]:
+    """One study and its figures, in a worker of the pool of :func:`run_rendered`."""
+    t0 = time.perf_counter()
+    with threadpool_limits(1, user_api="blas"):
+        result = render_figures(study(Robot(params)))
+    return title, result, time.perf_counter() - t0
+
+
+def _can_pool(robot: Robot, studies: Sequence[tuple[str, Study]]) -> bool:
+    """Whether the studies can go to worker processes: a plain :class:`Robot` and picklable studies."""
+    if type(robot) is not Robot:  # a subclass may hold what its parameters do not say
+        return False
+    try:
+        pickle.dumps(list(studies))
+    except (pickle.PicklingError, AttributeError, TypeError):  # e.g. a closure or a lambda
+        return False
+    return True
+
+
+def run_rendered(
+    robot: Robot | None = None,
+    studies: Sequence[tuple[str, Study]] = STUDIES,
+    progress: bool | None = None,
+    jobs: int | None = None,
+) -> list[tuple[str, StudyResult, float]]:
+    """:func:`run_studies` with the figures rendered (:func:`render_figures`), on ``jobs`` processes.
+
+    The studies are independent, so they run side by side on a process pool of
+    ``jobs`` workers (default :func:`rr4rr_pin.workers.worker_count`), the
+    costly studies beyond the paper (last in :data:`STUDIES`) first; a study's
+    own pools run inside its worker (``RR4RR_WORKERS=1`` there). With one job,
+    a :class:`Robot` subclass, or studies that cannot be pickled (closures),
+    they run here one after another: the same computation, the same bytes
+    (``tests/test_report.py``). Results come back in the order of ``studies``.
+    """
+    robot = robot if robot is not None else Robot()
+    jobs = min(jobs or worker_count(), len(studies))
+    bar = tqdm(
+        total=len(studies),
+        desc="rr4rr reproduce",
+        unit="study",
+        disable=None if progress is None else not progress,
+    )
+    done: dict[int, tuple[str, StudyResult, float]] = {}
+    try:
+        if jobs <= 1 or not _can_pool(robot, studies):
+            for i, (title, study) in enumerate(studies):
+                bar.set_postfix_str(title)
+                t0 = time.perf_counter()
+                with threadpool_limits(1, user_api="blas"):
+                    done[i] = (title, render_figures(study(robot)), time.perf_counter() - t0)
+                bar.update()
+        else:
+            pool = process_pool(jobs)
+            try:
+                futures = {
+                    pool.submit(_rendered_study, title, study, robot.params): i
+                    for i, (title, study) in reversed(list(enumerate(studies)))
+                }
+                for future in as_completed(futures):
+                    done[futures[future]] = future.result()
+                    bar.set_postfix_str(done[futures[future]][0])
+                    bar.update()
+            except BaseException:  # an error, Ctrl-C or SIGTERM: end the workers now
+                stop_pool(pool)
+                raise
+            pool.shutdown()
+    finally:
+        bar.close()
+    return [done[i] for i in range(len(studies))]
+
+
 def reproduce(
     out: str | Path = "results",
     progress: bool | None = None,
     robot: Robot | None = None,
     name: str | None = None,
-    studies: Sequence[tuple[str, Callable[[Robot], StudyResult]]] = STUDIES,
+    studies: Sequence[tuple[str, Study]] = STUDIES,
+    jobs: int | None = None,
 ) -> Path:
     """Reproduce the paper into folder ``out``; return the path of ``report.html``.
 
@@ -190,14 +286,14 @@ def reproduce(
         robot: the robot; ``None`` is the paper's.
         name: what to call another robot in the report's title (e.g. its parameters file).
         studies: ``(title, function)`` pairs to run (default: every study of the paper).
+        jobs: worker processes (default: ``RR4RR_WORKERS`` or the cores), see :func:`run_rendered`.
 
     Raises:
         OutputError: ``out`` is a file, not writable, or a non-empty folder the package did not write.
     """
     folder = OutputFolder(out, "--out")  # refuses a foreign or unwritable folder before the run
     folder.check_names(list(FIXED_OUTPUTS))
-    with threadpool_limits(1, user_api="blas"):  # thin products only: see maps.sweep.single_threaded_blas
-        done = run_studies(robot, studies, progress=progress)
+    done = run_rendered(robot, studies, progress=progress, jobs=jobs)
     tmp = folder.staging()
     try:
         with threadpool_limits(1, user_api="blas"):
