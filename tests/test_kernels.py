@@ -107,12 +107,12 @@ def test_cell_indexes_equal_the_registry_reference(robot):
 
 def test_the_switch_selects_the_numpy_path(monkeypatch):
     monkeypatch.setenv("RR4RR_NUMBA", "0")
-    assert jit.kernel("rr4rr_pin.tasks._compiled", "ice") is None
-    assert jit.kernel("rr4rr_pin.tasks._compiled", "ice", use_numba=False) is None
+    assert jit.kernel("rr4rr_pin.tasks._compiled", "crank") is None
+    assert jit.kernel("rr4rr_pin.tasks._compiled", "crank", use_numba=False) is None
     monkeypatch.setenv("RR4RR_NUMBA", "1")
-    assert callable(jit.kernel("rr4rr_pin.tasks._compiled", "ice"))
+    assert callable(jit.kernel("rr4rr_pin.tasks._compiled", "crank"))
     with pytest.raises(ImportError, match="pip install numba"):
-        jit.kernel("rr4rr_pin.no_such_module", "ice", use_numba=True)
+        jit.kernel("rr4rr_pin.no_such_module", "crank", use_numba=True)
 
 
 def test_a_metric_without_kernel_gets_the_written_out_torques(robot, monkeypatch):
@@ -139,7 +139,30 @@ def test_the_two_compiled_layouts_give_the_same_bits():
 
     t, tau3_wb, theta_d3, basis, coefficients, _ = synthetic(k=2 * _compiled.VECTOR_MIN)
     args = (np.ascontiguousarray(basis), np.ascontiguousarray(coefficients))
+    ice, peak = _compiled.crank(t, tau3_wb, theta_d3, *args)
+    assert np.array_equal(ice, _compiled._ice_by_candidate(t, tau3_wb, theta_d3, *args))
+    assert np.array_equal(peak, _compiled._peak_by_candidate(tau3_wb, *args))
+    assert np.array_equal(_compiled.peak(tau3_wb, *args), peak)
+
+
+@pytest.mark.parametrize("use_numba", PATHS)
+def test_one_pass_gives_both_indexes(use_numba):
+    t, tau3_wb, theta_d3, basis, coefficients, _ = synthetic(k=9)
+    ice, peak = kernels.crank_columns(t, tau3_wb, theta_d3, basis, coefficients, use_numba=use_numba)
     assert np.array_equal(
-        _compiled.ice(t, tau3_wb, theta_d3, *args), _compiled._ice_by_candidate(t, tau3_wb, theta_d3, *args)
+        ice, kernels.ice_columns(t, tau3_wb, theta_d3, basis, coefficients, use_numba=use_numba)
     )
-    assert np.array_equal(_compiled.peak(tau3_wb, *args), _compiled._peak_by_candidate(tau3_wb, *args))
+    assert np.array_equal(peak, kernels.peak_columns(tau3_wb, basis, coefficients, use_numba=use_numba))
+
+
+def test_the_two_metrics_of_a_task_share_one_pass(robot, monkeypatch):
+    """ICE and tau3,max of the same candidates: the kernel runs once; other candidates run it again."""
+    base = base_dynamics(robot, "S", 0.2, 0.9)
+    calls = []
+    real = kernels.crank_columns
+    monkeypatch.setattr(kernels, "crank_columns", lambda *a, **k: calls.append(1) or real(*a, **k))
+    base.indexes("LS", [0.8, 1.0, 1.2, 1.4])
+    assert len(calls) == 1
+    base.indexes("LS", [0.9], ["tau3_max"])
+    base.indexes("LS", [0.9], ["ICE"])
+    assert len(calls) == 2

@@ -22,7 +22,7 @@ def _torque(tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray, i:
 def _ice_by_candidate(
     t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
 ) -> np.ndarray:
-    """:func:`ice` one candidate at a time (fewer than :data:`VECTOR_MIN` candidates)."""
+    """ICE of each candidate, one candidate at a time (fewer than :data:`VECTOR_MIN` candidates)."""
     n, k = len(t), coefficients.shape[1]
     weight = np.zeros(n)
     for i in range(n - 1):
@@ -57,7 +57,7 @@ def _ice_by_candidate(
 
 @numba.njit(cache=True, nogil=True)
 def _peak_by_candidate(tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
-    """:func:`peak` one candidate at a time."""
+    """``max_i |tau3^(k)_i|`` of each candidate, one candidate at a time."""
     n, k = len(tau3_wb), coefficients.shape[1]
     out = np.empty(k)
     for c in range(k):
@@ -85,24 +85,31 @@ def _moments(basis: np.ndarray, coefficients: np.ndarray, i: int, out: np.ndarra
 
 
 @numba.njit(cache=True, nogil=True)
-def ice(
+def crank(
     t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
-) -> np.ndarray:  # pragma: no cover - compiled; tested through kernels.ice_columns
-    """ICE of each candidate: trapezoids of sigma tau^2, the sign-change steps integrated exactly.
+) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled; tested through kernels.crank_columns
+    """ICE (Eq. 48) and ``max_i |tau3|`` of each candidate, in one pass over the samples.
 
     Samples outside, candidates inside: each sample updates all K candidates in
-    one vector loop, and the rare sign changes run a second, scalar loop. Every
-    candidate sees the same operations in the same order as the reference (and
-    as :func:`_ice_by_candidate`, which fewer than :data:`VECTOR_MIN` candidates take).
+    one vector loop (the torques and power signs of this sample and the last in
+    two alternating buffers), and the rare sign changes run a second, scalar
+    loop. Every candidate sees the same operations in the same order as the
+    reference, and as :func:`_ice_by_candidate` and :func:`_peak_by_candidate`,
+    which fewer than :data:`VECTOR_MIN` candidates take.
     """
     n, k = len(t), coefficients.shape[1]
     if k < VECTOR_MIN:
-        return _ice_by_candidate(t, tau3_wb, theta_d3, basis, coefficients)
-    total, correction = np.zeros(k), np.zeros(k)
-    tau, p, sq = np.empty(k), np.empty(k), np.empty(k)
-    tau0, p0, sq0 = np.zeros(k), np.zeros(k), np.zeros(k)
-    sigma, sigma0 = np.zeros(k, dtype=np.bool_), np.zeros(k, dtype=np.bool_)
+        return (
+            _ice_by_candidate(t, tau3_wb, theta_d3, basis, coefficients),
+            _peak_by_candidate(tau3_wb, basis, coefficients),
+        )
+    total, correction, best = np.zeros(k), np.zeros(k), np.zeros(k)
+    nan = np.zeros(k, dtype=np.bool_)
+    taus = np.zeros((2, k))
+    signs = np.zeros((2, k), dtype=np.bool_)
     for i in range(n):
+        tau, tau0 = taus[i & 1], taus[1 - (i & 1)]
+        sigma, sigma0 = signs[i & 1], signs[1 - (i & 1)]
         weight = 0.0  # the trapezoid weights: half of each neighbouring step
         if i > 0:
             weight += 0.5 * (t[i] - t[i - 1])
@@ -114,38 +121,41 @@ def ice(
         for c in range(k):
             x = wb + tau[c]
             tau[c] = x
-            pc = x * speed
-            p[c] = pc
-            s = pc >= 0.0
+            a = abs(x)
+            best[c] = a if a > best[c] else best[c]
+            nan[c] |= a != a
+            s = x * speed >= 0.0
             sigma[c] = s
-            q = x * x if s else 0.0
-            sq[c] = q
-            total[c] += weight * q
+            total[c] += weight * (x * x if s else 0.0)
             changed |= s != sigma0[c]
         if i > 0 and changed:
-            h = t[i] - t[i - 1]
+            h, speed0 = t[i] - t[i - 1], theta_d3[i - 1]
             for c in range(k):
                 if sigma[c] != sigma0[c]:
-                    frac = p0[c] / (p0[c] - p[c])
-                    tc = tau0[c] + frac * (tau[c] - tau0[c])
+                    x, x0 = tau[c], tau0[c]
+                    p, p0 = x * speed, x0 * speed0
+                    sq = x * x if sigma[c] else 0.0
+                    sq0 = x0 * x0 if sigma0[c] else 0.0
+                    frac = p0 / (p0 - p)
+                    tc = x0 + frac * (x - x0)
                     if sigma0[c]:
-                        exact = 0.5 * h * frac * (tau0[c] * tau0[c] + tc * tc)
+                        exact = 0.5 * h * frac * (x0 * x0 + tc * tc)
                     else:
-                        exact = 0.5 * h * (1.0 - frac) * (tc * tc + tau[c] * tau[c])
-                    correction[c] += exact - 0.5 * h * (sq0[c] + sq[c])
-        for c in range(k):
-            tau0[c], p0[c], sq0[c], sigma0[c] = tau[c], p[c], sq[c], sigma[c]
-    out = np.empty(k)
+                        exact = 0.5 * h * (1.0 - frac) * (tc * tc + x * x)
+                    correction[c] += exact - 0.5 * h * (sq0 + sq)
+    ice = np.empty(k)
     for c in range(k):
-        out[c] = total[c] + correction[c]
-    return out
+        ice[c] = total[c] + correction[c]
+        if nan[c]:
+            best[c] = np.nan
+    return ice, best
 
 
 @numba.njit(cache=True, nogil=True)
 def peak(
     tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
 ) -> np.ndarray:  # pragma: no cover - compiled; tested through kernels.peak_columns
-    """``max_i |tau3^(k)_i|`` of each candidate; NaN where a torque is NaN, as ``np.max`` gives."""
+    """``max_i |tau3^(k)_i|`` of each candidate alone; NaN where a torque is NaN, as ``np.max`` gives."""
     n, k = len(tau3_wb), coefficients.shape[1]
     if k < VECTOR_MIN:
         return _peak_by_candidate(tau3_wb, basis, coefficients)
@@ -164,4 +174,4 @@ def peak(
     return best
 
 
-KERNELS = {"ice": ice, "peak": peak}
+KERNELS = {"crank": crank, "peak": peak}

@@ -8,16 +8,20 @@ fixed basis of time series times the device's coefficients
 
     \tau_3^{(k)}(t_i) = \tau_3^{WB}(t_i) + \sum_j B_{ij} c_{jk}.
 
-:func:`ice_columns` is :func:`~rr4rr_pin.tasks.indexes.ice_integral` (Eq. 48:
-trapezoids, jumps, the sign-change correction) and :func:`peak_columns` the
-peak :math:`\max_i |\tau_3^{(k)}|` of every candidate, without the N x K
-matrix of torques. With numba (see :mod:`rr4rr_pin.jit`) the kernels are
-compiled loops over the samples of each candidate. The numpy path runs the reference on chunks of at most
+:func:`crank_columns` gives both indexes of every candidate in one pass:
+:func:`~rr4rr_pin.tasks.indexes.ice_integral` (Eq. 48: trapezoids, jumps,
+the sign-change correction) and the peak :math:`\max_i |\tau_3^{(k)}|`,
+without the N x K matrix of torques (:func:`ice_columns` and
+:func:`peak_columns` give one each). With numba (see :mod:`rr4rr_pin.jit`)
+the kernels are compiled loops over the samples with the candidates in a
+vector loop inside. The numpy path runs the reference on chunks of at most
 :data:`CHUNK` candidate columns. ``tests/test_kernels.py`` checks both paths
 against the reference to 1e-12 relative.
 """
 
 from __future__ import annotations
+
+import weakref
 
 import numpy as np
 
@@ -53,15 +57,15 @@ def _prepare(
     )
 
 
-def ice_columns(
+def crank_columns(
     t: np.ndarray,
     tau3_wb: np.ndarray,
     theta_d3: np.ndarray,
     basis: np.ndarray,
     coefficients: np.ndarray,
     use_numba: bool | None = None,
-) -> np.ndarray:
-    """The ICE integral of each candidate crank torque (K,) [N^2 m^2 s] (:func:`ice_integral`).
+) -> tuple[np.ndarray, np.ndarray]:
+    """ICE [N^2 m^2 s] (:func:`ice_integral`) and peak [N m] of each candidate crank torque, (K,) each.
 
     Args:
         t: sample times [s], (N,); an instant may appear twice (a jump).
@@ -77,14 +81,29 @@ def ice_columns(
     """
     t, tau3_wb, basis, coefficients = _prepare(t, tau3_wb, basis, coefficients)
     thd = np.ascontiguousarray(theta_d3, dtype=float)
-    compiled = kernel(_MODULE, "ice", use_numba)
+    compiled = kernel(_MODULE, "crank", use_numba)
     if compiled is not None:
-        return np.asarray(compiled(t, tau3_wb, thd, basis, coefficients))
+        ice, peak = compiled(t, tau3_wb, thd, basis, coefficients)
+        return np.asarray(ice), np.asarray(peak)
     k = coefficients.shape[1]
-    out = np.empty(k)
+    ice, peak = np.empty(k), np.empty(k)
     for s in _chunks(len(t), k):
-        out[s] = ice_integral(t, _candidates(tau3_wb, basis, coefficients[:, s]), thd[:, None])
-    return out
+        tau3 = _candidates(tau3_wb, basis, coefficients[:, s])
+        ice[s] = ice_integral(t, tau3, thd[:, None])
+        peak[s] = np.maximum(tau3.max(axis=0), -tau3.min(axis=0))
+    return ice, peak
+
+
+def ice_columns(
+    t: np.ndarray,
+    tau3_wb: np.ndarray,
+    theta_d3: np.ndarray,
+    basis: np.ndarray,
+    coefficients: np.ndarray,
+    use_numba: bool | None = None,
+) -> np.ndarray:
+    """The ICE integral of each candidate crank torque (K,) [N^2 m^2 s]; see :func:`crank_columns`."""
+    return crank_columns(t, tau3_wb, theta_d3, basis, coefficients, use_numba)[0]
 
 
 def peak_columns(
@@ -101,3 +120,45 @@ def peak_columns(
         tau3 = _candidates(tau3_wb, basis, coefficients[:, s])
         out[s] = np.maximum(tau3.max(axis=0), -tau3.min(axis=0))
     return out
+
+
+class CrankColumns:
+    """One task's crank: :func:`crank_columns` of the candidates last asked for, kept for the next metric.
+
+    The ICE and tau3,max metrics of a task share one (:func:`crank_of`): asked
+    for the same ``basis`` object and equal coefficients, the second metric
+    reads what the first computed, so a map cell has both indexes of its
+    candidates from one pass over the samples.
+
+    Args:
+        t, tau3_wb, theta_d3: as :func:`crank_columns`.
+        source: the object the task's torques came from (held, so that its identity stays unique).
+    """
+
+    def __init__(self, t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, source: object = None):
+        self.t = np.ascontiguousarray(t, dtype=float)
+        self.tau3_wb = np.ascontiguousarray(tau3_wb, dtype=float)
+        self.theta_d3 = np.ascontiguousarray(theta_d3, dtype=float)
+        self.source = source
+        self._last: tuple[np.ndarray, np.ndarray, tuple[np.ndarray, np.ndarray]] | None = None
+
+    def __call__(self, basis: np.ndarray, coefficients: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(ice, peak)`` (K,) each of ``tau3_wb + basis @ coefficients``."""
+        last = self._last
+        if last is not None and last[0] is basis and np.array_equal(last[1], coefficients):
+            return last[2]
+        result = crank_columns(self.t, self.tau3_wb, self.theta_d3, basis, coefficients)
+        self._last = (basis, np.array(coefficients, dtype=float), result)
+        return result
+
+
+_CRANKS: weakref.WeakValueDictionary[int, CrankColumns] = weakref.WeakValueDictionary()
+
+
+def crank_of(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> CrankColumns:
+    """The :class:`CrankColumns` of a task's torques ``tau`` (N, 4): one per array, shared while it lives."""
+    found = _CRANKS.get(id(tau))
+    if found is None or found.source is not tau or found.t.shape != np.shape(t):
+        found = CrankColumns(t, tau[:, 2], theta_d[:, 2], source=tau)
+        _CRANKS[id(tau)] = found
+    return found

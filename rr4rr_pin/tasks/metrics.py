@@ -29,7 +29,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from .indexes import ice_integral
-from .kernels import ice_columns, peak_columns
+from .kernels import crank_of
 
 #: ``(t (N,), tau (N, 4), theta_d (N, 4), tau3 (N, K)) -> (K,)``
 Evaluator = Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray], np.ndarray]
@@ -80,21 +80,20 @@ def _fixed_ice(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> float:
 
 
 def _ice_prepare(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> tuple[Any, ...]:
-    crank = (np.ascontiguousarray(x, dtype=float) for x in (t, tau[:, 2], theta_d[:, 2]))
-    return (_fixed_ice(t, tau, theta_d), *crank)
+    return (_fixed_ice(t, tau, theta_d), crank_of(t, tau, theta_d))
 
 
 def _ice_moments(state: tuple[Any, ...], basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
-    fixed, t, tau3_wb, theta_d3 = state
-    return fixed + ice_columns(t, tau3_wb, theta_d3, basis, coefficients)
+    fixed, crank = state
+    return fixed + crank(basis, coefficients)[0]
 
 
-def _tau3_max_prepare(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> np.ndarray:
-    return np.ascontiguousarray(tau[:, 2], dtype=float)
+def _tau3_max_prepare(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> Any:
+    return crank_of(t, tau, theta_d)  # shared with ICE: one pass gives both
 
 
-def _tau3_max_moments(state: np.ndarray, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
-    return peak_columns(state, basis, coefficients)
+def _tau3_max_moments(state: Any, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+    return state(basis, coefficients)[1]
 
 
 def _tau3_max(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, tau3: np.ndarray) -> np.ndarray:
