@@ -133,12 +133,13 @@ def test_a_metric_needs_both_parts_of_its_kernel():
         Metric("x", "-", "x", lambda *a: a[0], prepare=lambda *a: None)
 
 
-def test_the_two_compiled_layouts_give_the_same_bits():
-    """Candidates in a vector loop (K >= VECTOR_MIN) or one at a time: the same operations, in order."""
+@pytest.mark.parametrize("m", [0, 1, 2, 3])
+def test_the_two_compiled_layouts_give_the_same_bits(m):
+    """Candidates in a vector loop (K >= VECTOR_MIN; m = 2, padded to 2, or general) or one at a time."""
     from rr4rr_pin.tasks import _compiled
 
     t, tau3_wb, theta_d3, basis, coefficients, _ = synthetic(k=2 * _compiled.VECTOR_MIN)
-    args = (np.ascontiguousarray(basis), np.ascontiguousarray(coefficients))
+    args = (np.ascontiguousarray(basis[:, :m]), np.ascontiguousarray(coefficients[:m]))
     ice, peak = _compiled.crank(t, tau3_wb, theta_d3, *args)
     assert np.array_equal(ice, _compiled._ice_by_candidate(t, tau3_wb, theta_d3, *args))
     assert np.array_equal(peak, _compiled._peak_by_candidate(tau3_wb, *args))

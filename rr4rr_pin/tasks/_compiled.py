@@ -85,24 +85,11 @@ def _moments(basis: np.ndarray, coefficients: np.ndarray, i: int, out: np.ndarra
 
 
 @numba.njit(cache=True, nogil=True)
-def crank(
+def _crank_general(
     t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled; tested through kernels.crank_columns
-    """ICE (Eq. 48) and ``max_i |tau3|`` of each candidate, in one pass over the samples.
-
-    Samples outside, candidates inside: each sample updates all K candidates in
-    one vector loop (the torques and power signs of this sample and the last in
-    two alternating buffers), and the rare sign changes run a second, scalar
-    loop. Every candidate sees the same operations in the same order as the
-    reference, and as :func:`_ice_by_candidate` and :func:`_peak_by_candidate`,
-    which fewer than :data:`VECTOR_MIN` candidates take.
-    """
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`crank` for any number of basis columns: this sample's and the last in alternating buffers."""
     n, k = len(t), coefficients.shape[1]
-    if k < VECTOR_MIN:
-        return (
-            _ice_by_candidate(t, tau3_wb, theta_d3, basis, coefficients),
-            _peak_by_candidate(tau3_wb, basis, coefficients),
-        )
     total, correction, best = np.zeros(k), np.zeros(k), np.zeros(k)
     nan = np.zeros(k, dtype=np.bool_)
     taus = np.zeros((2, k))
@@ -149,6 +136,95 @@ def crank(
         if nan[c]:
             best[c] = np.nan
     return ice, best
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _crank_pair(
+    t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`crank` for a basis of two columns (every device of the paper): no buffers in the vector loop.
+
+    The moment is ``(0 + b0 c0) + b1 c1`` as in :func:`_torque`, written ``b0 c0 + b1 c1`` (adding
+    zero first changes no bit); the previous sample's torque is recomputed, with the same operations,
+    only where a power sign changed.
+    """
+    n, k = len(t), coefficients.shape[1]
+    c0, c1 = coefficients[0], coefficients[1]
+    total, correction, best = np.zeros(k), np.zeros(k), np.zeros(k)
+    nan = np.zeros(k, dtype=np.bool_)
+    sigma = np.zeros(k, dtype=np.bool_)  # the power sign of the last sample, >= 0
+    for i in range(n):
+        weight = 0.0  # the trapezoid weights: half of each neighbouring step
+        if i > 0:
+            weight += 0.5 * (t[i] - t[i - 1])
+        if i < n - 1:
+            weight += 0.5 * (t[i + 1] - t[i])
+        wb, speed, b0, b1 = tau3_wb[i], theta_d3[i], basis[i, 0], basis[i, 1]
+        changed = False
+        for c in range(k):
+            x = wb + (b0 * c0[c] + b1 * c1[c])
+            a = abs(x)
+            best[c] = a if a > best[c] else best[c]
+            nan[c] |= a != a
+            s = x * speed >= 0.0
+            total[c] += weight * (x * x if s else 0.0)
+            changed |= s != sigma[c]
+            sigma[c] = s
+        if i > 0 and changed:
+            h, speed0 = t[i] - t[i - 1], theta_d3[i - 1]
+            wb0, a0, a1 = tau3_wb[i - 1], basis[i - 1, 0], basis[i - 1, 1]
+            for c in range(k):
+                x0 = wb0 + (a0 * c0[c] + a1 * c1[c])
+                p0 = x0 * speed0
+                s0 = p0 >= 0.0
+                if s0 != sigma[c]:
+                    x = wb + (b0 * c0[c] + b1 * c1[c])
+                    p = x * speed
+                    sq = x * x if sigma[c] else 0.0
+                    sq0 = x0 * x0 if s0 else 0.0
+                    frac = p0 / (p0 - p)
+                    tc = x0 + frac * (x - x0)
+                    if s0:
+                        exact = 0.5 * h * frac * (x0 * x0 + tc * tc)
+                    else:
+                        exact = 0.5 * h * (1.0 - frac) * (tc * tc + x * x)
+                    correction[c] += exact - 0.5 * h * (sq0 + sq)
+    ice = np.empty(k)
+    for c in range(k):
+        ice[c] = total[c] + correction[c]
+        if nan[c]:
+            best[c] = np.nan
+    return ice, best
+
+
+@numba.njit(cache=True, nogil=True)
+def crank(
+    t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled; tested through kernels.crank_columns
+    """ICE (Eq. 48) and ``max_i |tau3|`` of each candidate, in one pass over the samples.
+
+    Samples outside, candidates inside: each sample updates all K candidates in
+    one vector loop, and the rare sign changes run a second, scalar loop. Every
+    candidate sees the same operations in the same order as the reference, and
+    as :func:`_ice_by_candidate` and :func:`_peak_by_candidate`, which fewer than
+    :data:`VECTOR_MIN` candidates take. A basis of one column is padded to two
+    (a zero column adds an exact zero); more than two take :func:`_crank_general`.
+    """
+    m, k = coefficients.shape
+    if k < VECTOR_MIN:
+        return (
+            _ice_by_candidate(t, tau3_wb, theta_d3, basis, coefficients),
+            _peak_by_candidate(tau3_wb, basis, coefficients),
+        )
+    if m == 2:
+        return _crank_pair(t, tau3_wb, theta_d3, basis, coefficients)
+    if m < 2:
+        padded_basis = np.zeros((len(t), 2))
+        padded = np.zeros((2, coefficients.shape[1]))
+        padded_basis[:, :m] = basis
+        padded[:m] = coefficients
+        return _crank_pair(t, tau3_wb, theta_d3, padded_basis, padded)
+    return _crank_general(t, tau3_wb, theta_d3, basis, coefficients)
 
 
 @numba.njit(cache=True, nogil=True)
