@@ -1,8 +1,9 @@
-"""The default design-map sweep, timed side by side: separated Pinocchio path, closed form, naive.
+"""The default design-map sweep, timed side by side: closed form (default), Pinocchio, naive.
 
 In one run it prints the wall time of the full default sweep (4 scenarios x 37
 T_vert x 37 T_n x TS/LS/EB/WB, 1 ms step, a process pool over the cores)
-with the separated Pinocchio path and with the closed form; the naive cost
+with the compiled closed form (the default) and with Pinocchio (the referee);
+the naive cost
 (full Pinocchio inverse dynamics with the spring as body forces recomputed at
 every (T_n, T_vert) point) timed on a subset and scaled by sample count; their
 ratios; and how the separated sweep scales with the grid size, against the
@@ -48,8 +49,8 @@ def naive_cost_per_sample(robot: Robot) -> float:
 
 def main() -> None:
     cores = os.cpu_count()
-    ds, t_pin = timed(lambda: sweep(progress=False))
-    _, t_cf = timed(lambda: sweep(method="closed_form", progress=False))
+    ds, t_cf = timed(lambda: sweep(progress=False))
+    _, t_pin = timed(lambda: sweep(method="pinocchio", progress=False))
     samples = int(ds["samples"].sum())
     n_tn = len(DEFAULT_GRID)
     per_sample = naive_cost_per_sample(Robot())
@@ -58,23 +59,24 @@ def main() -> None:
         f"default sweep: 4 scenarios x {len(DEFAULT_GRID)} T_vert x {n_tn} T_n x WB/EB/TS/LS, 1 ms, {cores} cores"
     )
     print(f"  trajectory samples over all (scenario, T_vert) cells: {samples}")
-    print(f"  separated, Pinocchio (default)     : {t_pin:8.2f} s")
-    print(f"  separated, closed form             : {t_cf:8.2f} s")
+    print(f"  separated, closed form (default)   : {t_cf:8.2f} s")
+    print(f"  separated, Pinocchio (the referee) : {t_pin:8.2f} s")
     print(
         f"  naive (direct, scaled from subset) : {t_naive:8.0f} s  ({per_sample * 1e6:.1f} us per sample and T_n)"
     )
     print(f"  naive / separated Pinocchio        : {t_naive / t_pin:8.0f}x  (aim >= 30)")
+    print(f"  naive / separated closed form      : {t_naive / t_cf:8.0f}x")
     print(f"  Pinocchio / closed form            : {t_pin / t_cf:8.2f}x")
-    print("scaling of the separated Pinocchio sweep with the grid (n x n), against linear in T_vert:")
+    print("scaling of the default sweep with the grid (n x n), against linear in T_vert:")
     for step in (0.3, 0.15, 0.1):
         grid = grid_from_step(step)
         _, seconds = timed(lambda grid=grid: sweep(T_n=grid, T_vert=grid, progress=False))
-        ratio, linear = t_pin / seconds, n_tn / len(grid)
+        ratio, linear = t_cf / seconds, n_tn / len(grid)
         print(
             f"  {len(grid):3d} x {len(grid):3d}: {seconds:6.2f} s; {n_tn} x {n_tn} costs {ratio:5.2f}x "
             f"(linear in T_vert, free in T_n: {linear:5.2f}x)"
         )
-    print(f"  {n_tn:3d} x {n_tn:3d}: {t_pin:6.2f} s  (finer grids: benchmarks/bench_goals.py)")
+    print(f"  {n_tn:3d} x {n_tn:3d}: {t_cf:6.2f} s  (finer grids: benchmarks/bench_goals.py)")
     assert np.isfinite(ds["pct_of_wb"]).all()
 
 
