@@ -102,9 +102,7 @@ def test_affine_map_memo_is_keyed_by_kinematics_only():
     heavy = dataclasses.replace(paper.with_payload(4.0), armature=(1e-3, 2e-3, 3e-3, 4e-4))
     longer = dataclasses.replace(paper, l3=paper.l3 * 1.1)
     robots = {name: Robot(p) for name, p in (("paper", paper), ("heavy", heavy), ("longer", longer))}
-    keys = {
-        name: kinematic_key(r.model, r.description, r.reference, 6) for name, r in robots.items()
-    }
+    keys = {name: kinematic_key(r.model, r.description, r.reference, 6) for name, r in robots.items()}
     assert keys["paper"] == keys["heavy"] != keys["longer"]
     cc._AFFINE_CACHE.clear()  # the memo gives what a fresh check gives, bit for bit
     for name, r in robots.items():

@@ -171,23 +171,37 @@ class LockedFourBar:
         if self.chain.affine_map is None:
             raise ParameterError("the passive joints of this four-bar are not affine in theta3")
         self.elements = balancing.elements(robot.params)
-        for element in self.elements:
-            element.check(reduced)
+        self.dynamics = self.chain.dynamics(self.elements)  # checks and binds the elements once
+        self._zero = np.zeros(1)
 
     def acceleration(self, theta3: float, theta3_d: float) -> float:
-        """Crank acceleration [rad/s^2] with zero actuator torque, by Pinocchio's constrained ABA."""
-        acc = self.chain.forward_dynamics([theta3], [theta3_d], [0.0], elements=self.elements)
-        return float(acc[0])
+        """Crank acceleration [rad/s^2] with zero actuator torque, by Pinocchio's constrained ABA.
+
+        One right-hand side of the free vibration: :meth:`ChainDynamics.acceleration
+        <rr4rr_pin.chain.dynamics.ChainDynamics.acceleration>`, the same computation as
+        ``chain.forward_dynamics`` on one sample.
+        """
+        return float(self.dynamics.acceleration((theta3,), (theta3_d,), self._zero)[0])
 
     def energy(self, theta3: float, theta3_d: float) -> tuple[float, float]:
         """``(total, kinetic)`` energy [J]: Pinocchio kinetic + gravity potential + elastic potential."""
-        e = self.chain.energy([theta3], [theta3_d], self.elements)
-        return float(e["total"]), float(e["kinetic"])
+        kinetic, gravity, elastic = self.dynamics.energy((theta3,), (theta3_d,))
+        return kinetic + gravity + elastic, kinetic
 
-    def closure_residual(self, theta3: float) -> float:
-        """Loop-closure error [m] at crank angle ``theta3``."""
-        q = self.chain.tree_state([theta3])[0]
-        return float(np.linalg.norm(self.chain.closure_residual(q)))
+    def energies(self, theta3: ArrayLike, theta3_d: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`energy` of N states at once: ``(total, kinetic)`` [J], each (N,).
+
+        Args:
+            theta3: crank angles [rad], (N,).
+            theta3_d: crank velocities [rad/s], (N,).
+        """
+        e = self.chain.energy(np.reshape(theta3, (-1, 1)), np.reshape(theta3_d, (-1, 1)), self.elements)
+        return e["total"], e["kinetic"]
+
+    def closure_residual(self, theta3: ArrayLike) -> float:
+        """Largest loop-closure error [m] at the crank angle(s) ``theta3`` [rad], a number or (N,)."""
+        q = np.atleast_2d(self.chain.tree_state(np.reshape(theta3, (-1, 1)))[0])
+        return float(np.linalg.norm(self.chain.closure_residual(q), axis=1).max())
 
     def static_torque(self, theta3: float) -> float:
         """J3 torque [N m] that holds the crank at rest at ``theta3`` [rad], gravity and device, Pinocchio."""
@@ -321,10 +335,10 @@ def free_vibration(
     keep = times > 1e-9 * t_end  # the release itself is a turning point
     drift = closure = total = peak = None
     if bar is not None:
-        energies = np.array([bar.energy(a, b) for a, b in sol.y.T])
-        total, peak = energies[:, 0], float(energies[:, 1].max())
+        total, kinetic = bar.energies(sol.y[0], sol.y[1])
+        peak = float(np.max(kinetic))
         drift = float(np.abs(total - total[0]).max() / peak)
-        closure = max(bar.closure_residual(a) for a in sol.y[0])
+        closure = bar.closure_residual(sol.y[0])
     return FreeResponse(
         model, sol.t, sol.y[0], sol.y[1], times[keep], states[keep, 0], drift, closure, total, peak
     )

@@ -42,6 +42,7 @@ from ..errors import ParameterError, Rr4rrError, ShapeError
 from ..samples import as_samples, unbatch
 from .batched import BatchedTree
 from .closure import ConstrainedDynamics, LoopClosure, force_vector
+from .dynamics import ChainDynamics
 from .forces import ForceElement, joint_id, total_wrenches
 from .loops import LoopDescription
 
@@ -56,6 +57,8 @@ CONTINUATION_STEP = 0.1
 
 #: Fewer samples than this run ``pin.rnea`` one by one (cheaper than building a ``pin.ModelPool``).
 BATCH_MIN = 8
+#: :class:`ChainDynamics` kept per chain (one per set of force elements, the most recent).
+DYNAMICS_CACHE = 4
 
 Method = Literal["auto", "newton"]
 
@@ -85,6 +88,8 @@ def kinematic_key(model: pin.Model, description: LoopDescription, reference: np.
         h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
     h.update(f"{description.actuated!r}|{description.loops!r}|{n}".encode())
     return h.hexdigest()
+
+
 METHODS = ("auto", "newton")
 
 
@@ -138,6 +143,7 @@ class ClosedChain:
         self.passive_v = np.array(sorted(set(range(model.nv)) - set(self.actuated_v.tolist())), dtype=int)
         self.passive_joints = [j for j in range(1, model.njoints) if j not in ids and model.nvs[j] > 0]
         self._fd: ConstrainedDynamics | None = None
+        self._dynamics: list[ChainDynamics] = []  # the last few, by the identity of their elements
         self.reference = self._reference(reference)
         self.affine_map = self._cached_affine_map(affine_samples) if affine_samples else None
 
@@ -421,22 +427,14 @@ class ClosedChain:
         are free); ``fext`` and the elements enter as external body forces.
         Pinocchio's ``constraintDynamics`` (proximal, see
         :mod:`rr4rr_pin.chain.closure`) gives the tree accelerations, of which
-        the actuated ones are returned.
+        the actuated ones are returned. It runs :meth:`ChainDynamics.accelerations
+        <rr4rr_pin.chain.dynamics.ChainDynamics.accelerations>`; an integrator
+        calls :meth:`dynamics` once and its ``acceleration`` per step.
         """
         th, single = as_samples(theta, "theta", self.n_actuated)
         thd, taus = self.same_shape(theta_d, "theta_d", th), self.same_shape(tau, "tau", th)
         q, v, _ = (np.atleast_2d(x) for x in self.tree_state(th, thd))
-        if self._fd is None:
-            self._fd = ConstrainedDynamics(LoopClosure(self.model, self.description.loops))
-        forces = self._forces(q, fext, elements)
-        out = np.empty_like(th)
-        for i in range(len(q)):
-            tau_tree = np.zeros(self.model.nv)
-            tau_tree[self.actuated_v] = taus[i]
-            acc = self._fd.acceleration(
-                q[i], v[i], tau_tree, None if forces is None else force_vector(forces[i])
-            )
-            out[i] = acc[self.actuated_v]
+        out = self.dynamics(elements).accelerations(q, v, taus, self.external_forces(fext, len(q)))
         return unbatch(out, single)
 
     def energy(
@@ -450,14 +448,7 @@ class ClosedChain:
         th, single = as_samples(theta, "theta", self.n_actuated)
         thd = self.same_shape(theta_d, "theta_d", th)
         q, v, _ = (np.atleast_2d(x) for x in self.tree_state(th, thd))
-        model, data = self.model, self.data
-        kinetic = np.array(
-            [pin.computeKineticEnergy(model, data, qi, vi) for qi, vi in zip(q, v, strict=True)]
-        )
-        gravity = np.array([pin.computePotentialEnergy(model, data, qi) for qi in q])
-        elastic = np.zeros(len(q))
-        for element in elements:
-            elastic = elastic + element.potential(model, data, q)
+        kinetic, gravity, elastic = self.dynamics(elements).energies(q, v)
         out = {
             "kinetic": kinetic,
             "gravity": gravity,
@@ -465,6 +456,42 @@ class ClosedChain:
             "total": kinetic + gravity + elastic,
         }
         return {k: (float(x[0]) if single else x) for k, x in out.items()}  # type: ignore[misc]
+
+    def dynamics(self, elements: Sequence[ForceElement] = ()) -> ChainDynamics:
+        """The chain's forward dynamics and energies under ``elements``, bound once.
+
+        The last :data:`DYNAMICS_CACHE` are kept, found again by the identity of
+        their elements (which they hold, so an id is never reused while cached).
+        """
+        elements = tuple(elements)
+        for i, cached in enumerate(self._dynamics):
+            if len(cached.elements) == len(elements) and all(
+                a is b for a, b in zip(cached.elements, elements, strict=True)
+            ):
+                self._dynamics.append(self._dynamics.pop(i))
+                return cached
+        if self._fd is None:
+            self._fd = ConstrainedDynamics(LoopClosure(self.model, self.description.loops))
+        found = ChainDynamics(self, self._fd, elements)
+        self._dynamics = [*self._dynamics[-(DYNAMICS_CACHE - 1) :], found]
+        return found
+
+    def loop_state(self, theta: np.ndarray, theta_d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Tree ``(q, v)`` (N, nq), (N, nv) of actuated states (N, na), unchecked (the integrator's path).
+
+        The verified affine map's ``q_p = c + G theta``, ``v_p = G theta_d`` as in
+        :meth:`tree_state`, else :meth:`tree_state` itself.
+        """
+        if self.affine_map is None:
+            q, v, _ = self.tree_state(theta, theta_d)
+            return np.atleast_2d(q), np.atleast_2d(v)
+        c, g = self.affine_map
+        n = len(theta)
+        q, v = np.zeros((n, self.model.nq)), np.zeros((n, self.model.nv))
+        q[:, self.actuated_q], v[:, self.actuated_v] = theta, theta_d
+        q[:, self.passive_v] = c + theta @ g.T  # affine maps exist only where passive nq == nv
+        v[:, self.passive_v] = theta_d @ g.T
+        return q, v
 
     # ------------------------------------------------------------------ internals
     def _forces(

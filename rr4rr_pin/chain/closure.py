@@ -231,19 +231,32 @@ class ConstrainedDynamics:
         self.constraint_datas = closure.create_datas()
         pin.initConstraintDynamics(self.model, self.data, closure.constraint_models, self.constraint_datas)
         self.settings = pin.ProximalSettings(PROX_ACCURACY, PROX_MU, PROX_MAX_ITER)
+        self._zero = np.zeros(self.model.nv)
+        # one force vector, filled in place from arrays: no pin.Force per call (``.np`` views its storage)
+        self._fext = pin.StdVec_Force(self.model.njoints, pin.Force.Zero())
+        self._fext_views = [self._fext[j].np for j in range(self.model.njoints)]
 
     def acceleration(
-        self, q: np.ndarray, v: np.ndarray, tau: np.ndarray, fext: pin.StdVec_Force | None = None
+        self,
+        q: np.ndarray,
+        v: np.ndarray,
+        tau: np.ndarray,
+        fext: pin.StdVec_Force | np.ndarray | None = None,
     ) -> np.ndarray:
         """Tree accelerations [rad/s^2] of the closed chain under joint torques ``tau`` (nv,).
 
-        External spatial forces ``fext`` (local joint frames) enter as their
-        generalized force ``J^T f = rnea(q, v, 0) - rnea(q, v, 0, fext)``,
+        External spatial forces ``fext`` (local joint frames [N, N m]; a
+        ``pin.StdVec_Force`` or an array (njoints, 6) of ``[f, tau]``) enter as
+        their generalized force ``J^T f = rnea(q, v, 0) - rnea(q, v, 0, fext)``,
         since ``constraintDynamics`` takes none.
         """
         model, data = self.model, self.data
+        if isinstance(fext, np.ndarray):
+            for view, f in zip(self._fext_views, fext, strict=True):
+                view[:] = f
+            fext = self._fext
         if fext is not None:
-            zero = np.zeros(model.nv)
+            zero = self._zero
             tau = tau + pin.rnea(model, data, q, v, zero) - pin.rnea(model, data, q, v, zero, fext)
         return pin.constraintDynamics(
             model, data, q, v, tau, self.closure.constraint_models, self.constraint_datas, self.settings

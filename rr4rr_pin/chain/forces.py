@@ -23,6 +23,13 @@ spring, or any moment that depends on the joint angle alone), with potential
 ``V(q_j)`` such that ``dV/dq_j = M``. Elements on bodies merged into the
 universe (locked joints of a reduced model) act on the ground and are dropped,
 as Pinocchio drops ``fext[0]``.
+
+An element *bound* to a model (:meth:`ForceElement.bind`) has everything
+that depends on the model alone (joint ids, anchor points, axes) computed
+once; its wrenches and potential then read only the configurations and the
+world placements of the joints it names (:attr:`BoundElement.joints`),
+from :class:`~rr4rr_pin.chain.batched.BatchedTree` or from Pinocchio's
+``data.oMi``: one formula for both.
 """
 
 from __future__ import annotations
@@ -36,12 +43,43 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from ..errors import ParameterError
-from .batched import cross_rows, joint_placements, rotate
+from .batched import joint_placements
 from .closure import frame_id
+
+
+class BoundElement(ABC):
+    """A force element bound to one model: what depends on the model alone is computed once.
+
+    Attributes:
+        joints: the joints whose world placements :meth:`wrenches` and
+            :meth:`potential` read; the entries of ``rot`` and ``pos`` for
+            other joints may hold anything (and both may be ``None`` when it is empty).
+    """
+
+    joints: tuple[int, ...] = ()
+
+    @abstractmethod
+    def wrenches(self, q: np.ndarray, rot: np.ndarray | None, pos: np.ndarray | None) -> np.ndarray:
+        """Spatial forces on the bodies, (N, njoints, 6), local joint frames [N, N m].
+
+        Args:
+            q: tree configurations (N, nq).
+            rot: world rotations of the joint frames (N, njoints, 3, 3).
+            pos: world origins of the joint frames (N, njoints, 3) [m].
+        """
+
+    @abstractmethod
+    def potential(self, q: np.ndarray, rot: np.ndarray | None, pos: np.ndarray | None) -> np.ndarray:
+        """Potential energy [J], (N,); arguments as for :meth:`wrenches`."""
 
 
 class ForceElement(ABC):
     """Something that puts forces on the bodies of a model and stores energy."""
+
+    def bind(self, model: pin.Model) -> BoundElement:
+        """This element bound to ``model`` (checked first); elements without a bound form compute per call."""
+        self.check(model)
+        return _PerCall(self, model)
 
     @abstractmethod
     def wrenches(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> np.ndarray:
@@ -98,11 +136,14 @@ class PointToPointSpring(ForceElement):
             out.append((int(frame.parentJoint), frame.placement.act(np.asarray(offset, dtype=float))))
         return out
 
+    def bind(self, model: pin.Model) -> BoundSpring:
+        """The spring on ``model``: its two anchors found once."""
+        (ja, la), (jb, lb) = self._anchors(model)
+        return BoundSpring(self.stiffness, self.free_length, ja, la, jb, lb, int(model.njoints))
+
     def endpoints(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """World positions of the two ends [m], each (N, 3)."""
-        (ja, la), (jb, lb) = self._anchors(model)
-        rot, pos = joint_placements(model, data, q)
-        return pos[:, ja] + rotate(rot[:, ja], la), pos[:, jb] + rotate(rot[:, jb], lb)
+        return self.bind(model).endpoints(*joint_placements(model, data, q))
 
     def length(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> np.ndarray:
         """Spring length ``d`` [m], (N,)."""
@@ -111,27 +152,72 @@ class PointToPointSpring(ForceElement):
 
     def wrenches(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> np.ndarray:
         """``F (p_a - p_b)/d`` on body b at its end, the reaction on body a."""
-        (ja, la), (jb, lb) = self._anchors(model)
-        rot, pos = joint_placements(model, data, q)
-        n = len(rot)
-        rot_a, rot_b, pos_a, pos_b = rot[:, ja], rot[:, jb], pos[:, ja], pos[:, jb]
-        pa = pos_a + rotate(rot_a, la)
-        pb = pos_b + rotate(rot_b, lb)
-        d = np.linalg.norm(pa - pb, axis=1, keepdims=True)
-        force = self.stiffness * (d - self.free_length) * (pa - pb) / d  # on b [N], world axes
-        out = np.zeros((n, model.njoints, 6))
-        fb = np.einsum("nji,nj->ni", rot_b, force)  # into the local frames
-        fa = -np.einsum("nji,nj->ni", rot_a, force)
-        out[:, jb, :3] += fb
-        out[:, jb, 3:] += cross_rows(lb, fb)
-        out[:, ja, :3] += fa
-        out[:, ja, 3:] += cross_rows(la, fa)
-        out[:, 0] = 0.0  # the ground takes no force
-        return out
+        return self.bind(model).wrenches(q, *joint_placements(model, data, q))
 
     def potential(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> np.ndarray:
         """``k (d - l_0)^2 / 2`` [J]."""
-        return 0.5 * self.stiffness * (self.length(model, data, q) - self.free_length) ** 2
+        return self.bind(model).potential(q, *joint_placements(model, data, q))
+
+
+def _placements(rot: np.ndarray | None, pos: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """``(rot, pos)``, which an element that reads joint placements requires."""
+    if rot is None or pos is None:
+        raise ParameterError("a spring reads the world placements of its joints: rot and pos are required")
+    return rot, pos
+
+
+def _lever(point: np.ndarray) -> np.ndarray:
+    """``L`` (6, 3) with ``L f = [f, p x f]``: a force at ``point`` [m] as a wrench about the frame origin."""
+    x, y, z = point
+    return np.array([[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0], [0, -z, y], [z, 0, -x], [-y, x, 0]])
+
+
+class BoundSpring(BoundElement):
+    """A :class:`PointToPointSpring` bound to a model: its ends ``la`` in joint ``ja``, ``lb`` in ``jb``.
+
+    Args:
+        stiffness: ``k`` [N/m].
+        free_length: ``l_0`` [m].
+        ja, jb: the joints carrying the ends.
+        la, lb: the ends in those joints' frames [m].
+        njoints: the model's number of joints.
+    """
+
+    def __init__(
+        self,
+        stiffness: float,
+        free_length: float,
+        ja: int,
+        la: np.ndarray,
+        jb: int,
+        lb: np.ndarray,
+        njoints: int,
+    ) -> None:
+        self.stiffness, self.free_length, self.njoints = stiffness, free_length, njoints
+        self.ja, self.jb, self.la, self.lb = ja, jb, la, lb
+        self.joints = (ja, jb)
+        self.lever_a, self.lever_b = _lever(la).T, _lever(lb).T  # transposed for row samples
+
+    def endpoints(self, rot: np.ndarray, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World positions of the two ends [m], each (N, 3), from the joint placements."""
+        return pos[:, self.ja] + rot[:, self.ja] @ self.la, pos[:, self.jb] + rot[:, self.jb] @ self.lb
+
+    def wrenches(self, q: np.ndarray, rot: np.ndarray | None, pos: np.ndarray | None) -> np.ndarray:
+        """``F (p_a - p_b)/d`` on body b at its end, the reaction on body a."""
+        rot, pos = _placements(rot, pos)
+        pa, pb = self.endpoints(rot, pos)
+        d = np.linalg.norm(pa - pb, axis=1, keepdims=True)
+        force = (self.stiffness * (d - self.free_length) * (pa - pb) / d)[:, None]  # on b [N], world axes
+        out = np.zeros((len(pa), self.njoints, 6))
+        out[:, self.jb] += (force @ rot[:, self.jb])[:, 0] @ self.lever_b  # R^T F into the local frame
+        out[:, self.ja] -= (force @ rot[:, self.ja])[:, 0] @ self.lever_a
+        out[:, 0] = 0.0  # the ground takes no force
+        return out
+
+    def potential(self, q: np.ndarray, rot: np.ndarray | None, pos: np.ndarray | None) -> np.ndarray:
+        """``k (d - l_0)^2 / 2`` [J]."""
+        pa, pb = self.endpoints(*_placements(rot, pos))
+        return 0.5 * self.stiffness * (np.linalg.norm(pa - pb, axis=1) - self.free_length) ** 2
 
 
 @dataclass(frozen=True)
@@ -174,22 +260,84 @@ class JointCouple(ForceElement):
         j = model.getJointId(self.joint)
         return np.atleast_2d(q)[:, model.idx_qs[j]]
 
-    def wrenches(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> np.ndarray:
-        """``-M`` on the child body about the axis, ``+M`` on the parent body."""
-        theta = self.angle(model, q)
+    def bind(self, model: pin.Model) -> BoundCouple:
+        """The couple on ``model``: its joint, axis and parent found once."""
+        self.check(model)
         j = int(model.getJointId(self.joint))
         axis = self._axis(model, j)
-        moment = np.asarray(self.moment(theta), dtype=float)
-        out = np.zeros((len(theta), model.njoints, 6))
-        out[:, j, 3:] = -moment[:, None] * axis
-        parent = model.parents[j]
-        if parent != 0:
-            out[:, parent, 3:] += moment[:, None] * (model.jointPlacements[j].rotation @ axis)
-        return out
+        parent = int(model.parents[j])
+        return BoundCouple(
+            self,
+            j,
+            int(model.idx_qs[j]),
+            axis,
+            parent,
+            model.jointPlacements[j].rotation @ axis,
+            model.njoints,
+        )
+
+    def wrenches(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> np.ndarray:
+        """``-M`` on the child body about the axis, ``+M`` on the parent body."""
+        return self.bind(model).wrenches(np.atleast_2d(q), None, None)
 
     def potential(self, model: pin.Model, data: pin.Data, q: np.ndarray) -> np.ndarray:
         """``V(q_j)`` [J]."""
-        return np.asarray(self.energy(self.angle(model, q)), dtype=float)
+        return self.bind(model).potential(np.atleast_2d(q), None, None)
+
+
+class BoundCouple(BoundElement):
+    """A :class:`JointCouple` bound to a model: joint ``j`` (configuration index ``iq``), its axis.
+
+    Args:
+        couple: the couple (its moment and energy functions).
+        j: the joint's id.
+        iq: its index in the configuration.
+        axis: its axis in its own frame.
+        parent: its parent joint (0: the ground, which takes no couple).
+        parent_axis: the axis in the parent's frame.
+        njoints: the model's number of joints.
+    """
+
+    def __init__(
+        self,
+        couple: JointCouple,
+        j: int,
+        iq: int,
+        axis: np.ndarray,
+        parent: int,
+        parent_axis: np.ndarray,
+        njoints: int,
+    ) -> None:
+        self.couple, self.j, self.iq, self.njoints = couple, j, iq, njoints
+        self.axis, self.parent, self.parent_axis = axis, parent, parent_axis
+
+    def wrenches(self, q: np.ndarray, rot: np.ndarray | None, pos: np.ndarray | None) -> np.ndarray:
+        """``-M`` on the child body about the axis, ``+M`` on the parent body."""
+        moment = np.asarray(self.couple.moment(q[:, self.iq]), dtype=float)
+        out = np.zeros((len(q), self.njoints, 6))
+        out[:, self.j, 3:] = -moment[:, None] * self.axis
+        if self.parent != 0:
+            out[:, self.parent, 3:] += moment[:, None] * self.parent_axis
+        return out
+
+    def potential(self, q: np.ndarray, rot: np.ndarray | None, pos: np.ndarray | None) -> np.ndarray:
+        """``V(q_j)`` [J]."""
+        return np.asarray(self.couple.energy(q[:, self.iq]), dtype=float)
+
+
+class _PerCall(BoundElement):
+    """An element without a bound form: its own ``wrenches`` and ``potential`` on a data of its own."""
+
+    def __init__(self, element: ForceElement, model: pin.Model) -> None:
+        self.element, self.model, self.data = element, model, model.createData()
+
+    def wrenches(self, q: np.ndarray, rot: np.ndarray | None, pos: np.ndarray | None) -> np.ndarray:
+        """The element's wrenches at ``q``."""
+        return self.element.wrenches(self.model, self.data, q)
+
+    def potential(self, q: np.ndarray, rot: np.ndarray | None, pos: np.ndarray | None) -> np.ndarray:
+        """The element's potential at ``q``."""
+        return self.element.potential(self.model, self.data, q)
 
 
 def joint_spring(joint: str, stiffness: float, rest: float = 0.0) -> JointCouple:
@@ -205,9 +353,36 @@ def total_wrenches(
     q: np.ndarray,
     fext: ArrayLike | None = None,
 ) -> np.ndarray | None:
-    """The sum of the elements' wrenches and ``fext`` (N, njoints, 6), or ``None`` when both are empty."""
+    """The sum of the elements' wrenches and ``fext`` (N, njoints, 6), or ``None`` when both are empty.
+
+    The elements are bound to ``model`` and the joint placements computed once
+    for all of them (:func:`~rr4rr_pin.chain.batched.joint_placements`).
+    """
+    bound = [element.bind(model) for element in elements]
+    rot = pos = None
+    if any(b.joints for b in bound):
+        rot, pos = joint_placements(model, data, q)
+    return bound_wrenches(bound, q, rot, pos, fext)
+
+
+def bound_wrenches(
+    bound: Sequence[BoundElement],
+    q: np.ndarray,
+    rot: np.ndarray | None,
+    pos: np.ndarray | None,
+    fext: ArrayLike | None = None,
+) -> np.ndarray | None:
+    """The sum of ``fext`` and the bound elements' wrenches (N, njoints, 6), or ``None`` when both are empty.
+
+    Args:
+        bound: elements bound to the model.
+        q: tree configurations (N, nq).
+        rot: world rotations (N, njoints, 3, 3) of (at least) the joints the elements read.
+        pos: world origins (N, njoints, 3) [m] of those joints.
+        fext: external body forces (N, njoints, 6) [N, N m], or ``None``.
+    """
     total = None if fext is None else np.array(fext, dtype=float)
-    for element in elements:
-        w = element.wrenches(model, data, q)
+    for element in bound:
+        w = element.wrenches(q, rot, pos)
         total = w if total is None else total + w
     return total
