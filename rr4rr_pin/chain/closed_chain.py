@@ -476,23 +476,6 @@ class ClosedChain:
         self._dynamics = [*self._dynamics[-(DYNAMICS_CACHE - 1) :], found]
         return found
 
-    def loop_state(self, theta: np.ndarray, theta_d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Tree ``(q, v)`` (N, nq), (N, nv) of actuated states (N, na), unchecked (the integrator's path).
-
-        The verified affine map's ``q_p = c + G theta``, ``v_p = G theta_d`` as in
-        :meth:`tree_state`, else :meth:`tree_state` itself.
-        """
-        if self.affine_map is None:
-            q, v, _ = self.tree_state(theta, theta_d)
-            return np.atleast_2d(q), np.atleast_2d(v)
-        c, g = self.affine_map
-        n = len(theta)
-        q, v = np.zeros((n, self.model.nq)), np.zeros((n, self.model.nv))
-        q[:, self.actuated_q], v[:, self.actuated_v] = theta, theta_d
-        q[:, self.passive_v] = c + theta @ g.T  # affine maps exist only where passive nq == nv
-        v[:, self.passive_v] = theta_d @ g.T
-        return q, v
-
     # ------------------------------------------------------------------ internals
     def _forces(
         self, q: np.ndarray, fext: Sequence[pin.Force] | np.ndarray | None, elements: Sequence[ForceElement]

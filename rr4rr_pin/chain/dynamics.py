@@ -24,7 +24,10 @@ forces :math:`f` (elements plus ``fext``),
     \tau_{tree} = S_a\,\tau + \sum_j J_j^T f_j, \qquad
     \sum_j J_j^T f_j = \mathrm{RNEA}(q, v, 0) - \mathrm{RNEA}(q, v, 0, f),
 
-and the energies are Pinocchio's kinetic energy :math:`\tfrac12 v^T M v`, its
+:func:`reference_accelerations` is the general path it replaced (batched
+numpy placements per call, a ``pin.Force`` vector built per sample), kept as
+its cross-check: ``tests/test_dynamics.py`` holds the two equal to 1e-12. The
+energies are Pinocchio's kinetic energy :math:`\tfrac12 v^T M v`, its
 gravity potential :math:`-\sum_i m_i\, g \cdot c_i` and the elements'
 potentials [J]. A chain's kinematics are fixed once it is built (its affine map
 and constraint models are too): the bound constants follow the model as it was
@@ -41,8 +44,8 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from ..errors import ShapeError
-from .closure import ConstrainedDynamics
-from .forces import ForceElement, bound_wrenches
+from .closure import ConstrainedDynamics, force_vector
+from .forces import ForceElement, bound_wrenches, total_wrenches
 
 if TYPE_CHECKING:
     from .closed_chain import ClosedChain
@@ -71,6 +74,7 @@ class ChainDynamics:
         self.joints = tuple(sorted({j for b in self.bound for j in b.joints}))
         self.data = model.createData()
         self._tau = np.zeros(model.nv)
+        self._affine = self._affine_state_maps(chain)
         self._single = self._new_buffers(1)  # one sample's placements, refilled per call
 
     # ------------------------------------------------------------------ one sample
@@ -91,7 +95,7 @@ class ChainDynamics:
             ShapeError: an argument of the wrong shape, or a state or torque that is not finite.
         """
         th, thd, ta = self._one(theta, "theta"), self._one(theta_d, "theta_d"), self._one(tau, "tau")
-        q, v = self.chain.loop_state(th[None], thd[None])
+        q, v = self.loop_state(th[None], thd[None])
         forces = self.wrenches(q, None if fext is None else fext[None])
         chain = self.chain
         self._tau[chain.actuated_v] = ta
@@ -108,8 +112,39 @@ class ChainDynamics:
         th, thd = self._one(theta, "theta"), self._one(theta_d, "theta_d")
         if not (np.isfinite(th).all() and np.isfinite(thd).all()):
             raise ShapeError(f"theta and theta_d must be finite, got {th.tolist()} and {thd.tolist()}")
-        kinetic, gravity, elastic = self.energies(*self.chain.loop_state(th[None], thd[None]))
+        kinetic, gravity, elastic = self.energies(*self.loop_state(th[None], thd[None]))
         return float(kinetic[0]), float(gravity[0]), float(elastic[0])
+
+    def loop_state(self, theta: np.ndarray, theta_d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Tree ``(q, v)``, (N, nq) and (N, nv), of actuated states (N, na), unchecked.
+
+        With the chain's verified affine map ``q_p = c + G theta``, ``v_p = G
+        theta_d`` (as :meth:`ClosedChain.tree_state
+        <rr4rr_pin.chain.closed_chain.ClosedChain.tree_state>`), written as
+        ``q = q_0 + theta A_q`` and ``v = theta_d A_v`` with the actuated
+        identity and ``G^T`` in ``A``: the same sums, as the added terms are exact
+        zeros. Without one, ``tree_state`` itself.
+        """
+        if self._affine is None:
+            q, v, _ = self.chain.tree_state(theta, theta_d)
+            return np.atleast_2d(q), np.atleast_2d(v)
+        q0, a_q, a_v = self._affine
+        return q0 + theta @ a_q, theta_d @ a_v
+
+    @staticmethod
+    def _affine_state_maps(chain: ClosedChain) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """``(q_0, A_q, A_v)`` of :meth:`loop_state`, or ``None`` without an affine map."""
+        if chain.affine_map is None:
+            return None
+        c, g = chain.affine_map
+        na, nq, nv = chain.n_actuated, chain.model.nq, chain.model.nv
+        q0, a_q, a_v = np.zeros(nq), np.zeros((na, nq)), np.zeros((na, nv))
+        q0[chain.passive_v] = c  # affine maps exist only where passive nq == nv
+        a_q[np.arange(na), chain.actuated_q] = 1.0
+        a_q[:, chain.passive_v] = g.T
+        a_v[np.arange(na), chain.actuated_v] = 1.0
+        a_v[:, chain.passive_v] = g.T
+        return q0, a_q, a_v
 
     def _one(self, value: ArrayLike, name: str) -> np.ndarray:
         arr = np.asarray(value, dtype=float)
@@ -187,3 +222,33 @@ class ChainDynamics:
             placement = omi[j]
             rot[i, j] = placement.rotation
             pos[i, j] = placement.translation
+
+
+def reference_accelerations(
+    chain: ClosedChain,
+    constrained: ConstrainedDynamics,
+    q: np.ndarray,
+    v: np.ndarray,
+    tau: np.ndarray,
+    fext: np.ndarray | None = None,
+    elements: Sequence[ForceElement] = (),
+) -> np.ndarray:
+    """The general path of :meth:`ChainDynamics.accelerations`, its cross-check (same arguments).
+
+    Every call checks the elements, computes their wrenches through
+    :func:`~rr4rr_pin.chain.forces.total_wrenches` (the batched numpy joint
+    placements) and gives them to Pinocchio as a ``pin.StdVec_Force`` built
+    per sample (:func:`~rr4rr_pin.chain.closure.force_vector`).
+    """
+    model = chain.model
+    for element in elements:
+        element.check(model)
+    forces = total_wrenches(elements, model, chain.data, q, fext)
+    av = chain.actuated_v
+    out = np.empty((len(q), len(av)))
+    for i in range(len(q)):
+        tau_tree = np.zeros(model.nv)
+        tau_tree[av] = tau[i]
+        vector = None if forces is None else force_vector(forces[i])
+        out[i] = constrained.acceleration(q[i], v[i], tau_tree, vector)[av]
+    return out

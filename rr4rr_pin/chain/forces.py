@@ -206,8 +206,9 @@ class BoundSpring(BoundElement):
         """``F (p_a - p_b)/d`` on body b at its end, the reaction on body a."""
         rot, pos = _placements(rot, pos)
         pa, pb = self.endpoints(rot, pos)
-        d = np.linalg.norm(pa - pb, axis=1, keepdims=True)
-        force = (self.stiffness * (d - self.free_length) * (pa - pb) / d)[:, None]  # on b [N], world axes
+        diff = pa - pb
+        d = np.sqrt(np.add.reduce(diff * diff, axis=1, keepdims=True))  # np.linalg.norm's sum, unchecked
+        force = (self.stiffness * (d - self.free_length) * diff / d)[:, None]  # on b [N], world axes
         out = np.zeros((len(pa), self.njoints, 6))
         out[:, self.jb] += (force @ rot[:, self.jb])[:, 0] @ self.lever_b  # R^T F into the local frame
         out[:, self.ja] -= (force @ rot[:, self.ja])[:, 0] @ self.lever_a
