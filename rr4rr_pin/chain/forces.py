@@ -178,8 +178,10 @@ class BoundSpring(BoundElement):
     Args:
         stiffness: ``k`` [N/m].
         free_length: ``l_0`` [m].
-        ja, jb: the joints carrying the ends.
-        la, lb: the ends in those joints' frames [m].
+        ja: the joint carrying end ``a``.
+        la: end ``a`` in that joint's frame [m].
+        jb: the joint carrying end ``b``.
+        lb: end ``b`` in that joint's frame [m].
         njoints: the model's number of joints.
     """
 
