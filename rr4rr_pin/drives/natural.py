@@ -126,8 +126,8 @@ def damped_vibration(
         bar = LockedFourBar(Robot(params), balancing)
 
         def accel(theta: float, rate: float, direction: float) -> float:
-            tau = [-float(friction.moving(rate, direction))]
-            return float(bar.chain.forward_dynamics([theta], [rate], tau, elements=bar.elements)[0])
+            tau = (-float(friction.moving(rate, direction)),)
+            return float(bar.dynamics.acceleration((theta,), (rate,), tau)[0])  # forward_dynamics, one state
 
     else:
         raise ParameterError(f"model must be 'nonlinear' or 'pinocchio', got {model!r}")
