@@ -6,7 +6,7 @@ import pytest
 
 from rr4rr_pin import ShapeError
 from rr4rr_pin.balancing.natural_motion import LockedFourBar
-from rr4rr_pin.chain.dynamics import reference_accelerations
+from rr4rr_pin.chain.dynamics import PLACEMENTS_BATCH_MIN, reference_accelerations
 from rr4rr_pin.chain.forces import ForceElement
 from rr4rr_pin.paper.studies import section5_springs
 
@@ -32,7 +32,7 @@ def per_call_relative(fast, ref):
 @pytest.mark.parametrize("with_fext", [False, True], ids=["no fext", "fext"])
 def test_robot_fast_path_equals_the_general_path(robot, device, with_fext):
     rng = np.random.default_rng(12)
-    n = 12
+    n = PLACEMENTS_BATCH_MIN  # the batch takes the numpy placements, one sample Pinocchio's
     lo, hi = robot.joint_ranges().T
     theta = rng.uniform(0.8 * lo, 0.8 * hi, (n, 4))
     theta_d, tau = rng.normal(0, 1, (n, 4)), rng.normal(0, 5, (n, 4))

@@ -144,6 +144,7 @@ class ClosedChain:
         self.passive_joints = [j for j in range(1, model.njoints) if j not in ids and model.nvs[j] > 0]
         self._fd: ConstrainedDynamics | None = None
         self._dynamics: list[ChainDynamics] = []  # the last few, by the identity of their elements
+        self._tree: BatchedTree | None = None  # batched placements, built at the first dynamics
         self.reference = self._reference(reference)
         self.affine_map = self._cached_affine_map(affine_samples) if affine_samples else None
 
@@ -470,9 +471,10 @@ class ClosedChain:
             ):
                 self._dynamics.append(self._dynamics.pop(i))
                 return cached
-        if self._fd is None:
+        if self._fd is None or self._tree is None:
             self._fd = ConstrainedDynamics(LoopClosure(self.model, self.description.loops))
-        found = ChainDynamics(self, self._fd, elements)
+            self._tree = BatchedTree(self.model)
+        found = ChainDynamics(self, self._fd, self._tree, elements)
         self._dynamics = [*self._dynamics[-(DYNAMICS_CACHE - 1) :], found]
         return found
 

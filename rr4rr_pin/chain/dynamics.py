@@ -9,8 +9,10 @@ Its per-sample cost is near Pinocchio's own:
 * the force elements are bound to the model once
   (:meth:`~rr4rr_pin.chain.forces.ForceElement.bind`: anchors, axes, joint ids);
 * the world placements of the joints they read come from the sample's
-  ``pin.forwardKinematics`` (``data.oMi``), then the elements' wrenches are one
-  numpy formula over all the samples;
+  ``pin.forwardKinematics`` (``data.oMi``) for a few samples, from the chain's
+  :class:`~rr4rr_pin.chain.batched.BatchedTree` (built once) for
+  :data:`PLACEMENTS_BATCH_MIN` or more; then the elements' wrenches are one numpy formula
+  over all the samples;
 * external body forces reach Pinocchio through one force vector filled in
   place (:class:`~rr4rr_pin.chain.closure.ConstrainedDynamics`): no
   ``pin.Force`` per sample.
@@ -44,11 +46,17 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from ..errors import ShapeError
+from .batched import BatchedTree
 from .closure import ConstrainedDynamics, force_vector
 from .forces import ForceElement, bound_wrenches, total_wrenches
 
 if TYPE_CHECKING:
     from .closed_chain import ClosedChain
+
+#: From this many samples on, the joint placements are batched numpy (:class:`BatchedTree`), not read
+#: from Pinocchio's ``data.oMi`` sample by sample (measured on the RR-4R-R: the batch costs about 0.1 ms
+#: plus 1.5 us per sample, the reads 4-7 us per sample; they break even near 25 samples).
+PLACEMENTS_BATCH_MIN = 32
 
 
 class ChainDynamics:
@@ -57,6 +65,7 @@ class ChainDynamics:
     Args:
         chain: the closed chain.
         constrained: its constrained ABA (shared by every :class:`ChainDynamics` of the chain).
+        tree: its batched placements (shared likewise).
         elements: force elements (springs) acting on the chain; checked and bound here.
 
     Attributes:
@@ -65,10 +74,14 @@ class ChainDynamics:
     """
 
     def __init__(
-        self, chain: ClosedChain, constrained: ConstrainedDynamics, elements: Sequence[ForceElement] = ()
+        self,
+        chain: ClosedChain,
+        constrained: ConstrainedDynamics,
+        tree: BatchedTree,
+        elements: Sequence[ForceElement] = (),
     ) -> None:
         model = chain.model
-        self.chain, self.model, self.constrained = chain, model, constrained
+        self.chain, self.model, self.constrained, self.tree = chain, model, constrained, tree
         self.elements = tuple(elements)
         self.bound = [element.bind(model) for element in self.elements]
         self.joints = tuple(sorted({j for b in self.bound for j in b.joints}))
@@ -176,7 +189,9 @@ class ChainDynamics:
     def wrenches(self, q: np.ndarray, fext: np.ndarray | None = None) -> np.ndarray | None:
         """``fext`` plus the elements' wrenches (N, njoints, 6) [N, N m] at ``q`` (N, nq), or ``None``."""
         rot = pos = None
-        if self.joints:
+        if self.joints and len(q) >= PLACEMENTS_BATCH_MIN and self.tree.supported:
+            rot, pos = self.tree.placements(q)
+        elif self.joints:
             rot, pos = self._placements(q)
         return bound_wrenches(self.bound, q, rot, pos, fext)
 
