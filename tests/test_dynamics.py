@@ -173,3 +173,23 @@ def test_the_fast_path_names_a_bad_argument(robot):
         dynamics.acceleration(good, good, [np.nan, 0.0, 0.0, 0.0])
     with pytest.raises(ShapeError, match="theta and theta_d must be finite"):
         dynamics.energy(good, [np.inf, 0.0, 0.0, 0.0])
+
+
+def test_a_chain_without_an_affine_map_takes_its_newton_state():
+    """A general four-bar (passive angles not affine in the crank's): one state through tree_state's Newton."""
+    from rr4rr_pin.chain import PointToPointSpring, joint_spring
+    from rr4rr_pin.chain.examples import four_bar
+
+    chain = four_bar()
+    assert chain.affine_map is None
+    elements = [
+        PointToPointSpring("spring_ground", "spring_coupler", 300.0, 0.15),
+        joint_spring("coupler_pin", 2.0, 0.3),
+    ]
+    dynamics = chain.dynamics(elements)
+    rng = np.random.default_rng(8)
+    for theta, rate, tau in zip(rng.uniform(-0.7, 0.3, 5), rng.normal(0, 5, 5), rng.normal(0, 2, 5)):
+        q, v, _ = chain.tree_state([[theta]], [[rate]])
+        ref = reference_accelerations(chain, dynamics.constrained, q, v, np.array([[tau]]), None, elements)
+        fast = dynamics.acceleration([theta], [rate], [tau])
+        assert per_call_relative(fast, ref) < SAME
