@@ -42,6 +42,7 @@ from ..errors import ParameterError, Rr4rrError, ShapeError
 from ..samples import as_samples, unbatch
 from .batched import BatchedTree
 from .closure import ConstrainedDynamics, LoopClosure, force_vector
+from .dynamics import ChainDynamics
 from .forces import ForceElement, joint_id, total_wrenches
 from .loops import LoopDescription
 
@@ -56,6 +57,8 @@ CONTINUATION_STEP = 0.1
 
 #: Fewer samples than this run ``pin.rnea`` one by one (cheaper than building a ``pin.ModelPool``).
 BATCH_MIN = 8
+#: :class:`ChainDynamics` kept per chain (one per set of force elements, the most recent).
+DYNAMICS_CACHE = 4
 
 Method = Literal["auto", "newton"]
 
@@ -140,6 +143,8 @@ class ClosedChain:
         self.passive_v = np.array(sorted(set(range(model.nv)) - set(self.actuated_v.tolist())), dtype=int)
         self.passive_joints = [j for j in range(1, model.njoints) if j not in ids and model.nvs[j] > 0]
         self._fd: ConstrainedDynamics | None = None
+        self._dynamics: list[ChainDynamics] = []  # the last few, by the identity of their elements
+        self._tree: BatchedTree | None = None  # batched placements, built at the first dynamics
         self.reference = self._reference(reference)
         self.affine_map = self._cached_affine_map(affine_samples) if affine_samples else None
 
@@ -423,22 +428,14 @@ class ClosedChain:
         are free); ``fext`` and the elements enter as external body forces.
         Pinocchio's ``constraintDynamics`` (proximal, see
         :mod:`rr4rr_pin.chain.closure`) gives the tree accelerations, of which
-        the actuated ones are returned.
+        the actuated ones are returned. It runs :meth:`ChainDynamics.accelerations
+        <rr4rr_pin.chain.dynamics.ChainDynamics.accelerations>`; an integrator
+        calls :meth:`dynamics` once and its ``acceleration`` per step.
         """
         th, single = as_samples(theta, "theta", self.n_actuated)
         thd, taus = self.same_shape(theta_d, "theta_d", th), self.same_shape(tau, "tau", th)
         q, v, _ = (np.atleast_2d(x) for x in self.tree_state(th, thd))
-        if self._fd is None:
-            self._fd = ConstrainedDynamics(LoopClosure(self.model, self.description.loops))
-        forces = self._forces(q, fext, elements)
-        out = np.empty_like(th)
-        for i in range(len(q)):
-            tau_tree = np.zeros(self.model.nv)
-            tau_tree[self.actuated_v] = taus[i]
-            acc = self._fd.acceleration(
-                q[i], v[i], tau_tree, None if forces is None else force_vector(forces[i])
-            )
-            out[i] = acc[self.actuated_v]
+        out = self.dynamics(elements).accelerations(q, v, taus, self.external_forces(fext, len(q)))
         return unbatch(out, single)
 
     def energy(
@@ -452,14 +449,7 @@ class ClosedChain:
         th, single = as_samples(theta, "theta", self.n_actuated)
         thd = self.same_shape(theta_d, "theta_d", th)
         q, v, _ = (np.atleast_2d(x) for x in self.tree_state(th, thd))
-        model, data = self.model, self.data
-        kinetic = np.array(
-            [pin.computeKineticEnergy(model, data, qi, vi) for qi, vi in zip(q, v, strict=True)]
-        )
-        gravity = np.array([pin.computePotentialEnergy(model, data, qi) for qi in q])
-        elastic = np.zeros(len(q))
-        for element in elements:
-            elastic = elastic + element.potential(model, data, q)
+        kinetic, gravity, elastic = self.dynamics(elements).energies(q, v)
         out = {
             "kinetic": kinetic,
             "gravity": gravity,
@@ -467,6 +457,26 @@ class ClosedChain:
             "total": kinetic + gravity + elastic,
         }
         return {k: (float(x[0]) if single else x) for k, x in out.items()}  # type: ignore[misc]
+
+    def dynamics(self, elements: Sequence[ForceElement] = ()) -> ChainDynamics:
+        """The chain's forward dynamics and energies under ``elements``, bound once.
+
+        The last :data:`DYNAMICS_CACHE` are kept, found again by the identity of
+        their elements (which they hold, so an id is never reused while cached).
+        """
+        elements = tuple(elements)
+        for i, cached in enumerate(self._dynamics):
+            if len(cached.elements) == len(elements) and all(
+                a is b for a, b in zip(cached.elements, elements, strict=True)
+            ):
+                self._dynamics.append(self._dynamics.pop(i))
+                return cached
+        if self._fd is None or self._tree is None:
+            self._fd = ConstrainedDynamics(LoopClosure(self.model, self.description.loops))
+            self._tree = BatchedTree(self.model)
+        found = ChainDynamics(self, self._fd, self._tree, elements)
+        self._dynamics = [*self._dynamics[-(DYNAMICS_CACHE - 1) :], found]
+        return found
 
     # ------------------------------------------------------------------ internals
     def _forces(
