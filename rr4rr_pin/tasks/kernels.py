@@ -131,7 +131,9 @@ class CrankColumns:
     candidates from one pass over the samples.
 
     Args:
-        t, tau3_wb, theta_d3: as :func:`crank_columns`.
+        t: sample times [s], (N,), as :func:`crank_columns`.
+        tau3_wb: crank torque without balancing [N m], (N,).
+        theta_d3: crank velocity [rad/s], (N,).
         source: the object the task's torques came from (held, so that its identity stays unique).
     """
 
