@@ -78,6 +78,15 @@ class Attachment:
         t = as_angles(theta3)
         return np.sqrt(self.A + self.B * np.cos(t) + self.C * np.sin(t))
 
+    def basis_of(self, c3: np.ndarray, s3: np.ndarray) -> np.ndarray:
+        """The LS moment basis ``[u / 2, -u / (2 d)]`` from ``cos, sin`` of theta3, (N, 2) (Eq. 37).
+
+        ``u = C c3 - B s3``, ``d = sqrt(A + B c3 + C s3)``: :meth:`LinearSpring.moment_basis` for a
+        caller that holds the cosines and sines of its angles (the designer, for many attachments).
+        """
+        u = self.C * c3 - self.B * s3
+        return np.column_stack((0.5 * u, -0.5 * u / np.sqrt(self.A + self.B * c3 + self.C * s3)))
+
     def scaled(self, horizontal: float, vertical: float) -> Attachment:
         """Re-anchored by scaling: x by ``horizontal``, z by ``vertical`` [-] (e.g. l3'/l3, l2'/l2)."""
         check_finite(horizontal=horizontal, vertical=vertical)
@@ -290,8 +299,7 @@ class LinearSpring(Balancing):
     def moment_basis(self, params: RobotParams, theta3: ArrayLike) -> np.ndarray:
         """``[u / 2, -u / (2 d)]`` with ``u = C c3 - B s3``, ``d = S2S4``, (N, 2)."""
         t = np.ravel(as_angles(theta3))
-        u = self.C * np.cos(t) - self.B * np.sin(t)
-        return np.column_stack((0.5 * u, -0.5 * u / self.length(t)))
+        return self.attachment.basis_of(np.cos(t), np.sin(t))
 
     def moment_coefficients(self, params: RobotParams) -> np.ndarray:
         """``[k_ls, k_ls l_und]``."""

@@ -36,6 +36,7 @@ from ..balancing.linear import PAPER_ATTACHMENT, LinearSpring
 from ..errors import ParameterError
 from ..robot.model import Robot
 from ..robot.params import RobotParams
+from .kernels import LSTerms, compiled_qp
 from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, mean_T_vert
 from .objectives import MixEvaluator, Objective, objective
 from .packaging import (
@@ -47,7 +48,7 @@ from .packaging import (
     length_range,
 )
 from .result import SpringDesign
-from .search import combine, quadratic, square_integral
+from .search import square_integral
 
 #: Sobol starts of the outer search (besides the paper's attachment and the box centre).
 STARTS = 8
@@ -102,6 +103,25 @@ def qp_2d(G: np.ndarray, h: np.ndarray, M: np.ndarray, r: np.ndarray) -> np.ndar
     return best
 
 
+def solve_qp(
+    G: np.ndarray, h: np.ndarray, M: np.ndarray, r: np.ndarray, use_numba: bool | None = None
+) -> np.ndarray | None:
+    """:func:`qp_2d`, compiled when numba is there (the same enumeration, equal to 1e-12 in a test).
+
+    A non-finite ``G`` or ``h`` goes to :func:`qp_2d` itself, which then behaves as it always does.
+    """
+    compiled = compiled_qp(use_numba)
+    if compiled is None or not (np.isfinite(G).all() and np.isfinite(h).all()):
+        return qp_2d(G, h, M, r)
+    found, c = compiled(
+        np.ascontiguousarray(G, dtype=float),
+        np.ascontiguousarray(h, dtype=float),
+        np.ascontiguousarray(M, dtype=float),
+        np.ascontiguousarray(r, dtype=float),
+    )
+    return np.asarray(c) if found else None
+
+
 def optimize_ls(
     tasks: TaskMix | TaskSpec | Sequence[TaskSpec],
     goal: str | Objective = "ice",
@@ -133,14 +153,14 @@ def optimize_ls(
     bounds = bounds or LSBounds()
     params = dynamics[0].params
     low, span = bounds.low, bounds.high - bounds.low
-    q_ref = square_integral(dynamics)
+    q_ref = square_integral(dynamics)  # also q of every attachment's quadratic
+    terms = LSTerms.of(dynamics)
     count = 0
 
     def inner(a: np.ndarray) -> tuple[np.ndarray | None, float]:
-        bases = ls_bases(dynamics, a)
-        G, h, q = quadratic(dynamics, bases)
-        c = qp_2d(G, h, *spring_rows(a, bounds, params))
-        return c, (math.inf if c is None else float(c @ G @ c + 2 * h @ c + q) / q_ref)
+        G, h = terms.quadratic(a)
+        c = solve_qp(G, h, *spring_rows(a, bounds, params))
+        return c, (math.inf if c is None else float(c @ G @ c + 2 * h @ c + q_ref) / q_ref)
 
     def outer_constraints(z: np.ndarray) -> np.ndarray:
         a = low + span * z
@@ -176,7 +196,7 @@ def optimize_ls(
             a = low + span * z
             c, _ = inner(a)
             if c is not None:
-                outer.append((_true(evaluator, dynamics, a, c), a, c))
+                outer.append((_true(evaluator, terms, a, c), a, c))
         bar.update()
     if not outer:
         bar.close()
@@ -184,7 +204,7 @@ def optimize_ls(
     outer.sort(key=lambda item: item[0])
     results = []
     for value0, a0, c0 in outer[:refined]:
-        x, value, n = _refine(evaluator, dynamics, a0, c0, bounds, params)
+        x, value, n = _refine(evaluator, terms, a0, c0, bounds, params)
         count += n
         if value > value0:
             x, value = np.array([*a0, c0[0], c0[1] / c0[0]]), value0
@@ -203,14 +223,14 @@ def _paper() -> np.ndarray:
     return np.array([a.xS2, a.zS2, a.xS4, a.zS4])
 
 
-def _true(evaluator: MixEvaluator, dynamics: Sequence[TaskDynamics], a: np.ndarray, c: np.ndarray) -> float:
-    """The true objective of attachment ``a`` and coefficients ``c``."""
-    return float(evaluator([combine(b, c) for b in ls_bases(dynamics, a)])[0])
+def _true(evaluator: MixEvaluator, terms: LSTerms, a: np.ndarray, c: np.ndarray) -> float:
+    """The true objective of attachment ``a`` and coefficients ``c`` (:meth:`MixEvaluator.of_basis`)."""
+    return float(evaluator.of_basis(terms.bases(a), c)[0])
 
 
 def _refine(
     evaluator: MixEvaluator,
-    dynamics: Sequence[TaskDynamics],
+    terms: LSTerms,
     a0: np.ndarray,
     c0: np.ndarray,
     bounds: LSBounds,
@@ -219,7 +239,7 @@ def _refine(
     """SLSQP on (attachment, log k_ls, l_und) on the true objective under every constraint."""
     low, span = bounds.low, bounds.high - bounds.low
     k0 = float(c0[0])
-    scale = _true(evaluator, dynamics, a0, c0)
+    scale = _true(evaluator, terms, a0, c0)
 
     def unpack(z: np.ndarray) -> tuple[np.ndarray, float, float]:
         return low + span * z[:4], k0 * math.exp(z[4]), _L_REF * z[5]
@@ -227,7 +247,7 @@ def _refine(
     def f(z: np.ndarray) -> float:
         a, k, l_und = unpack(z)
         try:
-            value = _true(evaluator, dynamics, a, np.array([k, k * l_und])) / scale
+            value = _true(evaluator, terms, a, np.array([k, k * l_und])) / scale
         except ParameterError:
             return 1e6
         return value if math.isfinite(value) else 1e6

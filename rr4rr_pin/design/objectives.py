@@ -23,12 +23,14 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from ..errors import ParameterError
 from ..tasks.metrics import METRICS, metric
 from .mix import TaskDynamics
+from .search import combine
 
 #: Aliases of the objectives' names (case-insensitive) -> metric names.
 ALIASES = {"ice": "ICE", "tau3_max": "tau3_max", "tau3max": "tau3_max"}
@@ -141,6 +143,12 @@ class MixEvaluator:
     def __post_init__(self) -> None:
         zero = [np.zeros((len(d.base.t), 1)) for d in self.dynamics]
         object.__setattr__(self, "_wb", self.mix_metrics(zero))
+        states = {}
+        for name in self.objective.metrics:
+            prepare = metric(name).prepare
+            if prepare is not None:  # what does not depend on the candidates, once per task
+                states[name] = [prepare(d.base.t, d.base.tau, d.base.theta_d) for d in self.dynamics]
+        object.__setattr__(self, "_states", states)
 
     @property
     def weights(self) -> np.ndarray:
@@ -170,6 +178,31 @@ class MixEvaluator:
     def __call__(self, moments: Sequence[np.ndarray]) -> np.ndarray:
         """The objective of K candidates, one (N_i, K) moment array per task -> (K,)."""
         return self.combine(self.mix_metrics(moments))
+
+    def of_basis(self, bases: Sequence[np.ndarray], coefficients: np.ndarray) -> np.ndarray:
+        """The objective of K candidates ``m_i = B_i c``: ``self([combine(b, c) for b in bases])``, (K,).
+
+        Each metric with ``evaluate_moments`` reads its per-task state prepared once (the ICE of
+        J1, J2, J4, which no spring changes) and a compiled kernel (:mod:`rr4rr_pin.tasks.kernels`)
+        that never writes the (N_i, K) moments out; any other metric is evaluated on them. Equal to
+        the written-out evaluation to 1e-12 relative (``tests/test_design_kernels.py``).
+
+        Args:
+            bases: one moment basis per task [N m per coefficient unit], (N_i, m).
+            coefficients: the candidates' coefficients, (m,) or (m, K).
+        """
+        c = np.ascontiguousarray(np.reshape(coefficients, (bases[0].shape[1], -1)), dtype=float)
+        states: dict[str, list[Any]] = self._states  # type: ignore[attr-defined]
+        values = {}
+        for name in self.objective.metrics:
+            moments = metric(name).evaluate_moments
+            if moments is None:
+                pairs = zip(self.dynamics, bases, strict=True)
+                per_task = [metric_values(d, name, combine(b, c)) for d, b in pairs]
+            else:
+                per_task = [moments(s, b, c) for s, b in zip(states[name], bases, strict=True)]
+            values[name] = self.weights @ np.array(per_task)
+        return self.combine(values)
 
     def reference(self, label: str) -> float:
         """The objective without balancing (``"WB"``) or with exact balancing (``"EB"``)."""

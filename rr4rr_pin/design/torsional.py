@@ -36,7 +36,7 @@ from ..robot.model import Robot
 from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, mean_T_vert
 from .objectives import MixEvaluator, Objective, objective
 from .result import SpringDesign
-from .search import combine, least_squares, local_search
+from .search import least_squares, local_search
 
 #: Natural periods [s] bounding the default stiffness box (Eq. 41).
 PERIOD_BOUNDS = (0.2, 5.0)
@@ -128,7 +128,7 @@ def optimize_ts(
         nonlocal count
         c = coefficients(x.reshape(2, -1))
         count += c.shape[1]
-        return evaluator([combine(b, c) for b in bases])
+        return evaluator.of_basis(bases, c)
 
     def f(x: np.ndarray) -> float:
         return float(values(np.asarray(x))[0])

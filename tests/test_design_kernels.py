@@ -1,0 +1,138 @@
+"""The designer's fast paths equal their references: LS terms, compiled QP, objectives from a basis."""
+
+import numpy as np
+import pytest
+
+from rr4rr_pin.balancing.base import stiffness_for_period
+from rr4rr_pin.design import MixEvaluator, TaskMix, TaskSpec, objective
+from rr4rr_pin.design.kernels import LSTerms
+from rr4rr_pin.design.linear import ls_bases, qp_2d, solve_qp, spring_rows
+from rr4rr_pin.design.packaging import LSBounds
+from rr4rr_pin.design.search import combine, quadratic
+from rr4rr_pin.design.torsional import coefficients, ts_bases
+from rr4rr_pin.errors import ParameterError
+from rr4rr_pin.tasks.metrics import METRICS, Metric
+
+# The fast paths sum the same terms as the references in another order (a compiled loop, vectorized
+# reassociation, instead of einsum): rounding only, ~N ulps on sums of ~1e4 samples; 1e-12 relative is ample.
+REL = 1e-12
+PATHS = [False, True]
+BOUNDS = LSBounds()
+
+
+@pytest.fixture(scope="module")
+def dynamics(robot):
+    """Two tasks (a stop, a payload, weights): the concatenation over the mix is exercised."""
+    mix = TaskMix((TaskSpec("S", 0.4, 0.08, 0.5), TaskSpec("R", 0.4, 0.0, 0.0, weight=0.5)), dt=4e-3)
+    return mix.dynamics(robot)
+
+
+def attachments(n, seed=0):
+    """Random attachments in the default box that are attachments (C > 0)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    while len(out) < n:
+        a = BOUNDS.low + (BOUNDS.high - BOUNDS.low) * rng.random(4)
+        if 2.0 * (a[1] * a[2] - a[0] * a[3]) > 0:
+            out.append(a)
+    return out
+
+
+def relative(a, b):
+    return np.abs(np.asarray(a) - np.asarray(b)).max() / np.abs(np.asarray(b)).max()
+
+
+def test_ls_terms_give_the_bases_of_the_device_bit_for_bit(dynamics):
+    terms = LSTerms.of(dynamics)
+    for a in attachments(20):
+        for fast, ref in zip(terms.bases(a), ls_bases(dynamics, a), strict=True):
+            assert np.array_equal(fast, ref)  # the same operations on the same cosines and sines
+
+
+@pytest.mark.parametrize("use_numba", PATHS)
+def test_ls_terms_give_the_quadratic_of_the_reference(dynamics, use_numba):
+    terms = LSTerms.of(dynamics)
+    for a in attachments(40, seed=1):
+        G_ref, h_ref, _ = quadratic(dynamics, ls_bases(dynamics, a))
+        G, h = terms.quadratic(a, use_numba=use_numba)
+        assert relative(G, G_ref) < REL and relative(h, h_ref) < REL
+
+
+@pytest.mark.parametrize("use_numba", PATHS)
+def test_ls_terms_refuse_what_is_no_attachment(dynamics, use_numba):
+    with pytest.raises(ParameterError, match="C = 2"):
+        LSTerms.of(dynamics).quadratic(np.array([0.1, 0.05, 0.05, 0.08]), use_numba=use_numba)
+
+
+@pytest.mark.parametrize("use_numba", PATHS)
+def test_the_compiled_qp_is_the_active_set_enumeration(robot, dynamics, use_numba):
+    """Same minimum of the inner QP at random attachments, and the same verdict when none is feasible."""
+    q = quadratic(dynamics, ls_bases(dynamics, attachments(1)[0]))[2]
+    found = 0
+    for a in attachments(60, seed=2):
+        G, h, _ = quadratic(dynamics, ls_bases(dynamics, a))
+        M, r = spring_rows(a, BOUNDS, robot.params)
+        ref, fast = qp_2d(G, h, M, r), solve_qp(G, h, M, r, use_numba=use_numba)
+        assert (ref is None) == (fast is None)
+        if ref is not None:
+            found += 1
+            value_ref, value = ref @ G @ ref + 2 * h @ ref + q, fast @ G @ fast + 2 * h @ fast + q
+            # Cramer's rule vs LAPACK on the vertices, and a quadratic that is flat at its minimum
+            assert abs(value - value_ref) / value_ref < REL
+            assert np.all(M @ fast - r >= -1e-9 * (1 + np.abs(r)))  # qp_2d's own feasibility tolerance
+    assert found > 20  # most random attachments admit a spring
+    infeasible = np.array([[1.0, 0.0], [-1.0, 0.0]]), np.array([1.0, 1.0])  # c1 >= 1 and c1 <= -1
+    assert qp_2d(np.eye(2), np.zeros(2), *infeasible) is None
+    assert solve_qp(np.eye(2), np.zeros(2), *infeasible, use_numba=use_numba) is None
+
+
+def test_a_non_finite_quadratic_goes_to_the_reference():
+    G = np.full((2, 2), np.nan)
+    M, r = np.array([[1.0, 0.0]]), np.array([0.0])
+    with pytest.raises(np.linalg.LinAlgError):
+        qp_2d(G, np.zeros(2), M, r)
+    with pytest.raises(np.linalg.LinAlgError):
+        solve_qp(G, np.zeros(2), M, r)
+
+
+@pytest.fixture
+def rms_metric():
+    """A metric without ``evaluate_moments``: the written-out path of ``of_basis``."""
+
+    def rms(t, tau, theta_d, tau3):
+        return np.sqrt(np.trapezoid(tau3**2, t, axis=0) / (t[-1] - t[0]))
+
+    METRICS["tau3_rms_kernels"] = Metric("tau3_rms_kernels", "N m", "rms tau3", rms)
+    yield "tau3_rms_kernels"
+    del METRICS["tau3_rms_kernels"]
+
+
+@pytest.mark.parametrize("numba", ["1", "0"])
+@pytest.mark.parametrize("goal", ["ice", "tau3_max", "0.6*ice+0.4*tau3_max"])
+def test_objective_of_a_basis_equals_the_written_out_moments(dynamics, monkeypatch, numba, goal):
+    """Random attachments and springs (LS), random periods and preloads (TS): of_basis == __call__."""
+    monkeypatch.setenv("RR4RR_NUMBA", numba)
+    ev = MixEvaluator(dynamics, objective(goal))
+    rng = np.random.default_rng(3)
+    terms = LSTerms.of(dynamics)
+    for a in attachments(5, seed=4):
+        c = np.vstack(
+            (rng.uniform(10.0, 4000.0, 7), rng.uniform(10.0, 4000.0, 7) * rng.uniform(0.02, 0.4, 7))
+        )
+        bases = terms.bases(a)
+        assert relative(ev.of_basis(bases, c), ev([combine(b, c) for b in bases])) < REL
+        assert relative(ev.of_basis(bases, c[:, 0]), ev([combine(b, c[:, :1]) for b in bases])) < REL
+    periods = rng.uniform(0.2, 5.0, 30)
+    x = np.vstack(
+        ([stiffness_for_period(d.params, p) for d, p in zip(dynamics * 15, periods)], rng.uniform(-6, 6, 30))
+    )
+    c = coefficients(x)
+    bases = ts_bases(dynamics)
+    assert relative(ev.of_basis(bases, c), ev([combine(b, c) for b in bases])) < REL
+
+
+def test_objective_of_a_basis_for_a_metric_without_kernel(dynamics, rms_metric):
+    ev = MixEvaluator(dynamics, objective(f"ice+{rms_metric}"))
+    c = coefficients(np.array([[120.0, 40.0, 300.0], [0.3, -1.0, 2.0]]))
+    bases = ts_bases(dynamics)
+    assert relative(ev.of_basis(bases, c), ev([combine(b, c) for b in bases])) < REL
