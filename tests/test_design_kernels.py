@@ -136,3 +136,18 @@ def test_objective_of_a_basis_for_a_metric_without_kernel(dynamics, rms_metric):
     c = coefficients(np.array([[120.0, 40.0, 300.0], [0.3, -1.0, 2.0]]))
     bases = ts_bases(dynamics)
     assert relative(ev.of_basis(bases, c), ev([combine(b, c) for b in bases])) < REL
+
+
+def test_a_design_does_not_depend_on_the_callers_blas_threads(robot):
+    """The searches run BLAS on one thread: the same design under any thread setting of the caller."""
+    from threadpoolctl import threadpool_limits
+
+    from rr4rr_pin.design import optimize_ls
+
+    mix = TaskMix((TaskSpec("S", 0.4, 0.0, 0.5),), dt=4e-3)
+    mix.dynamics(robot)
+    designs = []
+    for threads in (1, 2):
+        with threadpool_limits(threads, user_api="blas"):
+            designs.append(optimize_ls(mix, "ice", robot=robot, starts=0, refined=1))
+    assert designs[0].parameters == designs[1].parameters and designs[0].value == designs[1].value

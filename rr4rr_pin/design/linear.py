@@ -48,7 +48,7 @@ from .packaging import (
     length_range,
 )
 from .result import SpringDesign
-from .search import square_integral
+from .search import one_blas_thread, square_integral
 
 #: Sobol starts of the outer search (besides the paper's attachment and the box centre).
 STARTS = 8
@@ -122,6 +122,7 @@ def solve_qp(
     return np.asarray(c) if found else None
 
 
+@one_blas_thread
 def optimize_ls(
     tasks: TaskMix | TaskSpec | Sequence[TaskSpec],
     goal: str | Objective = "ice",

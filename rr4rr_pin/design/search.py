@@ -15,11 +15,33 @@ minimum is one 2 x 2 solve: the convex start of every optimizer.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from functools import wraps
+from typing import Any, TypeVar
 
 import numpy as np
 from scipy.optimize import minimize
+from threadpoolctl import threadpool_limits
 
 from .mix import TaskDynamics
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def one_blas_thread(search: F) -> F:
+    """Run ``search`` with BLAS on one thread (a decorator of the optimizers).
+
+    The optimizers' own linear algebra is tiny (SLSQP, L-BFGS-B on 2 to 6 variables): threaded by
+    OpenBLAS while other processes hold the cores it runs several times slower
+    (``benchmarks/bench_design.py``), and the path of a search would depend on the caller's BLAS
+    threads (rounding); on one thread it is the same on any machine setting.
+    """
+
+    @wraps(search)
+    def run(*args: Any, **kwargs: Any) -> Any:
+        with threadpool_limits(1, user_api="blas"):
+            return search(*args, **kwargs)
+
+    return run  # type: ignore[return-value]
 
 
 def trapezoid_weights(t: np.ndarray) -> np.ndarray:

@@ -36,7 +36,7 @@ from ..robot.model import Robot
 from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, mean_T_vert
 from .objectives import MixEvaluator, Objective, objective
 from .result import SpringDesign
-from .search import least_squares, local_search
+from .search import least_squares, local_search, one_blas_thread
 
 #: Natural periods [s] bounding the default stiffness box (Eq. 41).
 PERIOD_BOUNDS = (0.2, 5.0)
@@ -96,6 +96,7 @@ def coefficients(x: np.ndarray) -> np.ndarray:
     return np.array([x[0], -x[0] * x[1]])
 
 
+@one_blas_thread
 def optimize_ts(
     tasks: TaskMix | TaskSpec | Sequence[TaskSpec],
     goal: str | Objective = "ice",
