@@ -19,6 +19,7 @@ shortest and longest lengths over the stroke,
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
@@ -100,12 +101,22 @@ def length_range(a: np.ndarray, theta3_range: tuple[float, float]) -> tuple[floa
     :math:`d^2 = A + B c_3 + C s_3 = A + R\cos(\theta_3 - \varphi)`, :math:`R = \sqrt{B^2 + C^2}`,
     :math:`\varphi = \mathrm{atan2}(C, B)`: the extremes are at the ends of the stroke or at
     :math:`\varphi + k\pi` inside it.
+
+    The searches ask for the same attachment several times (its constraints, its spring's rows):
+    the last results are remembered, keyed by the exact coordinates (the same bits out).
     """
-    xs2, zs2, xs4, zs4 = a
+    lo, hi = theta3_range
+    return _length_range(*(float(v) for v in a), float(lo), float(hi))
+
+
+@functools.lru_cache(maxsize=256)
+def _length_range(
+    xs2: float, zs2: float, xs4: float, zs4: float, lo: float, hi: float
+) -> tuple[float, float]:
+    """:func:`length_range` of exact coordinates [m] and stroke [rad]."""
     A = xs2**2 + zs2**2 + xs4**2 + zs4**2
     B = -2.0 * (xs2 * xs4 + zs2 * zs4)
     C = 2.0 * (zs2 * xs4 - xs2 * zs4)
-    lo, hi = theta3_range
     phi = math.atan2(C, B)
     candidates = [lo, hi]
     for k in range(-3, 4):
