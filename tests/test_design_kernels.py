@@ -6,9 +6,15 @@ import pytest
 from rr4rr_pin.balancing.base import stiffness_for_period
 from rr4rr_pin.design import MixEvaluator, TaskMix, TaskSpec, objective
 from rr4rr_pin.design.kernels import LSTerms
-from rr4rr_pin.design.linear import ls_bases, qp_2d, solve_qp, spring_rows
-from rr4rr_pin.design.packaging import LSBounds
-from rr4rr_pin.design.search import combine, quadratic
+from rr4rr_pin.design.linear import inner_gradient, ls_bases, qp_2d, solve_qp, spring_rows
+from rr4rr_pin.design.packaging import (
+    LSBounds,
+    attachment_constraints,
+    attachment_constraints_jacobian,
+    length_range,
+    length_range_gradient,
+)
+from rr4rr_pin.design.search import combine, quadratic, square_integral
 from rr4rr_pin.design.torsional import coefficients, ts_bases
 from rr4rr_pin.errors import ParameterError
 from rr4rr_pin.tasks.metrics import METRICS, Metric
@@ -151,3 +157,69 @@ def test_a_design_does_not_depend_on_the_callers_blas_threads(robot):
         with threadpool_limits(threads, user_api="blas"):
             designs.append(optimize_ls(mix, "ice", robot=robot, starts=0, refined=1))
     assert designs[0].parameters == designs[1].parameters and designs[0].value == designs[1].value
+
+
+# Central differences with a step of 1e-6 m: truncation ~(1e-6 / 0.1 m)^2 = 1e-10 relative, rounding
+# ~eps |f| / step ~ 1e-10 of the scale; 1e-6 of the largest component leaves a margin of 1e4.
+STEP, FD_REL = 1e-6, 1e-6
+
+
+def central(f, a):
+    return np.array([(f(a + STEP * e) - f(a - STEP * e)) / (2 * STEP) for e in np.eye(4)]).T
+
+
+@pytest.mark.parametrize("use_numba", PATHS)
+def test_the_gradient_at_fixed_coefficients_is_the_derivative_of_the_quadratic(dynamics, use_numba):
+    terms = LSTerms.of(dynamics)
+    q = square_integral(dynamics)
+    c = np.array([2000.0, 2000.0 * 0.15])
+
+    def value(x):
+        G, h = terms.quadratic(x, use_numba=False)
+        return c @ G @ c + 2 * h @ c + q
+
+    for a in attachments(10, seed=5):
+        g = terms.gradient(a, c, use_numba=use_numba)
+        assert relative(g, central(value, a)) < FD_REL
+        assert relative(g, terms.gradient(a, c, use_numba=False)) < REL  # compiled vs numpy: sums only
+
+
+def test_the_gradient_of_the_inner_minimum_is_its_derivative(robot, dynamics):
+    """Envelope theorem with the multipliers of the active rows, at attachments of every active set."""
+    terms = LSTerms.of(dynamics)
+    q = square_integral(dynamics)
+
+    def solve(x):
+        G, h = terms.quadratic(x)
+        M, r = spring_rows(x, BOUNDS, robot.params)
+        c = solve_qp(G, h, M, r)
+        return c, G, h, M, r
+
+    def minimum(x):
+        c, G, h, _, _ = solve(x)
+        return c @ G @ c + 2 * h @ c + q
+
+    seen = set()
+    for a in attachments(40, seed=6):
+        c, G, h, M, r = solve(a)
+        if c is None:
+            continue
+        active = tuple(np.nonzero(M @ c - r <= 1e-9 * (1 + np.abs(r)))[0])
+        moved = [solve(a + STEP * e) for e in (*np.eye(4), *-np.eye(4))]
+        if any(m[0] is None or tuple(np.nonzero(m[3] @ m[0] - m[4] <= 1e-7)[0]) != active for m in moved):
+            continue  # the active set changes within the step: no derivative to compare
+        seen.add(active)
+        g = inner_gradient(terms, a, c, G, h, BOUNDS, robot.params)
+        fd = central(minimum, a)
+        assert relative(g, fd) < FD_REL
+    assert len(seen) >= 2  # one active row and a vertex at least
+
+
+def test_the_jacobians_of_the_attachment_constraints(robot):
+    params = robot.params
+    for a in attachments(30, seed=7):
+        jac = attachment_constraints_jacobian(a, BOUNDS, params)
+        fd = central(lambda x: np.array(list(attachment_constraints(x, BOUNDS, params).values())), a)
+        assert np.abs(jac - fd).max() < FD_REL * np.abs(fd).max()
+        lengths = central(lambda x: np.array(length_range(x, params.theta3_range)), a)
+        assert np.abs(np.array(length_range_gradient(a, params.theta3_range)) - lengths).max() < FD_REL

@@ -41,6 +41,42 @@ def ls_quadratic(
     return G, h
 
 
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=_SUMS)
+def ls_gradient(
+    A: float,
+    B: float,
+    C: float,
+    dA: np.ndarray,
+    dB: np.ndarray,
+    dC: np.ndarray,
+    c3: np.ndarray,
+    s3: np.ndarray,
+    w: np.ndarray,
+    tau3: np.ndarray,
+    c1: float,
+    c2: float,
+) -> np.ndarray:  # pragma: no cover - compiled; tested through LSTerms.gradient
+    """d/da of ``sum w (tau3 + b . c)^2`` at fixed ``c``, (4,): the sums of :meth:`LSTerms.gradient`."""
+    s_uc = s_us = s_d0 = s_dc = s_ds = 0.0
+    for i in range(len(c3)):
+        ci, si = c3[i], s3[i]
+        u = C * ci - B * si
+        d = np.sqrt(A + B * ci + C * si)
+        slope = c1 - c2 / d
+        res = w[i] * (tau3[i] + 0.5 * u * slope)
+        k = res * slope
+        s_uc += k * ci
+        s_us += k * si
+        e = res * u * c2 / (d * d * d)
+        s_d0 += e
+        s_dc += e * ci
+        s_ds += e * si
+    out = np.empty(4)
+    for j in range(4):
+        out[j] = (dC[j] * s_uc - dB[j] * s_us) + 0.5 * (dA[j] * s_d0 + dB[j] * s_dc + dC[j] * s_ds)
+    return out
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def _value(G: np.ndarray, h: np.ndarray, c0: float, c1: float) -> float:  # pragma: no cover - compiled
     """``c^T G c + 2 h^T c``."""
@@ -100,4 +136,4 @@ def qp_2d(
     return found, best
 
 
-KERNELS = {"ls_quadratic": ls_quadratic, "qp_2d": qp_2d}
+KERNELS = {"ls_quadratic": ls_quadratic, "ls_gradient": ls_gradient, "qp_2d": qp_2d}

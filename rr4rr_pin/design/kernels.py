@@ -29,7 +29,7 @@ import numpy as np
 from ..balancing.base import as_angles
 from ..jit import kernel
 from .mix import TaskDynamics
-from .packaging import attachment_of
+from .packaging import abc_gradient, attachment_of
 from .search import quadratic, trapezoid_weights
 
 _MODULE = "rr4rr_pin.design._compiled"
@@ -98,6 +98,38 @@ class LSTerms:
         att = attachment_of(a)
         G, h = compiled(att.A, att.B, att.C, self.c3, self.s3, self.weights, self.tau3)
         return np.asarray(G), np.asarray(h)
+
+    def gradient(self, a: np.ndarray, c: np.ndarray, use_numba: bool | None = None) -> np.ndarray:
+        r"""The derivative of the integral of tau3^2 over the mix at fixed ``c`` w.r.t. ``a``, (4,).
+
+        With the moment :math:`m = B c = \tfrac12 u (c_1 - c_2 / d)` of every sample,
+
+        .. math::
+
+            \frac{\partial}{\partial a_j} \sum_n w_n (\tau_n + m_n)^2
+            = 2 \sum_n w_n (\tau_n + m_n) \Big(\tfrac12 (c_1 - \tfrac{c_2}{d})\, u_{,j}
+            + \tfrac{u c_2}{2 d^2}\, d_{,j}\Big),
+
+        :math:`u_{,j} = C_{,j} c_3 - B_{,j} s_3`, :math:`d_{,j} = (A_{,j} + B_{,j} c_3 + C_{,j} s_3) / (2 d)`
+        [N^2 m s]. The numpy path is the reference (tested against finite differences).
+
+        Raises:
+            ParameterError: ``a`` is no attachment (``C <= 0``).
+        """
+        att = attachment_of(a)
+        dA, dB, dC = abc_gradient(a)
+        c1, c2 = float(c[0]), float(c[1])
+        compiled = kernel(_MODULE, "ls_gradient", use_numba)
+        if compiled is not None:
+            args = (self.c3, self.s3, self.weights, self.tau3, c1, c2)
+            return np.asarray(compiled(att.A, att.B, att.C, dA, dB, dC, *args))
+        u = att.C * self.c3 - att.B * self.s3
+        d = np.sqrt(att.A + att.B * self.c3 + att.C * self.s3)
+        residual = self.weights * (self.tau3 + 0.5 * u * (c1 - c2 / d))
+        du = dC[:, None] * self.c3 - dB[:, None] * self.s3
+        dd = (dA[:, None] + dB[:, None] * self.c3 + dC[:, None] * self.s3) / (2.0 * d)
+        dm = 0.5 * (c1 - c2 / d) * du + 0.5 * u * c2 / d**2 * dd
+        return np.asarray(2.0 * np.einsum("jn,n->j", dm, residual))
 
 
 def compiled_qp(use_numba: bool | None = None) -> Callable[..., Any] | None:

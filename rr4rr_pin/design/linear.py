@@ -44,8 +44,10 @@ from .packaging import (
     LSBounds,
     all_constraints,
     attachment_constraints,
+    attachment_constraints_jacobian,
     attachment_of,
     length_range,
+    length_range_gradient,
 )
 from .result import SpringDesign
 from .search import one_blas_thread, square_integral
@@ -74,6 +76,53 @@ def spring_rows(a: np.ndarray, bounds: LSBounds, params: RobotParams) -> tuple[n
     )
     r = np.array([bounds.k_ls[0], -bounds.k_ls[1], 0.0, 0.0, -bounds.max_force, 0.0])
     return M, r
+
+
+def spring_rows_gradient(a: np.ndarray, c: np.ndarray, params: RobotParams) -> np.ndarray:
+    """The derivative of ``M(a) c`` (:func:`spring_rows`) w.r.t. the attachment at fixed ``c``, (6, 4).
+
+    Only the rows of the extreme lengths move with ``a``; the derivative of an extreme length is that
+    of ``d`` at its extreme angle (an end of the stroke, or a stationary point of ``d``),
+    ``(A' + B' c3 + C' s3) / (2 d)``.
+    """
+    dd_min, dd_max = length_range_gradient(a, params.theta3_range)
+    out = np.zeros((6, 4))
+    out[3] = c[0] * dd_min
+    out[4] = -c[0] * dd_max
+    out[5] = -c[0] * dd_max
+    return out
+
+
+def inner_gradient(
+    terms: LSTerms,
+    a: np.ndarray,
+    c: np.ndarray,
+    G: np.ndarray,
+    h: np.ndarray,
+    bounds: LSBounds,
+    params: RobotParams,
+) -> np.ndarray:
+    r"""The derivative of the inner minimum w.r.t. the attachment [N^2 m^2 s / m], (4,).
+
+    :math:`Q^*(a) = \min_c Q(c; a)` subject to :math:`M(a) c \ge r`. At the minimum :math:`c^*` with the
+    multipliers :math:`\lambda \ge 0` of the active rows, :math:`2 (G c^* + h) = M_{act}^T \lambda`,
+    the envelope theorem gives
+
+    .. math::
+
+        \frac{dQ^*}{da} = \frac{\partial Q}{\partial a}\Big|_{c^*}
+        - \sum_{k \in act} \lambda_k \frac{\partial (M_k c^*)}{\partial a}
+
+    (:meth:`~rr4rr_pin.design.kernels.LSTerms.gradient`, :func:`spring_rows_gradient`); exact where the
+    active set is locally constant (``tests/test_design_kernels.py`` checks it against finite differences).
+    """
+    grad = terms.gradient(a, c)
+    M, r = spring_rows(a, bounds, params)
+    active = np.nonzero(M @ c - r <= 1e-9 * (1.0 + np.abs(r)))[0]  # qp_2d's feasibility tolerance
+    if active.size:
+        multipliers = np.linalg.lstsq(M[active].T, 2.0 * (G @ c + h), rcond=None)[0]
+        grad = grad - multipliers @ spring_rows_gradient(a, c, params)[active]
+    return np.asarray(grad)
 
 
 def qp_2d(G: np.ndarray, h: np.ndarray, M: np.ndarray, r: np.ndarray) -> np.ndarray | None:
@@ -171,6 +220,13 @@ def optimize_ls(
         extra = [d_min - bounds.l_und_min, bounds.max_force - bounds.k_ls[0] * (d_max - d_min), stretch]
         return np.array([*slack.values(), *extra])
 
+    def outer_jacobian(z: np.ndarray) -> np.ndarray:
+        """The derivatives of :func:`outer_constraints` w.r.t. ``z``, (12, 4)."""
+        a = low + span * z
+        dd_min, dd_max = length_range_gradient(a, params.theta3_range)
+        extra = [dd_min, -bounds.k_ls[0] * (dd_max - dd_min), (1.0 + bounds.max_stretch) * dd_min - dd_max]
+        return np.vstack((attachment_constraints_jacobian(a, bounds, params), extra)) * span
+
     def phi(z: np.ndarray) -> float:
         try:
             value = inner(low + span * z)[1]
@@ -178,17 +234,33 @@ def optimize_ls(
             return 1e6
         return value if math.isfinite(value) else 1e6
 
+    zero = np.zeros(4)
+
+    def phi_and_gradient(z: np.ndarray) -> tuple[float, np.ndarray]:
+        """``phi`` and its exact derivative (:func:`inner_gradient`); 0 where phi is the 1e6 penalty."""
+        a = low + span * z
+        try:
+            G, h = terms.quadratic(a)
+            c = solve_qp(G, h, *spring_rows(a, bounds, params))
+        except ParameterError:
+            return 1e6, zero
+        value = math.inf if c is None else float(c @ G @ c + 2 * h @ c + q_ref) / q_ref
+        if c is None or not math.isfinite(value):
+            return 1e6, zero
+        return value, span * inner_gradient(terms, a, c, G, h, bounds, params) / q_ref
+
     sobol = qmc.Sobol(4, scramble=True, seed=0).random(max(starts, 1))[:starts]
     points = [np.clip((_paper() - low) / span, 0, 1), np.full(4, 0.5), *sobol]
     bar = _bar(len(points) + refined, progress)
     outer = []
     for z0 in points:
         res = minimize(
-            phi,
+            phi_and_gradient,
             z0,
+            jac=True,
             method="SLSQP",
             bounds=[(0.0, 1.0)] * 4,
-            constraints=[{"type": "ineq", "fun": outer_constraints}],
+            constraints=[{"type": "ineq", "fun": outer_constraints, "jac": outer_jacobian}],
             options={"ftol": 1e-10, "maxiter": 200},
         )
         count += int(res.nfev)

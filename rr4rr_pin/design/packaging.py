@@ -105,6 +105,11 @@ def length_range(a: np.ndarray, theta3_range: tuple[float, float]) -> tuple[floa
     The searches ask for the same attachment several times (its constraints, its spring's rows):
     the last results are remembered, keyed by the exact coordinates (the same bits out).
     """
+    d_min, d_max, _, _ = _extremes(a, theta3_range)
+    return d_min, d_max
+
+
+def _extremes(a: np.ndarray, theta3_range: tuple[float, float]) -> tuple[float, float, float, float]:
     lo, hi = theta3_range
     return _length_range(*(float(v) for v in a), float(lo), float(hi))
 
@@ -112,8 +117,8 @@ def length_range(a: np.ndarray, theta3_range: tuple[float, float]) -> tuple[floa
 @functools.lru_cache(maxsize=256)
 def _length_range(
     xs2: float, zs2: float, xs4: float, zs4: float, lo: float, hi: float
-) -> tuple[float, float]:
-    """:func:`length_range` of exact coordinates [m] and stroke [rad]."""
+) -> tuple[float, float, float, float]:
+    """``(d_min, d_max, theta3 at d_min, theta3 at d_max)`` of exact coordinates [m] and stroke [rad]."""
     A = xs2**2 + zs2**2 + xs4**2 + zs4**2
     B = -2.0 * (xs2 * xs4 + zs2 * zs4)
     C = 2.0 * (zs2 * xs4 - xs2 * zs4)
@@ -125,7 +130,33 @@ def _length_range(
             candidates.append(t)
     angles = np.array(candidates)
     d2 = A + B * np.cos(angles) + C * np.sin(angles)
-    return float(math.sqrt(max(d2.min(), 0.0))), float(math.sqrt(d2.max()))
+    i_min, i_max = int(np.argmin(d2)), int(np.argmax(d2))
+    shortest, longest = float(math.sqrt(max(d2[i_min], 0.0))), float(math.sqrt(d2[i_max]))
+    return shortest, longest, float(angles[i_min]), float(angles[i_max])
+
+
+def abc_gradient(a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The derivatives of ``A, B, C`` (Eq. 26) with respect to ``(xS2, zS2, xS4, zS4)`` [m], three (4,)."""
+    xs2, zs2, xs4, zs4 = (float(v) for v in a)
+    return (
+        2.0 * np.array([xs2, zs2, xs4, zs4]),
+        -2.0 * np.array([xs4, zs4, xs2, zs2]),
+        2.0 * np.array([-zs4, xs4, zs2, -xs2]),
+    )
+
+
+def length_range_gradient(a: np.ndarray, theta3_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """The derivatives of the shortest and longest length of :func:`length_range` w.r.t. ``a`` [-], two (4,).
+
+    An extreme is at an end of the stroke or at a stationary point of ``d``: either way its derivative
+    is that of ``d`` at the extreme's angle, ``(A' + B' c3 + C' s3) / (2 d)``.
+    """
+    dA, dB, dC = abc_gradient(a)
+    d_min, d_max, at_min, at_max = _extremes(a, theta3_range)
+    return (
+        (dA + dB * math.cos(at_min) + dC * math.sin(at_min)) / (2.0 * d_min),
+        (dA + dB * math.cos(at_max) + dC * math.sin(at_max)) / (2.0 * d_max),
+    )
 
 
 def attachment_constraints(a: np.ndarray, bounds: LSBounds, params: RobotParams) -> dict[str, float]:
@@ -144,6 +175,24 @@ def attachment_constraints(a: np.ndarray, bounds: LSBounds, params: RobotParams)
         "longest length": bounds.length[1] - d_max,
         "C > 0 (lifts the arm)": 2.0 * (zs2 * xs4 - xs2 * zs4) - bounds.min_C,
     }
+
+
+def attachment_constraints_jacobian(a: np.ndarray, bounds: LSBounds, params: RobotParams) -> np.ndarray:
+    """The derivatives of :func:`attachment_constraints` (in its order) w.r.t. ``a`` [-, m], (9, 4)."""
+    xs2, zs2, xs4, zs4 = (float(v) for v in a)
+    dd_min, dd_max = length_range_gradient(a, params.theta3_range)
+    _, _, dC = abc_gradient(a)
+    rows = np.zeros((9, 4))
+    rows[0, :2] = np.array([xs2, zs2]) / math.hypot(xs2, zs2)
+    rows[1, :2] = np.array([xs2, zs2 - params.l2]) / math.hypot(xs2, zs2 - params.l2)
+    rows[2, 2:] = np.array([xs4, zs4]) / math.hypot(xs4, zs4)
+    rows[3, 2:] = np.array([xs4 - params.l3, zs4]) / math.hypot(params.l3 - xs4, zs4)
+    rows[4, 2] = -1.0
+    rows[5, 1] = 1.0
+    rows[6] = dd_min
+    rows[7] = -dd_max
+    rows[8] = dC
+    return rows
 
 
 def spring_constraints(
