@@ -10,9 +10,10 @@ with the load of the machine):
   state prepared once, compiled ICE kernel), for one candidate and for the TS grid;
 * the LS inner step at one attachment: ``ls_bases`` + ``quadratic`` + ``qp_2d`` vs
   ``LSTerms.quadratic`` + ``solve_qp`` (trigonometry once per mix, compiled G, h and QP);
-* whole designs with the numpy reference paths (``RR4RR_NUMBA=0``: the arithmetic of the
-  designer before the fast paths, bit for bit) vs the compiled ones, and the LS design with BLAS
-  threaded by OpenBLAS vs on one thread;
+* the gradient of the inner minimum for the outer SLSQP: scipy's finite differences (what the
+  search used before, 5 inner steps) vs the exact one (:func:`inner_gradient`);
+* whole designs with the numpy paths (``RR4RR_NUMBA=0``) vs the compiled ones, and the LS design
+  with BLAS threaded by OpenBLAS vs on one thread;
 * the report study ``springs_beyond_study`` (12 scenarios, a TS and an LS design each), serial.
 
 Run: python benchmarks/bench_design.py
@@ -26,11 +27,12 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
+from scipy.optimize._numdiff import approx_derivative
 
 from rr4rr_pin import Robot
 from rr4rr_pin.design import MixEvaluator, TaskMix, TaskSpec, objective, optimize_ls, optimize_ts
 from rr4rr_pin.design.kernels import LSTerms
-from rr4rr_pin.design.linear import ls_bases, qp_2d, solve_qp, spring_rows
+from rr4rr_pin.design.linear import inner_gradient, ls_bases, qp_2d, solve_qp, spring_rows
 from rr4rr_pin.design.packaging import LSBounds
 from rr4rr_pin.design.search import combine, quadratic
 from rr4rr_pin.design.torsional import GRID, coefficients, ts_bases
@@ -116,6 +118,25 @@ def main() -> None:
         t_new,
         f"rel. diff {_rel(v_new, v_ref):.1e}",
     )
+
+    def minimum(x: np.ndarray) -> float:
+        G, h = terms.quadratic(x)
+        y = solve_qp(G, h, *spring_rows(x, LSBounds(), robot.params))
+        return float(y @ G @ y + 2 * h @ y + terms_q)
+
+    def exact() -> np.ndarray:
+        G, h = terms.quadratic(a)
+        y = solve_qp(G, h, M, r)
+        return inner_gradient(terms, a, y, G, h, LSBounds(), robot.params)
+
+    t_ref, g_ref = best_of(lambda: approx_derivative(minimum, a), repeat=50)
+    t_new, g_new = best_of(exact, repeat=50)
+    row(
+        "gradient of the inner minimum (FD vs exact)",
+        t_ref,
+        t_new,
+        f"rel. diff {_rel(g_new, g_ref):.1e} (FD)",
+    )
     cs = np.array([[1500.0], [300.0]])
     t_ref, v_ref = best_of(lambda: ev([combine(b, cs) for b in ls_bases(dyn, a)]), repeat=50)
     t_new, v_new = best_of(lambda: ev.of_basis(terms.bases(a), cs), repeat=50)
@@ -129,8 +150,8 @@ def main() -> None:
         t_new,
         f"ICE {ts.value:.6f} (ref {ts_ref.value:.6f}), gap {ts.grid_gap:+.1e}",
     )
-    t_ref, ls_ref = best_of(numba("0", lambda: optimize_ls(mix, "ice", robot=robot)), repeat=1)
-    t_new, ls = best_of(lambda: optimize_ls(mix, "ice", robot=robot), repeat=1)
+    t_ref, ls_ref = best_of(numba("0", lambda: optimize_ls(mix, "ice", robot=robot)), repeat=3)
+    t_new, ls = best_of(lambda: optimize_ls(mix, "ice", robot=robot), repeat=3)
     row(
         f"LS design, free attachment ({ls.evaluations} evals), goal < 30 s",
         t_ref,
@@ -138,13 +159,13 @@ def main() -> None:
         f"ICE {ls.value:.6f} (ref {ls_ref.value:.6f})",
     )
     threaded = optimize_ls.__wrapped__  # type: ignore[attr-defined]
-    t_ref, _ = best_of(lambda: threaded(mix, "ice", robot=robot), repeat=1)
+    t_ref, _ = best_of(lambda: threaded(mix, "ice", robot=robot), repeat=3)
     row("LS design: BLAS threaded vs one thread", t_ref, t_new)
 
-    t_ref, _ = best_of(numba("0", lambda: springs_beyond_study(robot, executor="serial")), repeat=1)
-    t_new, _ = best_of(lambda: springs_beyond_study(robot, executor="serial"), repeat=1)
+    t_ref, _ = best_of(numba("0", lambda: springs_beyond_study(robot, executor="serial")), repeat=2)
+    t_new, _ = best_of(lambda: springs_beyond_study(robot, executor="serial"), repeat=2)
     row("springs_beyond_study, serial (numpy paths vs compiled)", t_ref, t_new)
-    t_pool, _ = best_of(lambda: springs_beyond_study(robot, executor="process"), repeat=1)
+    t_pool, _ = best_of(lambda: springs_beyond_study(robot, executor="process"), repeat=2)
     print(f"springs_beyond_study on a process pool: {t_pool:.2f} s; load average {os.getloadavg()[0]:.2f}")
 
 

@@ -11,13 +11,24 @@ exploits that in two stages:
    quadratic in ``c``, minimized exactly under the linear constraints (a 2-D
    QP solved by enumerating its active sets); SLSQP moves ``a`` from a
    multistart (the paper's attachment, the box centre and a Sobol sequence)
-   under the attachment's own constraints;
+   under the attachment's own constraints, with the exact derivatives of the
+   inner minimum (:func:`inner_gradient`, the envelope theorem) and of the
+   constraints;
 2. **joint refinement on the true objective.** From the best starts, SLSQP on
    all six variables (attachment, ``log k_ls``, ``l_und``) minimizes the true
    objective (ICE, tau3,max, ...) under every constraint.
 
 The result names the constraints active at the design and, as ``grid_best``,
-the best objective reached from the other starts.
+the best objective reached from the other starts. What the outer search reads
+of the mix is computed once (:class:`~rr4rr_pin.design.kernels.LSTerms`); its
+inner step and the true objective run on compiled kernels when numba is
+installed (the same computation, tested to 1e-12 against the numpy paths).
+
+The optimal attachment is weakly determined: many attachments give the same
+objective to ~1e-12 (the moment depends on ``a`` through ``A, B, C`` and the
+coefficients), so changes at the rounding level (summation order, BLAS threads)
+move the reported coordinates while the objective stays put; where the mix has
+two nearly equal local optima the search may end in either.
 """
 
 from __future__ import annotations
