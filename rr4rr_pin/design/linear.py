@@ -11,13 +11,24 @@ exploits that in two stages:
    quadratic in ``c``, minimized exactly under the linear constraints (a 2-D
    QP solved by enumerating its active sets); SLSQP moves ``a`` from a
    multistart (the paper's attachment, the box centre and a Sobol sequence)
-   under the attachment's own constraints;
+   under the attachment's own constraints, with the exact derivatives of the
+   inner minimum (:func:`inner_gradient`, the envelope theorem) and of the
+   constraints;
 2. **joint refinement on the true objective.** From the best starts, SLSQP on
    all six variables (attachment, ``log k_ls``, ``l_und``) minimizes the true
    objective (ICE, tau3,max, ...) under every constraint.
 
 The result names the constraints active at the design and, as ``grid_best``,
-the best objective reached from the other starts.
+the best objective reached from the other starts. What the outer search reads
+of the mix is computed once (:class:`~rr4rr_pin.design.kernels.LSTerms`); its
+inner step and the true objective run on compiled kernels when numba is
+installed (the same computation, tested to 1e-12 against the numpy paths).
+
+The optimal attachment is weakly determined: many attachments give the same
+objective to ~1e-12 (the moment depends on ``a`` through ``A, B, C`` and the
+coefficients), so changes at the rounding level (summation order, BLAS threads)
+move the reported coordinates while the objective stays put; where the mix has
+two nearly equal local optima the search may end in either.
 """
 
 from __future__ import annotations
@@ -36,6 +47,7 @@ from ..balancing.linear import PAPER_ATTACHMENT, LinearSpring
 from ..errors import ParameterError
 from ..robot.model import Robot
 from ..robot.params import RobotParams
+from .kernels import LSTerms, compiled_qp
 from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, mean_T_vert
 from .objectives import MixEvaluator, Objective, objective
 from .packaging import (
@@ -43,11 +55,13 @@ from .packaging import (
     LSBounds,
     all_constraints,
     attachment_constraints,
+    attachment_constraints_jacobian,
     attachment_of,
     length_range,
+    length_range_gradient,
 )
 from .result import SpringDesign
-from .search import combine, quadratic, square_integral
+from .search import one_blas_thread, square_integral
 
 #: Sobol starts of the outer search (besides the paper's attachment and the box centre).
 STARTS = 8
@@ -73,6 +87,53 @@ def spring_rows(a: np.ndarray, bounds: LSBounds, params: RobotParams) -> tuple[n
     )
     r = np.array([bounds.k_ls[0], -bounds.k_ls[1], 0.0, 0.0, -bounds.max_force, 0.0])
     return M, r
+
+
+def spring_rows_gradient(a: np.ndarray, c: np.ndarray, params: RobotParams) -> np.ndarray:
+    """The derivative of ``M(a) c`` (:func:`spring_rows`) w.r.t. the attachment at fixed ``c``, (6, 4).
+
+    Only the rows of the extreme lengths move with ``a``; the derivative of an extreme length is that
+    of ``d`` at its extreme angle (an end of the stroke, or a stationary point of ``d``),
+    ``(A' + B' c3 + C' s3) / (2 d)``.
+    """
+    dd_min, dd_max = length_range_gradient(a, params.theta3_range)
+    out = np.zeros((6, 4))
+    out[3] = c[0] * dd_min
+    out[4] = -c[0] * dd_max
+    out[5] = -c[0] * dd_max
+    return out
+
+
+def inner_gradient(
+    terms: LSTerms,
+    a: np.ndarray,
+    c: np.ndarray,
+    G: np.ndarray,
+    h: np.ndarray,
+    bounds: LSBounds,
+    params: RobotParams,
+) -> np.ndarray:
+    r"""The derivative of the inner minimum w.r.t. the attachment [N^2 m^2 s / m], (4,).
+
+    :math:`Q^*(a) = \min_c Q(c; a)` subject to :math:`M(a) c \ge r`. At the minimum :math:`c^*` with the
+    multipliers :math:`\lambda \ge 0` of the active rows, :math:`2 (G c^* + h) = M_{act}^T \lambda`,
+    the envelope theorem gives
+
+    .. math::
+
+        \frac{dQ^*}{da} = \frac{\partial Q}{\partial a}\Big|_{c^*}
+        - \sum_{k \in act} \lambda_k \frac{\partial (M_k c^*)}{\partial a}
+
+    (:meth:`~rr4rr_pin.design.kernels.LSTerms.gradient`, :func:`spring_rows_gradient`); exact where the
+    active set is locally constant (``tests/test_design_kernels.py`` checks it against finite differences).
+    """
+    grad = terms.gradient(a, c)
+    M, r = spring_rows(a, bounds, params)
+    active = np.nonzero(M @ c - r <= 1e-9 * (1.0 + np.abs(r)))[0]  # qp_2d's feasibility tolerance
+    if active.size:
+        multipliers = np.linalg.lstsq(M[active].T, 2.0 * (G @ c + h), rcond=None)[0]
+        grad = grad - multipliers @ spring_rows_gradient(a, c, params)[active]
+    return np.asarray(grad)
 
 
 def qp_2d(G: np.ndarray, h: np.ndarray, M: np.ndarray, r: np.ndarray) -> np.ndarray | None:
@@ -102,6 +163,26 @@ def qp_2d(G: np.ndarray, h: np.ndarray, M: np.ndarray, r: np.ndarray) -> np.ndar
     return best
 
 
+def solve_qp(
+    G: np.ndarray, h: np.ndarray, M: np.ndarray, r: np.ndarray, use_numba: bool | None = None
+) -> np.ndarray | None:
+    """:func:`qp_2d`, compiled when numba is there (the same enumeration, equal to 1e-12 in a test).
+
+    A non-finite ``G`` or ``h`` goes to :func:`qp_2d` itself, which then behaves as it always does.
+    """
+    compiled = compiled_qp(use_numba)
+    if compiled is None or not (np.isfinite(G).all() and np.isfinite(h).all()):
+        return qp_2d(G, h, M, r)
+    found, c = compiled(
+        np.ascontiguousarray(G, dtype=float),
+        np.ascontiguousarray(h, dtype=float),
+        np.ascontiguousarray(M, dtype=float),
+        np.ascontiguousarray(r, dtype=float),
+    )
+    return np.asarray(c) if found else None
+
+
+@one_blas_thread
 def optimize_ls(
     tasks: TaskMix | TaskSpec | Sequence[TaskSpec],
     goal: str | Objective = "ice",
@@ -133,14 +214,14 @@ def optimize_ls(
     bounds = bounds or LSBounds()
     params = dynamics[0].params
     low, span = bounds.low, bounds.high - bounds.low
-    q_ref = square_integral(dynamics)
+    q_ref = square_integral(dynamics)  # also q of every attachment's quadratic
+    terms = LSTerms.of(dynamics)
     count = 0
 
     def inner(a: np.ndarray) -> tuple[np.ndarray | None, float]:
-        bases = ls_bases(dynamics, a)
-        G, h, q = quadratic(dynamics, bases)
-        c = qp_2d(G, h, *spring_rows(a, bounds, params))
-        return c, (math.inf if c is None else float(c @ G @ c + 2 * h @ c + q) / q_ref)
+        G, h = terms.quadratic(a)
+        c = solve_qp(G, h, *spring_rows(a, bounds, params))
+        return c, (math.inf if c is None else float(c @ G @ c + 2 * h @ c + q_ref) / q_ref)
 
     def outer_constraints(z: np.ndarray) -> np.ndarray:
         a = low + span * z
@@ -150,6 +231,13 @@ def optimize_ls(
         extra = [d_min - bounds.l_und_min, bounds.max_force - bounds.k_ls[0] * (d_max - d_min), stretch]
         return np.array([*slack.values(), *extra])
 
+    def outer_jacobian(z: np.ndarray) -> np.ndarray:
+        """The derivatives of :func:`outer_constraints` w.r.t. ``z``, (12, 4)."""
+        a = low + span * z
+        dd_min, dd_max = length_range_gradient(a, params.theta3_range)
+        extra = [dd_min, -bounds.k_ls[0] * (dd_max - dd_min), (1.0 + bounds.max_stretch) * dd_min - dd_max]
+        return np.vstack((attachment_constraints_jacobian(a, bounds, params), extra)) * span
+
     def phi(z: np.ndarray) -> float:
         try:
             value = inner(low + span * z)[1]
@@ -157,17 +245,33 @@ def optimize_ls(
             return 1e6
         return value if math.isfinite(value) else 1e6
 
+    zero = np.zeros(4)
+
+    def phi_and_gradient(z: np.ndarray) -> tuple[float, np.ndarray]:
+        """``phi`` and its exact derivative (:func:`inner_gradient`); 0 where phi is the 1e6 penalty."""
+        a = low + span * z
+        try:
+            G, h = terms.quadratic(a)
+            c = solve_qp(G, h, *spring_rows(a, bounds, params))
+        except ParameterError:
+            return 1e6, zero
+        value = math.inf if c is None else float(c @ G @ c + 2 * h @ c + q_ref) / q_ref
+        if c is None or not math.isfinite(value):
+            return 1e6, zero
+        return value, span * inner_gradient(terms, a, c, G, h, bounds, params) / q_ref
+
     sobol = qmc.Sobol(4, scramble=True, seed=0).random(max(starts, 1))[:starts]
     points = [np.clip((_paper() - low) / span, 0, 1), np.full(4, 0.5), *sobol]
     bar = _bar(len(points) + refined, progress)
     outer = []
     for z0 in points:
         res = minimize(
-            phi,
+            phi_and_gradient,
             z0,
+            jac=True,
             method="SLSQP",
             bounds=[(0.0, 1.0)] * 4,
-            constraints=[{"type": "ineq", "fun": outer_constraints}],
+            constraints=[{"type": "ineq", "fun": outer_constraints, "jac": outer_jacobian}],
             options={"ftol": 1e-10, "maxiter": 200},
         )
         count += int(res.nfev)
@@ -176,7 +280,7 @@ def optimize_ls(
             a = low + span * z
             c, _ = inner(a)
             if c is not None:
-                outer.append((_true(evaluator, dynamics, a, c), a, c))
+                outer.append((_true(evaluator, terms, a, c), a, c))
         bar.update()
     if not outer:
         bar.close()
@@ -184,7 +288,7 @@ def optimize_ls(
     outer.sort(key=lambda item: item[0])
     results = []
     for value0, a0, c0 in outer[:refined]:
-        x, value, n = _refine(evaluator, dynamics, a0, c0, bounds, params)
+        x, value, n = _refine(evaluator, terms, a0, c0, bounds, params)
         count += n
         if value > value0:
             x, value = np.array([*a0, c0[0], c0[1] / c0[0]]), value0
@@ -203,14 +307,14 @@ def _paper() -> np.ndarray:
     return np.array([a.xS2, a.zS2, a.xS4, a.zS4])
 
 
-def _true(evaluator: MixEvaluator, dynamics: Sequence[TaskDynamics], a: np.ndarray, c: np.ndarray) -> float:
-    """The true objective of attachment ``a`` and coefficients ``c``."""
-    return float(evaluator([combine(b, c) for b in ls_bases(dynamics, a)])[0])
+def _true(evaluator: MixEvaluator, terms: LSTerms, a: np.ndarray, c: np.ndarray) -> float:
+    """The true objective of attachment ``a`` and coefficients ``c`` (:meth:`MixEvaluator.of_basis`)."""
+    return float(evaluator.of_basis(terms.bases(a), c)[0])
 
 
 def _refine(
     evaluator: MixEvaluator,
-    dynamics: Sequence[TaskDynamics],
+    terms: LSTerms,
     a0: np.ndarray,
     c0: np.ndarray,
     bounds: LSBounds,
@@ -219,7 +323,7 @@ def _refine(
     """SLSQP on (attachment, log k_ls, l_und) on the true objective under every constraint."""
     low, span = bounds.low, bounds.high - bounds.low
     k0 = float(c0[0])
-    scale = _true(evaluator, dynamics, a0, c0)
+    scale = _true(evaluator, terms, a0, c0)
 
     def unpack(z: np.ndarray) -> tuple[np.ndarray, float, float]:
         return low + span * z[:4], k0 * math.exp(z[4]), _L_REF * z[5]
@@ -227,7 +331,7 @@ def _refine(
     def f(z: np.ndarray) -> float:
         a, k, l_und = unpack(z)
         try:
-            value = _true(evaluator, dynamics, a, np.array([k, k * l_und])) / scale
+            value = _true(evaluator, terms, a, np.array([k, k * l_und])) / scale
         except ParameterError:
             return 1e6
         return value if math.isfinite(value) else 1e6
