@@ -157,13 +157,15 @@ def test_one_pass_gives_both_indexes(use_numba):
 
 
 def test_the_two_metrics_of_a_task_share_one_pass(robot, monkeypatch):
-    """ICE and tau3,max of the same candidates: the kernel runs once; other candidates run it again."""
+    """ICE and tau3,max of the same candidates: one pass; a single period (a root search) gets its index alone."""
     base = base_dynamics(robot, "S", 0.2, 0.9)
     calls = []
     real = kernels.crank_columns
     monkeypatch.setattr(kernels, "crank_columns", lambda *a, **k: calls.append(1) or real(*a, **k))
-    base.indexes("LS", [0.8, 1.0, 1.2, 1.4])
+    grid = [0.8, 0.9, 1.2, 1.4]
+    both = base.indexes("LS", grid)
     assert len(calls) == 1
-    base.indexes("LS", [0.9], ["tau3_max"])
-    base.indexes("LS", [0.9], ["ICE"])
-    assert len(calls) == 2
+    alone = {name: base.indexes("LS", [0.9], [name])[name][0] for name in ("tau3_max", "ICE")}
+    assert len(calls) == 1  # one candidate: the index asked for, by its own kernel
+    for name, value in alone.items():
+        assert value == both[name][1], name  # the same operations in the same order: the same bits

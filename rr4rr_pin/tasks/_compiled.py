@@ -250,4 +250,14 @@ def peak(
     return best
 
 
-KERNELS = {"crank": crank, "peak": peak}
+@numba.njit(cache=True, nogil=True)
+def ice(
+    t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
+) -> np.ndarray:  # pragma: no cover - compiled; tested through kernels.ice_columns
+    """ICE of each candidate alone: few candidates one at a time, more through :func:`crank`."""
+    if coefficients.shape[1] < VECTOR_MIN:
+        return _ice_by_candidate(t, tau3_wb, theta_d3, basis, coefficients)
+    return crank(t, tau3_wb, theta_d3, basis, coefficients)[0]
+
+
+KERNELS = {"crank": crank, "ice": ice, "peak": peak}

@@ -31,6 +31,9 @@ from .indexes import ice_integral
 _MODULE = "rr4rr_pin.tasks._compiled"
 #: Largest number of samples x candidates the numpy path holds at once (about 8 MB per temporary).
 CHUNK = 1 << 20
+#: From this many candidates :class:`CrankColumns` computes both indexes in one pass and keeps
+#: them for the other metric; fewer (a root search's single period) get only the index asked for.
+SHARED_MIN = 4
 
 
 def _chunks(n: int, k: int) -> list[slice]:
@@ -102,8 +105,17 @@ def ice_columns(
     coefficients: np.ndarray,
     use_numba: bool | None = None,
 ) -> np.ndarray:
-    """The ICE integral of each candidate crank torque (K,) [N^2 m^2 s]; see :func:`crank_columns`."""
-    return crank_columns(t, tau3_wb, theta_d3, basis, coefficients, use_numba)[0]
+    """The ICE integral of each candidate crank torque (K,) [N^2 m^2 s]; as :func:`crank_columns`."""
+    t, tau3_wb, basis, coefficients = _prepare(t, tau3_wb, basis, coefficients)
+    thd = np.ascontiguousarray(theta_d3, dtype=float)
+    compiled = kernel(_MODULE, "ice", use_numba)
+    if compiled is not None:
+        return np.asarray(compiled(t, tau3_wb, thd, basis, coefficients))
+    k = coefficients.shape[1]
+    out = np.empty(k)
+    for s in _chunks(len(t), k):
+        out[s] = ice_integral(t, _candidates(tau3_wb, basis, coefficients[:, s]), thd[:, None])
+    return out
 
 
 def peak_columns(
@@ -152,6 +164,18 @@ class CrankColumns:
         result = crank_columns(self.t, self.tau3_wb, self.theta_d3, basis, coefficients)
         self._last = (basis, np.array(coefficients, dtype=float), result)
         return result
+
+    def ice(self, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+        """ICE (K,): from the shared pass for many candidates, alone for a few (a root search's one)."""
+        if np.shape(coefficients)[1] >= SHARED_MIN:
+            return self(basis, coefficients)[0]
+        return ice_columns(self.t, self.tau3_wb, self.theta_d3, basis, coefficients)
+
+    def peak(self, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+        """tau3,max (K,), as :meth:`ice`."""
+        if np.shape(coefficients)[1] >= SHARED_MIN:
+            return self(basis, coefficients)[1]
+        return peak_columns(self.tau3_wb, basis, coefficients)
 
 
 _CRANKS: weakref.WeakValueDictionary[int, CrankColumns] = weakref.WeakValueDictionary()

@@ -85,7 +85,7 @@ def _ice_prepare(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> tuple[A
 
 def _ice_moments(state: tuple[Any, ...], basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
     fixed, crank = state
-    return fixed + crank(basis, coefficients)[0]
+    return fixed + crank.ice(basis, coefficients)
 
 
 def _tau3_max_prepare(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> Any:
@@ -93,7 +93,7 @@ def _tau3_max_prepare(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> An
 
 
 def _tau3_max_moments(state: Any, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
-    return state(basis, coefficients)[1]
+    return state.peak(basis, coefficients)
 
 
 def _tau3_max(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, tau3: np.ndarray) -> np.ndarray:
