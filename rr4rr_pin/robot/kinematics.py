@@ -25,6 +25,8 @@ from .params import RobotParams
 SINGULAR_SIN = 1e-6
 #: Rounding slack [-] on cos(theta2) and sin(theta3) at the workspace boundary.
 BOUNDARY_SLACK = 1e-12
+#: Slack [rad] allowed beyond a joint limit by :func:`check_joint_limits`.
+LIMIT_TOL = 1e-12
 
 
 class NearSingularWarning(UserWarning):
@@ -155,7 +157,7 @@ def jacobian_derivative(params: RobotParams, theta: ArrayLike, theta_d: ArrayLik
     return unbatch(jd, single)
 
 
-def check_joint_limits(params: RobotParams, theta: ArrayLike, tol: float = 1e-12) -> None:
+def check_joint_limits(params: RobotParams, theta: ArrayLike, tol: float = LIMIT_TOL) -> None:
     """Raise :class:`JointLimitError` if a joint angle leaves its range.
 
     Args:

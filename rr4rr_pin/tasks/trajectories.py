@@ -38,6 +38,7 @@ from numpy.typing import ArrayLike
 from ..errors import JointLimitError, ParameterError, UnreachableError
 from ..robot.kinematics import check_elbow, ik, jacobian_derivative, solve_jacobian
 from ..robot.params import RobotParams
+from .sampling import Motion, cartesian, joint_motion, profile
 
 #: Defaults of the paper's tasks (Section 6).
 SQUARE_HALF_SIDE = 0.2  # d [m]
@@ -351,6 +352,8 @@ def sample(
     elbow: int = 1,
     label: str = "",
     max_samples: int = MAX_SAMPLES,
+    fused: bool = True,
+    use_numba: bool | None = None,
 ) -> Trajectory:
     """Sample a task over one cycle at a step close to ``dt`` [s].
 
@@ -366,10 +369,17 @@ def sample(
         elbow: IK branch, +1 or -1 (Eq. 2).
         label: a name for the trajectory.
         max_samples: the most samples allowed (:data:`MAX_SAMPLES`), checked before sampling.
+        fused: the fused kernel of :mod:`rr4rr_pin.tasks.sampling` (the same computation, several
+            times faster); ``False`` runs the reference: :func:`~rr4rr_pin.robot.kinematics.ik`,
+            :func:`~rr4rr_pin.robot.kinematics.solve_jacobian` and
+            :func:`~rr4rr_pin.robot.kinematics.jacobian_derivative` on all samples.
+        use_numba: the fused kernel compiled (``True``), in numpy (``False``), or either (``None``, see
+            :func:`rr4rr_pin.jit.kernel`).
 
     Raises:
         UnreachableError: a waypoint or a point of the path is out of reach.
         ParameterError: a bad step (see :func:`check_step`), elbow or move.
+        ImportError: ``use_numba=True`` without numba.
     """
     if not moves:
         raise ParameterError("a task needs at least one move")
@@ -378,36 +388,54 @@ def sample(
     check_elbow(elbow)
     check_step(moves, dt, max_samples)
     check_reachable(params, moves, elbow)
-    times, phases, moving_parts, local = [], [], [], []
+    segments = _segments(moves, dt)
+    t = np.concatenate([start + grid for _, _, start, grid in segments])
+    phase = np.concatenate([np.full(len(grid), k) for k, _, _, grid in segments])
+    moving = np.concatenate([np.full(len(grid), is_move) for _, is_move, _, grid in segments])
+    motion = _fused_motion(params, moves, segments, phase, elbow, use_numba) if fused else None
+    if motion is None:  # the reference, or a point the fused kernel leaves to the reference's errors
+        motion = _reference_motion(params, moves, segments, phase, moving, elbow)
+    payloads = np.array([params.m_p if m.payload is None else m.payload for m in moves])[phase]
+    return Trajectory(t, *motion, payloads, phase, moving, label)
+
+
+Segment = tuple[int, bool, float, np.ndarray]
+
+
+def _segments(moves: Sequence[Move], dt: float) -> list[Segment]:
+    """``(move, is_move, start [s], local time grid [s])`` of each move and each stop after it."""
+    segments: list[Segment] = []
     start = 0.0
     for k, m in enumerate(moves):
         for duration, is_move in ((m.T, True), (m.stop, False)):
             if duration == 0.0:
                 continue
             n = int(_steps(duration, dt))
-            grid = np.linspace(0.0, duration, n + 1)
-            times.append(start + grid)
-            local.append(grid if is_move else np.full(n + 1, m.T))
-            phases.append(np.full(n + 1, k))
-            moving_parts.append(np.full(n + 1, is_move))
+            segments.append((k, is_move, start, np.linspace(0.0, duration, n + 1)))
             start += duration
-    t, phase, moving, tau = (np.concatenate(a) for a in (times, phases, moving_parts, local))
-    period = np.array([m.T for m in moves])[phase]
-    s = tau / period  # normalised time in the move, 1 during its stop
-    a = np.array([m.start for m in moves])[phase]
-    delta = np.array([m.end for m in moves])[phase] - a
-    rise = np.array([m.rise for m in moves])[phase]
-    pi = math.pi
-    u = 0.5 * (1 - np.cos(pi * s))
-    ud = np.where(moving, 0.5 * pi / period * np.sin(pi * s), 0.0)
-    udd = np.where(moving, 0.5 * (pi / period) ** 2 * np.cos(pi * s), 0.0)
-    w = 0.5 * (1 - np.cos(2 * pi * s))
-    wd = np.where(moving, pi / period * np.sin(2 * pi * s), 0.0)
-    wdd = np.where(moving, 2 * (pi / period) ** 2 * np.cos(2 * pi * s), 0.0)
-    ez = np.array([0.0, 0.0, 1.0, 0.0])
-    x = a + delta * u[:, None] + (rise * w)[:, None] * ez
-    xd = delta * ud[:, None] + (rise * wd)[:, None] * ez
-    xdd = delta * udd[:, None] + (rise * wdd)[:, None] * ez
+    return segments
+
+
+def _tables(moves: Sequence[Move]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Each move's ``T`` [s], start and end minus start [m, m, m, rad] (K, 4), rise [m]."""
+    a = np.array([m.start for m in moves], dtype=float)
+    delta = np.array([m.end for m in moves], dtype=float) - a
+    return np.array([m.T for m in moves]), a, delta, np.array([m.rise for m in moves], dtype=float)
+
+
+def _reference_motion(
+    params: RobotParams,
+    moves: Sequence[Move],
+    segments: list[Segment],
+    phase: np.ndarray,
+    moving: np.ndarray,
+    elbow: int,
+) -> Motion:
+    """``x, xd, xdd, theta, theta_d, theta_dd`` by the law on every sample, IK and Eq. (3)."""
+    periods, a, delta, rise = _tables(moves)
+    tau = np.concatenate([g if is_move else np.full(len(g), moves[k].T) for k, is_move, _, g in segments])
+    period = periods[phase]
+    x, xd, xdd = cartesian(a[phase], delta[phase], rise[phase], profile(tau / period, period, moving))
     try:
         theta = ik(params, x, elbow=elbow)
     except (UnreachableError, JointLimitError) as err:
@@ -415,5 +443,33 @@ def sample(
     theta_d = solve_jacobian(params, theta, xd)
     jd = jacobian_derivative(params, theta, theta_d)
     theta_dd = solve_jacobian(params, theta, xdd - np.einsum("nij,nj->ni", jd, theta_d))
-    payloads = np.array([params.m_p if m.payload is None else m.payload for m in moves])[phase]
-    return Trajectory(t, x, xd, xdd, theta, theta_d, theta_dd, payloads, phase, moving, label)
+    return x, xd, xdd, theta, theta_d, theta_dd
+
+
+def _fused_motion(
+    params: RobotParams,
+    moves: Sequence[Move],
+    segments: list[Segment],
+    phase: np.ndarray,
+    elbow: int,
+    use_numba: bool | None,
+) -> Motion | None:
+    """The motion by :func:`~rr4rr_pin.tasks.sampling.joint_motion`: the law once per distinct move grid."""
+    periods, a, delta, rise = _tables(moves)
+    grids: dict[tuple[float, int], int] = {}
+    s, period, moving, rows = [np.ones(1)], [np.ones(1)], [np.zeros(1, dtype=bool)], []
+    count = 1  # row 0: a stop (s = T / T = 1, at rest)
+    for k, is_move, _, grid in segments:
+        if not is_move:
+            rows.append(np.zeros(len(grid), dtype=np.int64))
+            continue
+        key = (moves[k].T, len(grid))
+        if key not in grids:
+            grids[key] = count
+            s.append(grid / periods[k])
+            period.append(np.full(len(grid), periods[k]))
+            moving.append(np.ones(len(grid), dtype=bool))
+            count += len(grid)
+        rows.append(np.arange(grids[key], grids[key] + len(grid)))
+    law = profile(np.concatenate(s), np.concatenate(period), np.concatenate(moving))
+    return joint_motion(params, a, delta, rise, law, np.concatenate(rows), phase, elbow, use_numba)
