@@ -1,0 +1,121 @@
+"""The fused sampling kernel (numpy and numba) equals the reference path of ``sample``, errors included."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rr4rr_pin import RobotParams, UnreachableError
+from rr4rr_pin.tasks import trajectories
+from rr4rr_pin.tasks.trajectories import radial_task, sample, square_task, waypoint_task
+
+P = RobotParams()
+PATHS = [False, True]  # use_numba
+EXACT = ("t", "payload", "phase", "moving")
+# Same operations on the same numbers, the same numpy calls for arcsin, cos and arctan2 (Eq. 2): bit for bit.
+SAME_BITS = ("x", "xd", "xdd", "theta")
+# theta_d, theta_dd use sines and cosines from the IK's own legs instead of sin/cos of the rounded angles
+# (a few ulps apart, ~1e-16 on values of order 1) and a precomputed inverse of J, amplified by the
+# Jacobian's conditioning ~1 / |sin(theta2)| <= 10 on these tasks: ~1e-15 (measured 1.4e-15 at worst on
+# the map's tasks); 1e-12 relative to each column's largest value leaves a 100x margin.
+REL = 1e-12
+
+
+def relative(a, b):
+    scale = np.abs(b).max(axis=0)
+    return float((np.abs(a - b).max(axis=0) / np.where(scale > 0, scale, 1.0)).max())
+
+
+def assert_same(got, ref, use_numba):
+    for name in EXACT:
+        assert np.array_equal(getattr(got, name), getattr(ref, name)), name
+    assert got.label == ref.label
+    for name in SAME_BITS:
+        if use_numba:  # the compiled stages: no fused multiply-add, so bit for bit in practice too
+            assert relative(getattr(got, name), getattr(ref, name)) < REL, name
+        else:
+            assert np.array_equal(getattr(got, name), getattr(ref, name)), name
+    for name in ("theta_d", "theta_dd"):
+        assert relative(getattr(got, name), getattr(ref, name)) < REL, name
+
+
+def random_waypoints(seed, n=6):
+    """Points in the reachable annulus (away from the singular arm), orientations over several turns."""
+    rng = np.random.default_rng(seed)
+    r = rng.uniform(0.35, 0.85, n)
+    phi = rng.uniform(-0.6, 0.6, n)
+    z = rng.uniform(0.25, 0.4, n)
+    theta = rng.uniform(-9.0, 9.0, n)  # theta4 wraps by whole turns into its range
+    return np.column_stack((r * np.cos(phi), r * np.sin(phi), z, theta))
+
+
+TASKS = {
+    "S, stops and payloads per move": lambda: square_task(
+        [0.8, 1.0, 1.3, 0.6], [0.1, 0.0, 0.35, 0.2], payload=[1.0, 0.0, 2.5, 0.5]
+    ),
+    "R, stop and payload": lambda: radial_task(0.7, 0.3, payload=1.5),
+    "waypoints 0": lambda: waypoint_task(random_waypoints(0), [0.5, 0.9, 1.1, 0.7, 1.6], 0.1, rise=0.05),
+    "waypoints 1": lambda: waypoint_task(
+        random_waypoints(1), 0.8, [0.0, 0.2, 0.0, 0.4, 0.1], [0, 1, 2, 3, 4]
+    ),
+}
+
+
+@pytest.mark.parametrize("use_numba", PATHS)
+@pytest.mark.parametrize("elbow", [1, -1])
+@pytest.mark.parametrize("task", list(TASKS))
+def test_fused_kernel_equals_the_reference(task, elbow, use_numba):
+    moves = TASKS[task]()
+    ref = sample(P, moves, dt=2e-3, elbow=elbow, label=task, fused=False)
+    got = sample(P, moves, dt=2e-3, elbow=elbow, label=task, use_numba=use_numba)
+    assert_same(got, ref, use_numba)
+    assert np.abs(np.sin(ref.theta[:, 1])).min() > 0.1  # the conditioning assumed by REL
+
+
+def test_the_default_path_follows_the_switch(monkeypatch):
+    moves = square_task(1.0, 0.2)
+    ref = sample(P, moves, fused=False)
+    assert_same(sample(P, moves), ref, use_numba=True)
+    monkeypatch.setenv("RR4RR_NUMBA", "0")
+    assert_same(sample(P, moves), ref, use_numba=False)
+
+
+@pytest.mark.parametrize("use_numba", PATHS)
+def test_the_fused_kernel_does_not_run_the_reference(monkeypatch, use_numba):
+    def refuse(*args, **kwargs):
+        raise AssertionError("the reference path ran")
+
+    monkeypatch.setattr(trajectories, "_reference_motion", refuse)
+    tr = sample(P, radial_task(1.0, 0.2), use_numba=use_numba)
+    assert tr.theta.shape == (len(tr.t), 4)
+
+
+def error_of(params, moves, **options):
+    with pytest.raises(UnreachableError) as info:
+        sample(params, moves, dt=1e-2, **options)
+    return str(info.value)
+
+
+@pytest.mark.parametrize(
+    "params, point, message",
+    [
+        (P, (0.5, 0.2, 0.95, 0.0), "outside the vertical reach of the bars"),  # z above the bars' reach
+        (P, (1.2, 0.0, 0.3, 0.0), "outside the annulus"),  # beyond the horizontal reach
+        (P.replace(theta2_range=(-math.radians(145), math.radians(60))), (0.8, 0.2, 0.3, 0.0), "theta2 ="),
+    ],
+)
+@pytest.mark.parametrize("use_numba", PATHS)
+def test_points_out_of_reach_raise_the_reference_errors(monkeypatch, params, point, message, use_numba):
+    """Each check of the fused stages (vertical, horizontal, joint limits) hands over to the reference."""
+    monkeypatch.setattr(trajectories, "check_reachable", lambda *args: None)  # let the path reach them
+    moves = waypoint_task([(0.6, 0.0, 0.3, 0.0), point], 1.0)
+    expected = error_of(params, moves, fused=False)
+    assert expected.startswith("the path leaves the workspace: ") and message in expected
+    assert error_of(params, moves, use_numba=use_numba) == expected
+
+
+@pytest.mark.parametrize("use_numba", PATHS)
+def test_unreachable_waypoints_are_named_as_before(use_numba):
+    moves = waypoint_task([(0.6, 0.0, 0.3), (1.5, 0.0, 0.3)], 1.0)
+    assert error_of(P, moves, use_numba=use_numba) == error_of(P, moves, fused=False)
+    assert error_of(P, moves, use_numba=use_numba).startswith("waypoint 1 [1.5, 0.0, 0.3] is unreachable")
