@@ -389,9 +389,10 @@ def sample(
     check_step(moves, dt, max_samples)
     check_reachable(params, moves, elbow)
     segments = _segments(moves, dt)
-    t = np.concatenate([start + grid for _, _, start, grid in segments])
-    phase = np.concatenate([np.full(len(grid), k) for k, _, _, grid in segments])
-    moving = np.concatenate([np.full(len(grid), is_move) for _, is_move, _, grid in segments])
+    lengths = [len(grid) for _, _, _, grid in segments]
+    t = np.repeat([start for _, _, start, _ in segments], lengths) + np.concatenate([g for *_, g in segments])
+    phase = np.repeat([k for k, _, _, _ in segments], lengths)
+    moving = np.repeat([is_move for _, is_move, _, _ in segments], lengths)
     motion = _fused_motion(params, moves, segments, phase, elbow, use_numba) if fused else None
     if motion is None:  # the reference, or a point the fused kernel leaves to the reference's errors
         motion = _reference_motion(params, moves, segments, phase, moving, elbow)
@@ -405,13 +406,16 @@ Segment = tuple[int, bool, float, np.ndarray]
 def _segments(moves: Sequence[Move], dt: float) -> list[Segment]:
     """``(move, is_move, start [s], local time grid [s])`` of each move and each stop after it."""
     segments: list[Segment] = []
+    grids: dict[float, np.ndarray] = {}  # segments of one duration share their (read-only) grid
     start = 0.0
     for k, m in enumerate(moves):
         for duration, is_move in ((m.T, True), (m.stop, False)):
             if duration == 0.0:
                 continue
-            n = int(_steps(duration, dt))
-            segments.append((k, is_move, start, np.linspace(0.0, duration, n + 1)))
+            if duration not in grids:
+                grids[duration] = np.linspace(0.0, duration, int(_steps(duration, dt)) + 1)
+                grids[duration].flags.writeable = False
+            segments.append((k, is_move, start, grids[duration]))
             start += duration
     return segments
 
