@@ -3,8 +3,8 @@
 The tasks are those of ``rr4rr map`` (trajectories S and R x stop ratios
 ``STOP_RATIOS`` x the 37 ``T_vert`` of ``DEFAULT_GRID``, 1 ms step), sampled
 by :func:`rr4rr_pin.tasks.trajectories.sample` three ways in one run,
-interleaved task by task (best of ``REPEAT`` per task, so a load swing hits
-every path alike): the reference (``fused=False``: ``ik``, ``solve_jacobian``
+interleaved task by task (the best of ``REPEAT`` CPU times per task, so a load
+swing on the shared cores hits every path alike): the reference (``fused=False``: ``ik``, ``solve_jacobian``
 twice, ``jacobian_derivative`` on every sample), the fused kernel in numpy, and
 compiled with numba. It prints the time per sample, the ratios to the
 reference, and the largest deviation from the reference (relative to each
@@ -56,9 +56,9 @@ def main() -> None:
         for name, options in PATHS.items():
             best = float("inf")
             for _ in range(REPEAT):
-                t0 = time.perf_counter()
+                t0 = time.process_time()
                 runs[name] = sample(params, moves, **options)
-                best = min(best, time.perf_counter() - t0)
+                best = min(best, time.process_time() - t0)
             seconds[name] += best
         ref = runs[next(iter(PATHS))]
         samples += len(ref.t)
@@ -66,7 +66,7 @@ def main() -> None:
             bitwise &= all(np.array_equal(getattr(tr, f), getattr(ref, f)) for f in FIELDS[:4])
             worst = max(worst, *(deviation(getattr(tr, f), getattr(ref, f)) for f in FIELDS))
     print(f"{len(tasks)} map tasks, {samples} samples at 1 ms; load average {os.getloadavg()[0]:.2f}")
-    print(f"{'path':56s} {'total [s]':>10s} {'us/sample':>10s} {'speed-up':>9s}")
+    print(f"{'path':56s} {'CPU [s]':>10s} {'us/sample':>10s} {'speed-up':>9s}")
     reference = seconds[next(iter(PATHS))]
     for name, total in seconds.items():
         print(f"{name:56s} {total:10.3f} {total / samples * 1e6:10.4f} {reference / total:8.1f}x")

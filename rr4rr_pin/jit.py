@@ -1,7 +1,7 @@
 """Optional compiled kernels (numba): one switch, imported lazily.
 
 The compiled kernels live in private modules that import numba at their top
-(``tasks/_compiled.py``, ``robot/_compiled.py``); :func:`kernel` imports them
+(``tasks/_compiled.py``, ``tasks/_compiled_sampling.py``, ``robot/_compiled.py``); :func:`kernel` imports them
 on first use, so ``import rr4rr_pin`` stays free of numba's start-up cost.
 Without numba (or with the environment variable ``RR4RR_NUMBA=0``) every
 caller runs its numpy path, the same computation (tested equal to 1e-12).

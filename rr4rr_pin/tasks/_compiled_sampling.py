@@ -49,14 +49,15 @@ def cartesian(
     table: np.ndarray,
     rows: np.ndarray,
     phase: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, bool]:  # pragma: no cover - compiled
-    """``x, xd, xdd`` (N, 4), ``sin(theta3)`` clipped (N,), and whether all are valid."""
-    n = len(rows)
-    x, xd, xdd = np.empty((n, 4)), np.empty((n, 4)), np.empty((n, 4))
-    s3 = np.empty(n)
+    x: np.ndarray,
+    xd: np.ndarray,
+    xdd: np.ndarray,
+    s3: np.ndarray,
+) -> bool:  # pragma: no cover - compiled
+    """Into ``x, xd, xdd`` (N, 4) and ``s3``: ``sin(theta3)`` clipped (N,); whether all are valid."""
     nan_if_not_finite = 0.0
     worst = 0.0
-    for i in range(n):
+    for i in range(len(rows)):
         r, k = rows[i], phase[i]
         u, ud, udd = table[0, r], table[1, r], table[2, r]
         for j in range(4):
@@ -71,19 +72,23 @@ def cartesian(
         s = (c[3] - x[i, 2]) / c[1]
         worst = max(worst, abs(s) - 1.0)
         s3[i] = min(max(s, -1.0), 1.0)
-    return x, xd, xdd, s3, nan_if_not_finite == 0.0 and not worst > BOUNDARY_SLACK
+    return nan_if_not_finite == 0.0 and not worst > BOUNDARY_SLACK
 
 
 @numba.njit(cache=True, nogil=True)
 def elbow(
-    c: np.ndarray, x: np.ndarray, c3: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, bool]:  # pragma: no cover - compiled
-    """``cos, sin`` of ``theta2`` and the legs ``rho s2, l1 + rho c2`` (N,), and whether they are valid."""
-    n = len(c3)
+    c: np.ndarray,
+    x: np.ndarray,
+    c3: np.ndarray,
+    c2: np.ndarray,
+    s2: np.ndarray,
+    yb: np.ndarray,
+    xb: np.ndarray,
+) -> bool:  # pragma: no cover - compiled
+    """Into ``c2, s2``: ``cos, sin`` of ``theta2``, and the legs ``rho s2, l1 + rho c2``; whether valid."""
     l1, l3, l1sq, sign = c[0], c[1], c[2], c[4]
-    c2, s2, yb, xb = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
     worst, least = 0.0, np.inf
-    for i in range(n):
+    for i in range(len(c3)):
         rho = l3 * c3[i]
         px, py = x[i, 0], x[i, 1]
         cos2 = (px * px + py * py - l1sq - rho * rho) / (2.0 * l1 * rho)
@@ -92,7 +97,7 @@ def elbow(
         sin2 = sign * np.sqrt(1.0 - cos2 * cos2)
         least = min(least, abs(sin2))
         c2[i], s2[i], yb[i], xb[i] = cos2, sin2, rho * sin2, l1 + rho * cos2
-    return c2, s2, yb, xb, not worst > 1.0 + BOUNDARY_SLACK and not least < SINGULAR_SIN
+    return not worst > 1.0 + BOUNDARY_SLACK and not least < SINGULAR_SIN
 
 
 @numba.njit(cache=True, nogil=True)
@@ -110,14 +115,15 @@ def joints(
     xb: np.ndarray,
     t1: np.ndarray,
     t2: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool]:  # pragma: no cover - compiled
-    """``theta`` (wrapped, in its limits), ``theta_d``, ``theta_dd`` (N, 4), and whether they are valid."""
-    n = len(t1)
+    theta: np.ndarray,
+    theta_d: np.ndarray,
+    theta_dd: np.ndarray,
+) -> bool:  # pragma: no cover - compiled
+    """Into ``theta`` (wrapped), ``theta_d``, ``theta_dd`` (N, 4); whether finite and in the joint limits."""
     l1, l3 = c[0], c[1]
-    theta, theta_d, theta_dd = np.empty((n, 4)), np.empty((n, 4)), np.empty((n, 4))
     nan_if_not_finite = 0.0
     worst = 0.0
-    for i in range(n):
+    for i in range(len(t1)):
         q1, q4 = _wrap(t1[i], t2[i], x[i, 3], c[11], c[12])
         theta[i, 0], theta[i, 1], theta[i, 2], theta[i, 3] = q1, t2[i], t3[i], q4
         for j in range(4):
@@ -130,7 +136,7 @@ def joints(
         theta_d[i, 0], theta_d[i, 1], theta_d[i, 2], theta_d[i, 3] = d1, d2, d3, d4
         theta_dd[i, 0], theta_dd[i, 1], theta_dd[i, 2], theta_dd[i, 3] = a1, a2, a3, a4
         nan_if_not_finite += (q1 + q4 + t2[i] + d1 + d2 + d3 + d4 + a1 + a2 + a3 + a4) * 0.0
-    return theta, theta_d, theta_dd, nan_if_not_finite == 0.0 and not worst > LIMIT_TOL
+    return nan_if_not_finite == 0.0 and not worst > LIMIT_TOL
 
 
 KERNELS = {"cartesian": cartesian, "elbow": elbow, "joints": joints}

@@ -30,15 +30,19 @@ same computation with three savings:
   closed form with these sines and cosines (:func:`solve_terms`,
   :func:`jdot_terms`), with no (N, 4, 4) temporary.
 
-The arithmetic stages are :func:`cartesian`, :func:`elbow` and :func:`joints`;
-between them numpy evaluates the transcendental functions on whole arrays
-(the calls of the reference). With numba (:mod:`rr4rr_pin.jit`) the stages are
-compiled loops (``tasks/_compiled_sampling.py``, the terms compiled as they
-are written here). A stage that meets a point the reference would refuse or
-warn about (out of reach, at the singularity, beyond a joint limit, not finite)
-returns ``None`` and the caller runs the reference path, which raises or warns
-with its own message. ``tests/test_sampling.py`` checks both paths against the
-reference to 1e-12 relative.
+The arithmetic stages are :func:`cartesian_stage`, :func:`elbow_stage` and
+:func:`joints_stage`, run on chunks of :data:`CHUNK` samples; between them numpy
+evaluates the transcendental functions (the reference's calls: ``arcsin``,
+``cos``, ``arctan2``) into buffers reused from chunk to chunk. With numba
+(:mod:`rr4rr_pin.jit`) the stages are compiled loops
+(``tasks/_compiled_sampling.py``, the terms compiled as they are written here).
+A stage that meets a sample the reference would refuse or warn about (out of
+reach, at the singularity, beyond a joint limit, not finite) returns ``False``,
+:func:`joint_motion` returns ``None`` and
+:func:`~rr4rr_pin.tasks.trajectories.sample` runs the reference path, which
+raises or warns with its own message. ``tests/test_sampling.py`` checks both
+paths against the reference to 1e-12 relative (``x``, ``xd``, ``xdd`` and
+``theta`` bit for bit).
 """
 
 from __future__ import annotations
@@ -54,6 +58,8 @@ from ..robot.params import RobotParams
 
 _MODULE = "rr4rr_pin.tasks._compiled_sampling"
 _EZ = np.array([0.0, 0.0, 1.0, 0.0])
+#: Samples per chunk of the stages (their intermediates, 11 x 8 bytes per sample, stay in cache).
+CHUNK = 4096
 
 Profile = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 Motion = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
@@ -231,6 +237,9 @@ def joint_motion(
 ) -> Motion | None:
     """``x, xd, xdd, theta, theta_d, theta_dd`` (N, 4) of sampled moves, ``None`` to run the reference.
 
+    The stages run on chunks of :data:`CHUNK` samples, their intermediates in
+    buffers reused from chunk to chunk (in cache, no fresh pages per task).
+
     Args:
         params: robot parameters.
         start: each move's start ``[x, y, z, theta]`` [m, m, m, rad], (K, 4).
@@ -257,18 +266,24 @@ def joint_motion(
     stage_cartesian = kernel(_MODULE, "cartesian", use_numba) or cartesian_stage
     stage_elbow = kernel(_MODULE, "elbow", use_numba) or elbow_stage
     stage_joints = kernel(_MODULE, "joints", use_numba) or joints_stage
-    x, xd, xdd, s3, ok = stage_cartesian(c, start, delta, rise, table, rows, phase)
-    if not ok:
-        return None
-    t3 = np.arcsin(s3)
-    c3 = np.cos(t3)
-    c2, s2, yb, xb, ok = stage_elbow(c, x, c3)
-    if not ok:
-        return None
-    t2 = np.arctan2(s2, c2)
-    t1 = np.arctan2(x[:, 1], x[:, 0]) - np.arctan2(yb, xb)
-    theta, theta_d, theta_dd, ok = stage_joints(c, x, xd, xdd, s3, t3, c3, c2, s2, yb, xb, t1, t2)
-    return (x, xd, xdd, theta, theta_d, theta_dd) if ok else None
+    n = len(rows)
+    motion = tuple(np.empty((n, 4)) for _ in range(6))
+    buffers = np.empty((11, min(n, CHUNK)))
+    for lo in range(0, n, CHUNK):
+        hi = min(lo + CHUNK, n)
+        x, xd, xdd, theta, theta_d, theta_dd = (a[lo:hi] for a in motion)
+        s3, t3, c3, c2, s2, yb, xb, t1, t2, phi, beta = buffers[:, : hi - lo]
+        if not stage_cartesian(c, start, delta, rise, table, rows[lo:hi], phase[lo:hi], x, xd, xdd, s3):
+            return None
+        np.arcsin(s3, out=t3)
+        np.cos(t3, out=c3)
+        if not stage_elbow(c, x, c3, c2, s2, yb, xb):
+            return None
+        np.arctan2(s2, c2, out=t2)
+        np.subtract(np.arctan2(x[:, 1], x[:, 0], out=phi), np.arctan2(yb, xb, out=beta), out=t1)
+        if not stage_joints(c, x, xd, xdd, s3, t3, c3, c2, s2, yb, xb, t1, t2, theta, theta_d, theta_dd):
+            return None
+    return motion  # type: ignore[return-value]
 
 
 def cartesian_stage(
@@ -279,27 +294,38 @@ def cartesian_stage(
     table: np.ndarray,
     rows: np.ndarray,
     phase: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, bool]:
-    """``x, xd, xdd`` (:func:`cartesian`) and ``sin(theta3)`` (Eq. 2, clipped), and whether all are valid."""
+    x: np.ndarray,
+    xd: np.ndarray,
+    xdd: np.ndarray,
+    s3: np.ndarray,
+) -> bool:
+    """Into ``x, xd, xdd`` (:func:`cartesian`) and ``s3``: ``sin(theta3)`` (Eq. 2, clipped); whether valid."""
     law: Profile = tuple(row[rows] for row in table)  # type: ignore[assignment]
-    x, xd, xdd = cartesian(start[phase], delta[phase], rise[phase], law)
-    s3 = (c[3] - x[:, 2]) / c[1]
+    x[...], xd[...], xdd[...] = cartesian(start[phase], delta[phase], rise[phase], law)
+    s3[...] = (c[3] - x[:, 2]) / c[1]
     finite = bool(np.all(np.isfinite(x)) and np.all(np.isfinite(xd)) and np.all(np.isfinite(xdd)))
     ok = finite and not np.any(np.abs(s3) - 1.0 > BOUNDARY_SLACK)
-    return x, xd, xdd, np.clip(s3, -1.0, 1.0), ok
+    np.clip(s3, -1.0, 1.0, out=s3)
+    return ok
 
 
 def elbow_stage(
-    c: np.ndarray, x: np.ndarray, c3: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, bool]:
-    """``cos, sin`` of ``theta2`` and the legs ``rho s2, l1 + rho c2`` (Eq. 2), and whether they are valid."""
+    c: np.ndarray,
+    x: np.ndarray,
+    c3: np.ndarray,
+    c2: np.ndarray,
+    s2: np.ndarray,
+    yb: np.ndarray,
+    xb: np.ndarray,
+) -> bool:
+    """Into ``c2, s2``: ``cos, sin`` of ``theta2``, and the legs ``yb = rho s2, xb = l1 + rho c2`` (Eq. 2)."""
     l1, rho, elbow = c[0], c[1] * c3, c[4]
-    c2 = (x[:, 0] ** 2 + x[:, 1] ** 2 - c[2] - rho**2) / (2.0 * l1 * rho)
+    c2[...] = (x[:, 0] ** 2 + x[:, 1] ** 2 - c[2] - rho**2) / (2.0 * l1 * rho)
     ok = not np.any(np.abs(c2) > 1.0 + BOUNDARY_SLACK)
-    c2 = np.clip(c2, -1.0, 1.0)
-    s2 = elbow * np.sqrt(1.0 - c2**2)
-    ok = ok and not np.any(np.abs(s2) < SINGULAR_SIN)
-    return c2, s2, rho * s2, l1 + rho * c2, ok
+    np.clip(c2, -1.0, 1.0, out=c2)
+    s2[...] = elbow * np.sqrt(1.0 - c2**2)
+    yb[...], xb[...] = rho * s2, l1 + rho * c2
+    return ok and not np.any(np.abs(s2) < SINGULAR_SIN)
 
 
 def joints_stage(
@@ -316,18 +342,21 @@ def joints_stage(
     xb: np.ndarray,
     t1: np.ndarray,
     t2: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool]:
-    """``theta`` (wrapped, in its limits), ``theta_d``, ``theta_dd`` (Eq. 3), and whether they are valid."""
+    theta: np.ndarray,
+    theta_d: np.ndarray,
+    theta_dd: np.ndarray,
+) -> bool:
+    """Into ``theta`` (wrapped), ``theta_d``, ``theta_dd`` (Eq. 3); whether finite and in the joint limits."""
     l1, l3 = c[0], c[1]
-    t1, t4 = wrap_terms(t1, t2, x[:, 3], c[11], c[12])
-    theta = np.column_stack((t1, t2, t3, t4))
+    q1, q4 = wrap_terms(t1, t2, x[:, 3], c[11], c[12])
+    theta[:, 0], theta[:, 1], theta[:, 2], theta[:, 3] = q1, t2, t3, q4
     limits = c[5:].reshape(4, 2)
     ok = not np.any(np.maximum(limits[:, 0] - theta, theta - limits[:, 1]) > LIMIT_TOL)
     c1, s1, c12, s12 = angle_terms(x[:, 0], x[:, 1], xb, yb, c2, s2)
     inverse = inverse_terms(l1, l3, c1, s1, c12, s12, s2, s3, c3)
-    theta_d = np.column_stack(solve_terms(inverse, tuple(xd.T)))
-    jx, jy, jz = jdot_terms(l1, l3, c1, s1, c12, s12, s3, c3, theta_d[:, 0], theta_d[:, 1], theta_d[:, 2])
+    d1, d2, d3, d4 = solve_terms(inverse, tuple(xd.T))
+    theta_d[:, 0], theta_d[:, 1], theta_d[:, 2], theta_d[:, 3] = d1, d2, d3, d4
+    jx, jy, jz = jdot_terms(l1, l3, c1, s1, c12, s12, s3, c3, d1, d2, d3)
     rhs = (xdd[:, 0] - jx, xdd[:, 1] - jy, xdd[:, 2] - jz, xdd[:, 3])
-    theta_dd = np.column_stack(solve_terms(inverse, rhs))
-    ok = ok and bool(np.all(np.isfinite(theta_d)) and np.all(np.isfinite(theta_dd)))
-    return theta, theta_d, theta_dd, ok
+    theta_dd[:, 0], theta_dd[:, 1], theta_dd[:, 2], theta_dd[:, 3] = solve_terms(inverse, rhs)
+    return ok and bool(np.all(np.isfinite(theta_d)) and np.all(np.isfinite(theta_dd)))
