@@ -52,11 +52,9 @@ def cartesian(
     x: np.ndarray,
     xd: np.ndarray,
     xdd: np.ndarray,
-    s3: np.ndarray,
 ) -> bool:  # pragma: no cover - compiled
-    """Into ``x, xd, xdd`` (N, 4) and ``s3``: ``sin(theta3)`` clipped (N,); whether all are valid."""
+    """Into ``x, xd, xdd`` (N, 4); whether they are finite."""
     nan_if_not_finite = 0.0
-    worst = 0.0
     for i in range(len(rows)):
         r, k = rows[i], phase[i]
         u, ud, udd = table[0, r], table[1, r], table[2, r]
@@ -69,16 +67,14 @@ def cartesian(
         xdd[i, 2] += rise[k] * table[5, r]
         for j in range(4):
             nan_if_not_finite += (x[i, j] + xd[i, j] + xdd[i, j]) * 0.0
-        s = (c[3] - x[i, 2]) / c[1]
-        worst = max(worst, abs(s) - 1.0)
-        s3[i] = min(max(s, -1.0), 1.0)
-    return nan_if_not_finite == 0.0 and not worst > BOUNDARY_SLACK
+    return nan_if_not_finite == 0.0
 
 
 @numba.njit(cache=True, nogil=True)
 def elbow(
     c: np.ndarray,
     x: np.ndarray,
+    at: np.ndarray,
     c3: np.ndarray,
     c2: np.ndarray,
     s2: np.ndarray,
@@ -88,8 +84,8 @@ def elbow(
     """Into ``c2, s2``: ``cos, sin`` of ``theta2``, and the legs ``rho s2, l1 + rho c2``; whether valid."""
     l1, l3, l1sq, sign = c[0], c[1], c[2], c[4]
     worst, least = 0.0, np.inf
-    for i in range(len(c3)):
-        rho = l3 * c3[i]
+    for i in range(len(at)):
+        rho = l3 * c3[at[i]]
         px, py = x[i, 0], x[i, 1]
         cos2 = (px * px + py * py - l1sq - rho * rho) / (2.0 * l1 * rho)
         worst = max(worst, abs(cos2))
@@ -106,6 +102,7 @@ def joints(
     x: np.ndarray,
     xd: np.ndarray,
     xdd: np.ndarray,
+    at: np.ndarray,
     s3: np.ndarray,
     t3: np.ndarray,
     c3: np.ndarray,
@@ -124,14 +121,16 @@ def joints(
     nan_if_not_finite = 0.0
     worst = 0.0
     for i in range(len(t1)):
+        h = at[i]
+        sin3, cos3 = s3[h], c3[h]
         q1, q4 = _wrap(t1[i], t2[i], x[i, 3], c[11], c[12])
-        theta[i, 0], theta[i, 1], theta[i, 2], theta[i, 3] = q1, t2[i], t3[i], q4
+        theta[i, 0], theta[i, 1], theta[i, 2], theta[i, 3] = q1, t2[i], t3[h], q4
         for j in range(4):
             worst = max(worst, c[5 + 2 * j] - theta[i, j], theta[i, j] - c[6 + 2 * j])
         c1, s1, c12, s12 = _angles(x[i, 0], x[i, 1], xb[i], yb[i], c2[i], s2[i])
-        inverse = _inverse(l1, l3, c1, s1, c12, s12, s2[i], s3[i], c3[i])
+        inverse = _inverse(l1, l3, c1, s1, c12, s12, s2[i], sin3, cos3)
         d1, d2, d3, d4 = _solve(inverse, (xd[i, 0], xd[i, 1], xd[i, 2], xd[i, 3]))
-        jx, jy, jz = _jdot(l1, l3, c1, s1, c12, s12, s3[i], c3[i], d1, d2, d3)
+        jx, jy, jz = _jdot(l1, l3, c1, s1, c12, s12, sin3, cos3, d1, d2, d3)
         a1, a2, a3, a4 = _solve(inverse, (xdd[i, 0] - jx, xdd[i, 1] - jy, xdd[i, 2] - jz, xdd[i, 3]))
         theta_d[i, 0], theta_d[i, 1], theta_d[i, 2], theta_d[i, 3] = d1, d2, d3, d4
         theta_dd[i, 0], theta_dd[i, 1], theta_dd[i, 2], theta_dd[i, 3] = a1, a2, a3, a4

@@ -58,7 +58,7 @@ from ..robot.params import RobotParams
 
 _MODULE = "rr4rr_pin.tasks._compiled_sampling"
 _EZ = np.array([0.0, 0.0, 1.0, 0.0])
-#: Samples per chunk of the stages (their intermediates, 11 x 8 bytes per sample, stay in cache).
+#: Samples per chunk of the stages (their intermediates, 8 x 8 bytes per sample, stay in cache).
 CHUNK = 4096
 
 Profile = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
@@ -232,13 +232,17 @@ def joint_motion(
     law: Profile,
     rows: np.ndarray,
     phase: np.ndarray,
+    heights: tuple[np.ndarray, np.ndarray, np.ndarray],
     elbow: int,
     use_numba: bool | None = None,
 ) -> Motion | None:
     """``x, xd, xdd, theta, theta_d, theta_dd`` (N, 4) of sampled moves, ``None`` to run the reference.
 
-    The stages run on chunks of :data:`CHUNK` samples, their intermediates in
-    buffers reused from chunk to chunk (in cache, no fresh pages per task).
+    ``theta3`` depends on the height only: it is computed once per distinct
+    height (``heights``, the samples of tasks S and R share them) and read by
+    every sample. The other stages run on chunks of :data:`CHUNK` samples, their
+    intermediates in buffers reused from chunk to chunk (in cache, no fresh
+    pages per task).
 
     Args:
         params: robot parameters.
@@ -248,6 +252,8 @@ def joint_motion(
         law: :func:`profile` on the distinct time grids, each (R,).
         rows: the row of ``law`` of each sample, (N,).
         phase: the move of each sample, (N,).
+        heights: the distinct heights, as the row of ``law`` and the move of each (H,), and the height
+            of each sample (N,).
         elbow: IK branch, +1 or -1 (Eq. 2).
         use_numba: the compiled stages (``True``), numpy (``False``) or either (``None``, see
             :func:`rr4rr_pin.jit.kernel`).
@@ -263,25 +269,32 @@ def joint_motion(
     table = np.ascontiguousarray(np.stack(law))
     start, delta, rise = (np.ascontiguousarray(a, dtype=float) for a in (start, delta, rise))
     rows, phase = np.ascontiguousarray(rows, dtype=np.int64), np.ascontiguousarray(phase, dtype=np.int64)
+    at_law, at_move, height = (np.ascontiguousarray(a, dtype=np.int64) for a in heights)
+    z = start[at_move, 2] + delta[at_move, 2] * law[0][at_law] + rise[at_move] * law[3][at_law]
+    s3 = (c[3] - z) / c[1]  # Eq. (2), as ik computes it from each sample's z
+    if np.any(np.abs(s3) - 1.0 > BOUNDARY_SLACK):
+        return None
+    s3 = np.clip(s3, -1.0, 1.0)
+    t3 = np.arcsin(s3)
+    c3 = np.cos(t3)
     stage_cartesian = kernel(_MODULE, "cartesian", use_numba) or cartesian_stage
     stage_elbow = kernel(_MODULE, "elbow", use_numba) or elbow_stage
     stage_joints = kernel(_MODULE, "joints", use_numba) or joints_stage
     n = len(rows)
     motion = tuple(np.empty((n, 4)) for _ in range(6))
-    buffers = np.empty((11, min(n, CHUNK)))
+    buffers = np.empty((8, min(n, CHUNK)))
     for lo in range(0, n, CHUNK):
         hi = min(lo + CHUNK, n)
         x, xd, xdd, theta, theta_d, theta_dd = (a[lo:hi] for a in motion)
-        s3, t3, c3, c2, s2, yb, xb, t1, t2, phi, beta = buffers[:, : hi - lo]
-        if not stage_cartesian(c, start, delta, rise, table, rows[lo:hi], phase[lo:hi], x, xd, xdd, s3):
+        at = height[lo:hi]
+        c2, s2, yb, xb, t1, t2, phi, beta = buffers[:, : hi - lo]
+        if not stage_cartesian(c, start, delta, rise, table, rows[lo:hi], phase[lo:hi], x, xd, xdd):
             return None
-        np.arcsin(s3, out=t3)
-        np.cos(t3, out=c3)
-        if not stage_elbow(c, x, c3, c2, s2, yb, xb):
+        if not stage_elbow(c, x, at, c3, c2, s2, yb, xb):
             return None
         np.arctan2(s2, c2, out=t2)
         np.subtract(np.arctan2(x[:, 1], x[:, 0], out=phi), np.arctan2(yb, xb, out=beta), out=t1)
-        if not stage_joints(c, x, xd, xdd, s3, t3, c3, c2, s2, yb, xb, t1, t2, theta, theta_d, theta_dd):
+        if not stage_joints(c, x, xd, xdd, at, s3, t3, c3, c2, s2, yb, xb, t1, t2, theta, theta_d, theta_dd):
             return None
     return motion  # type: ignore[return-value]
 
@@ -297,29 +310,28 @@ def cartesian_stage(
     x: np.ndarray,
     xd: np.ndarray,
     xdd: np.ndarray,
-    s3: np.ndarray,
 ) -> bool:
-    """Into ``x, xd, xdd`` (:func:`cartesian`) and ``s3``: ``sin(theta3)`` (Eq. 2, clipped); whether valid."""
+    """Into ``x, xd, xdd`` (:func:`cartesian`); whether they are finite."""
     law: Profile = tuple(row[rows] for row in table)  # type: ignore[assignment]
     x[...], xd[...], xdd[...] = cartesian(start[phase], delta[phase], rise[phase], law)
-    s3[...] = (c[3] - x[:, 2]) / c[1]
-    finite = bool(np.all(np.isfinite(x)) and np.all(np.isfinite(xd)) and np.all(np.isfinite(xdd)))
-    ok = finite and not np.any(np.abs(s3) - 1.0 > BOUNDARY_SLACK)
-    np.clip(s3, -1.0, 1.0, out=s3)
-    return ok
+    return bool(np.all(np.isfinite(x)) and np.all(np.isfinite(xd)) and np.all(np.isfinite(xdd)))
 
 
 def elbow_stage(
     c: np.ndarray,
     x: np.ndarray,
+    at: np.ndarray,
     c3: np.ndarray,
     c2: np.ndarray,
     s2: np.ndarray,
     yb: np.ndarray,
     xb: np.ndarray,
 ) -> bool:
-    """Into ``c2, s2``: ``cos, sin`` of ``theta2``, and the legs ``yb = rho s2, xb = l1 + rho c2`` (Eq. 2)."""
-    l1, rho, elbow = c[0], c[1] * c3, c[4]
+    """Into ``c2, s2``: ``cos, sin`` of ``theta2``, and the legs ``yb = rho s2, xb = l1 + rho c2`` (Eq. 2).
+
+    ``c3`` is read at each sample's height ``at``; returns whether the point is in reach, off the singularity.
+    """
+    l1, rho, elbow = c[0], c[1] * c3[at], c[4]
     c2[...] = (x[:, 0] ** 2 + x[:, 1] ** 2 - c[2] - rho**2) / (2.0 * l1 * rho)
     ok = not np.any(np.abs(c2) > 1.0 + BOUNDARY_SLACK)
     np.clip(c2, -1.0, 1.0, out=c2)
@@ -333,6 +345,7 @@ def joints_stage(
     x: np.ndarray,
     xd: np.ndarray,
     xdd: np.ndarray,
+    at: np.ndarray,
     s3: np.ndarray,
     t3: np.ndarray,
     c3: np.ndarray,
@@ -346,8 +359,12 @@ def joints_stage(
     theta_d: np.ndarray,
     theta_dd: np.ndarray,
 ) -> bool:
-    """Into ``theta`` (wrapped), ``theta_d``, ``theta_dd`` (Eq. 3); whether finite and in the joint limits."""
+    """Into ``theta`` (wrapped), ``theta_d``, ``theta_dd`` (Eq. 3); whether finite and in the joint limits.
+
+    ``s3, t3, c3`` are read at each sample's height ``at``.
+    """
     l1, l3 = c[0], c[1]
+    s3, t3, c3 = s3[at], t3[at], c3[at]
     q1, q4 = wrap_terms(t1, t2, x[:, 3], c[11], c[12])
     theta[:, 0], theta[:, 1], theta[:, 2], theta[:, 3] = q1, t2, t3, q4
     limits = c[5:].reshape(4, 2)

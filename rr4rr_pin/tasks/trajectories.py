@@ -458,22 +458,38 @@ def _fused_motion(
     elbow: int,
     use_numba: bool | None,
 ) -> Motion | None:
-    """The motion by :func:`~rr4rr_pin.tasks.sampling.joint_motion`: the law once per distinct move grid."""
+    """The motion by :func:`~rr4rr_pin.tasks.sampling.joint_motion`: the law once per distinct move grid.
+
+    Row 0 of the law is a stop (``s = T / T = 1``, at rest); the heights (and
+    ``theta3``) once per distinct grid, start height, height change and rise.
+    """
     periods, a, delta, rise = _tables(moves)
     grids: dict[tuple[float, int], int] = {}
-    s, period, moving, rows = [np.ones(1)], [np.ones(1)], [np.zeros(1, dtype=bool)], []
-    count = 1  # row 0: a stop (s = T / T = 1, at rest)
+    heights: dict[tuple[int, float, float, float], int] = {}
+    s, period, moving = [np.ones(1)], [np.ones(1)], [np.zeros(1, dtype=bool)]
+    rows, vertical_rows, vertical_law, vertical_move = [], [], [], []
+    count, vertical_count = 1, 0
     for k, is_move, _, grid in segments:
-        if not is_move:
-            rows.append(np.zeros(len(grid), dtype=np.int64))
-            continue
-        key = (moves[k].T, len(grid))
-        if key not in grids:
-            grids[key] = count
-            s.append(grid / periods[k])
-            period.append(np.full(len(grid), periods[k]))
-            moving.append(np.ones(len(grid), dtype=bool))
-            count += len(grid)
-        rows.append(np.arange(grids[key], grids[key] + len(grid)))
+        n = len(grid)
+        base, width = 0, 1
+        if is_move:
+            key = (moves[k].T, n)
+            if key not in grids:
+                grids[key] = count
+                s.append(grid / periods[k])
+                period.append(np.full(n, periods[k]))
+                moving.append(np.ones(n, dtype=bool))
+                count += n
+            base, width = grids[key], n
+        height = (base, float(a[k, 2]), float(delta[k, 2]), float(rise[k]))
+        if height not in heights:
+            heights[height] = vertical_count
+            vertical_law.append(np.arange(base, base + width))
+            vertical_move.append(np.full(width, k))
+            vertical_count += width
+        rows.append(np.arange(base, base + n) if is_move else np.zeros(n, dtype=np.int64))
+        at = heights[height]
+        vertical_rows.append(np.arange(at, at + n) if is_move else np.full(n, at))
     law = profile(np.concatenate(s), np.concatenate(period), np.concatenate(moving))
-    return joint_motion(params, a, delta, rise, law, np.concatenate(rows), phase, elbow, use_numba)
+    vertical = (np.concatenate(vertical_law), np.concatenate(vertical_move), np.concatenate(vertical_rows))
+    return joint_motion(params, a, delta, rise, law, np.concatenate(rows), phase, vertical, elbow, use_numba)
