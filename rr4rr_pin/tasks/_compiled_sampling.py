@@ -57,16 +57,18 @@ def cartesian(
     nan_if_not_finite = 0.0
     for i in range(len(rows)):
         r, k = rows[i], phase[i]
-        u, ud, udd = table[0, r], table[1, r], table[2, r]
+        u, ud, udd = table[r, 0], table[r, 1], table[r, 2]
         for j in range(4):
             x[i, j] = start[k, j] + delta[k, j] * u
             xd[i, j] = delta[k, j] * ud
             xdd[i, j] = delta[k, j] * udd
-        x[i, 2] += rise[k] * table[3, r]
-        xd[i, 2] += rise[k] * table[4, r]
-        xdd[i, 2] += rise[k] * table[5, r]
+        x[i, 2] += rise[k] * table[r, 3]
+        xd[i, 2] += rise[k] * table[r, 4]
+        xdd[i, 2] += rise[k] * table[r, 5]
+        total = 0.0  # one addition per sample into the running check, not a chain of twelve
         for j in range(4):
-            nan_if_not_finite += (x[i, j] + xd[i, j] + xdd[i, j]) * 0.0
+            total += x[i, j] + xd[i, j] + xdd[i, j]
+        nan_if_not_finite += total * 0.0
     return nan_if_not_finite == 0.0
 
 
@@ -118,15 +120,19 @@ def joints(
 ) -> bool:  # pragma: no cover - compiled
     """Into ``theta`` (wrapped), ``theta_d``, ``theta_dd`` (N, 4); whether finite and in the joint limits."""
     l1, l3 = c[0], c[1]
+    lo1, hi1, lo2, hi2, lo3, hi3, lo4, hi4 = c[5], c[6], c[7], c[8], c[9], c[10], c[11], c[12]
     nan_if_not_finite = 0.0
     worst = 0.0
     for i in range(len(t1)):
         h = at[i]
-        sin3, cos3 = s3[h], c3[h]
-        q1, q4 = _wrap(t1[i], t2[i], x[i, 3], c[11], c[12])
-        theta[i, 0], theta[i, 1], theta[i, 2], theta[i, 3] = q1, t2[i], t3[h], q4
-        for j in range(4):
-            worst = max(worst, c[5 + 2 * j] - theta[i, j], theta[i, j] - c[6 + 2 * j])
+        sin3, cos3, q2, q3 = s3[h], c3[h], t2[i], t3[h]
+        q1, q4 = _wrap(t1[i], q2, x[i, 3], lo4, hi4)
+        theta[i, 0], theta[i, 1], theta[i, 2], theta[i, 3] = q1, q2, q3, q4
+        excess = max(  # a tree, then one max per sample into the running worst
+            max(max(lo1 - q1, q1 - hi1), max(lo2 - q2, q2 - hi2)),
+            max(max(lo3 - q3, q3 - hi3), max(lo4 - q4, q4 - hi4)),
+        )
+        worst = max(worst, excess)
         c1, s1, c12, s12 = _angles(x[i, 0], x[i, 1], xb[i], yb[i], c2[i], s2[i])
         inverse = _inverse(l1, l3, c1, s1, c12, s12, s2[i], sin3, cos3)
         d1, d2, d3, d4 = _solve(inverse, (xd[i, 0], xd[i, 1], xd[i, 2], xd[i, 3]))
@@ -134,7 +140,7 @@ def joints(
         a1, a2, a3, a4 = _solve(inverse, (xdd[i, 0] - jx, xdd[i, 1] - jy, xdd[i, 2] - jz, xdd[i, 3]))
         theta_d[i, 0], theta_d[i, 1], theta_d[i, 2], theta_d[i, 3] = d1, d2, d3, d4
         theta_dd[i, 0], theta_dd[i, 1], theta_dd[i, 2], theta_dd[i, 3] = a1, a2, a3, a4
-        nan_if_not_finite += (q1 + q4 + t2[i] + d1 + d2 + d3 + d4 + a1 + a2 + a3 + a4) * 0.0
+        nan_if_not_finite += (q1 + q4 + q2 + d1 + d2 + d3 + d4 + a1 + a2 + a3 + a4) * 0.0
     return nan_if_not_finite == 0.0 and not worst > LIMIT_TOL
 
 

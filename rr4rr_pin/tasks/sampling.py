@@ -266,7 +266,7 @@ def joint_motion(
         ImportError: ``use_numba=True`` without numba.
     """
     c = _constants(params, elbow)
-    table = np.ascontiguousarray(np.stack(law))
+    table = np.ascontiguousarray(np.stack(law, axis=1))  # (R, 6): the law of a sample in one cache line
     start, delta, rise = (np.ascontiguousarray(a, dtype=float) for a in (start, delta, rise))
     rows, phase = np.ascontiguousarray(rows, dtype=np.int64), np.ascontiguousarray(phase, dtype=np.int64)
     at_law, at_move, height = (np.ascontiguousarray(a, dtype=np.int64) for a in heights)
@@ -312,7 +312,7 @@ def cartesian_stage(
     xdd: np.ndarray,
 ) -> bool:
     """Into ``x, xd, xdd`` (:func:`cartesian`); whether they are finite."""
-    law: Profile = tuple(row[rows] for row in table)  # type: ignore[assignment]
+    law: Profile = tuple(column[rows] for column in table.T)  # type: ignore[assignment]
     x[...], xd[...], xdd[...] = cartesian(start[phase], delta[phase], rise[phase], law)
     return bool(np.all(np.isfinite(x)) and np.all(np.isfinite(xd)) and np.all(np.isfinite(xdd)))
 
