@@ -6,6 +6,8 @@ import numpy as np
 import pytest
 
 from rr4rr_pin import RobotParams, UnreachableError
+from rr4rr_pin.errors import ShapeError
+from rr4rr_pin.robot.kinematics import NearSingularWarning
 from rr4rr_pin.tasks import trajectories
 from rr4rr_pin.tasks.trajectories import radial_task, sample, square_task, waypoint_task
 
@@ -119,3 +121,17 @@ def test_unreachable_waypoints_are_named_as_before(use_numba):
     moves = waypoint_task([(0.6, 0.0, 0.3), (1.5, 0.0, 0.3)], 1.0)
     assert error_of(P, moves, use_numba=use_numba) == error_of(P, moves, fused=False)
     assert error_of(P, moves, use_numba=use_numba).startswith("waypoint 1 [1.5, 0.0, 0.3] is unreachable")
+
+
+@pytest.mark.parametrize("use_numba", PATHS)
+def test_a_path_into_the_singularity_warns_and_fails_as_before(use_numba):
+    """The extended arm (theta2 = 0) at the end of the move: the fused stages hand over to the reference."""
+    moves = waypoint_task([(0.6, 0.0, 0.4), (P.l1 + P.l3, 0.0, P.l0 - P.l5)], 1.0, rise=0.0)
+    messages = []
+    for options in ({"fused": False}, {"use_numba": use_numba}):
+        with pytest.warns(NearSingularWarning, match="extended-arm singularity"), np.errstate(all="ignore"):
+            with pytest.raises(ShapeError) as info:  # the reference divides by det J = 0
+                sample(P, moves, dt=1e-2, **options)
+        messages.append(str(info.value))
+    assert messages[0] == messages[1]
+    assert messages[0].startswith("theta_d must be finite")
