@@ -144,4 +144,19 @@ def joints(
     return nan_if_not_finite == 0.0 and not worst > LIMIT_TOL
 
 
-KERNELS = {"cartesian": cartesian, "elbow": elbow, "joints": joints}
+@numba.njit(cache=True, nogil=True)
+def rows(segments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled
+    """The row of the law and of the heights of every sample (``sample_rows``)."""
+    law = np.empty(segments[:, 0].sum(), dtype=np.int64)
+    height = np.empty_like(law)
+    i = 0
+    for s in range(segments.shape[0]):
+        n, first, level, step = segments[s, 0], segments[s, 1], segments[s, 2], segments[s, 3]
+        for j in range(n):
+            law[i] = first + j * step
+            height[i] = level + j * step
+            i += 1
+    return law, height
+
+
+KERNELS = {"cartesian": cartesian, "elbow": elbow, "joints": joints, "rows": rows}

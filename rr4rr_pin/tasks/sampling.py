@@ -218,6 +218,25 @@ def wrap_terms(t1: Any, t2: Any, orient: Any, lo: float, hi: float) -> tuple[Any
     return t1, shifted - 2.0 * np.pi * np.maximum(turns_down, 0.0)
 
 
+def sample_rows(segments: np.ndarray, use_numba: bool | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The row of the law and the row of the heights of every sample, from a table of segments.
+
+    Args:
+        segments: one row ``(samples, law row, height row, moving)`` per segment (S, 4); a moving
+            segment reads consecutive rows from its first, a stop its one row throughout.
+        use_numba: as in :func:`joint_motion`.
+
+    Returns:
+        ``(rows, heights)``, each (N,).
+    """
+    compiled = kernel(_MODULE, "rows", use_numba)
+    if compiled is not None:
+        return compiled(np.ascontiguousarray(segments, dtype=np.int64))  # type: ignore[no-any-return]
+    n, law, height, step = segments.T
+    local = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)) * np.repeat(step, n)
+    return np.repeat(law, n) + local, np.repeat(height, n) + local
+
+
 def _constants(params: RobotParams, elbow: int) -> np.ndarray:
     """``[l1, l3, l1^2, l0 - l5, elbow, lo_1, hi_1, ..., lo_4, hi_4]`` for the stages (13,)."""
     ranges = [bound for pair in params.joint_ranges for bound in pair]

@@ -38,7 +38,7 @@ from numpy.typing import ArrayLike
 from ..errors import JointLimitError, ParameterError, UnreachableError
 from ..robot.kinematics import check_elbow, ik, jacobian_derivative, solve_jacobian
 from ..robot.params import RobotParams
-from .sampling import Motion, cartesian, joint_motion, profile
+from .sampling import Motion, cartesian, joint_motion, profile, sample_rows
 
 #: Defaults of the paper's tasks (Section 6).
 SQUARE_HALF_SIDE = 0.2  # d [m]
@@ -467,7 +467,7 @@ def _fused_motion(
     grids: dict[tuple[float, int], int] = {}
     heights: dict[tuple[int, float, float, float], int] = {}
     s, period, moving = [np.ones(1)], [np.ones(1)], [np.zeros(1, dtype=bool)]
-    rows, vertical_rows, vertical_law, vertical_move = [], [], [], []
+    vertical_law, vertical_move, table = [], [], []
     count, vertical_count = 1, 0
     for k, is_move, _, grid in segments:
         n = len(grid)
@@ -487,9 +487,8 @@ def _fused_motion(
             vertical_law.append(np.arange(base, base + width))
             vertical_move.append(np.full(width, k))
             vertical_count += width
-        rows.append(np.arange(base, base + n) if is_move else np.zeros(n, dtype=np.int64))
-        at = heights[height]
-        vertical_rows.append(np.arange(at, at + n) if is_move else np.full(n, at))
+        table.append((n, base, heights[height], int(is_move)))
     law = profile(np.concatenate(s), np.concatenate(period), np.concatenate(moving))
-    vertical = (np.concatenate(vertical_law), np.concatenate(vertical_move), np.concatenate(vertical_rows))
-    return joint_motion(params, a, delta, rise, law, np.concatenate(rows), phase, vertical, elbow, use_numba)
+    rows, at = sample_rows(np.array(table, dtype=np.int64), use_numba)
+    vertical = (np.concatenate(vertical_law), np.concatenate(vertical_move), at)
+    return joint_motion(params, a, delta, rise, law, rows, phase, vertical, elbow, use_numba)
