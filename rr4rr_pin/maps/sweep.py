@@ -21,7 +21,7 @@ exactly at :math:`T_n = T_{vert}`.
 The (scenario, :math:`T_{vert}`) tasks run on any
 ``concurrent.futures.Executor``: by default a local process pool over the
 available cores; a ``dask.distributed`` client's ``client.get_executor()``
-runs the same sweep on a cluster.
+runs the same sweep on a cluster (``pip install "rr4rr_pin[cluster]"``).
 """
 
 from __future__ import annotations
