@@ -10,13 +10,15 @@ Prints, each against its goal:
 4. one scenario's serial map 145 x 145 / 37 x 37 (goal <= 5x), the T_n cost alone (T_vert fixed), and
    the peak memory of the 145 x 145 map (goal < 500 MB, a subprocess's max RSS);
 5. wall time of the default ``rr4rr map`` (goal < 3 s) and, with ``--reproduce``, of ``rr4rr reproduce``
-   (goal < 15 s), both at the load printed beside them.
+   (goal < 15 s), both at the load printed beside them, after a first run has filled numba's cache;
+   run it from a ``pip install .`` environment (no dask) for the figure a user sees.
 
 Run: python benchmarks/bench_goals.py [--reproduce]
 """
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import subprocess
 import sys
@@ -147,8 +149,13 @@ def command_line(reproduce: bool) -> None:
 
     with tempfile.TemporaryDirectory() as tmp:
         before = load()
+        run("map", "--out", os.path.join(tmp, "warm.nc"))  # numba's cache filled (a first run compiles)
         t_map = run("map", "--out", os.path.join(tmp, "map.nc"))
-        print(f"command line, load {before} -> {load()}")
+        dask = importlib.util.find_spec("dask") is not None
+        print(
+            f"command line, load {before} -> {load()}; dask installed: {dask} "
+            "(xarray then imports it for every data set, ~0.4 s; `pip install .` leaves it out)"
+        )
         goal("rr4rr map (default) [s]", t_map, "< 3", t_map < 3)
         if reproduce:
             before = load()

@@ -43,7 +43,8 @@ def gone(processes, timeout=20):
 def test_map_interrupted_ends_its_workers_and_keeps_the_old_map(tmp_path, sig, status):
     old = tmp_path / "design_map.nc"
     old.write_text("previous map")
-    run = start("map", "--step", "0.3", "--trajectory", "R", "--out", str(old), cwd=tmp_path)
+    # a 145 x 145 map of both trajectories: several seconds of work, still running when the signal comes
+    run = start("map", "--step", "0.0125", "--out", str(old), cwd=tmp_path)
     try:
         workers = wait_for_children(run, 1)
         time.sleep(0.5)  # the pool is computing
