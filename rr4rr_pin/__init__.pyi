@@ -1,5 +1,22 @@
 """Type stub of :mod:`rr4rr_pin`: the public API, the one list :func:`lazy_loader.attach_stub` reads."""
 
+from . import (
+    app,
+    balancing,
+    chain,
+    design,
+    drives,
+    errors,
+    files,
+    jit,
+    maps,
+    paper,
+    robot,
+    samples,
+    scara,
+    tasks,
+    workers,
+)
 from .app.config import Config, load_config, load_params
 from .app.viz import RobotViewer, write_html
 from .balancing import (

@@ -110,3 +110,19 @@ def test_affine_map_memo_is_keyed_by_kinematics_only():
         assert fresh is not None
         assert all(np.array_equal(a, b) for a, b in zip(fresh, r.affine_map)), name
     assert not robots["paper"].affine_map[1].flags.writeable
+
+
+def test_the_affine_memo_sees_a_joint_axis():
+    """Two chains that differ only in a passive joint's axis (not in its type's name) get two keys."""
+    from rr4rr_pin.chain.closed_chain import kinematic_key
+
+    text = (EXAMPLES / "four_bar.urdf").read_text()
+    description = LoopDescription.load(EXAMPLES / "four_bar.loop.toml")
+    keys = set()
+    for axis in ("0 -1 0", "0 -0.6 0.8", "-1 0 0"):
+        rocker = '<origin xyz="0.30 0 0" rpy="0 -1.369438406004566 0"/>\n    <axis xyz="0 -1 0"/>'
+        assert rocker in text
+        tilted = text.replace(rocker, rocker.replace("0 -1 0", axis))
+        model = pin.buildModelFromXML(tilted)
+        keys.add(kinematic_key(model, description, pin.neutral(model), 6))
+    assert len(keys) == 3

@@ -38,3 +38,10 @@ def test_the_command_line_loads_only_what_its_commands_share():
         "rr4rr_pin.design",
     ):
         assert module not in loaded, module
+
+
+def test_subpackages_are_attributes_as_before():
+    """``rr4rr_pin.maps.sweep`` after ``import rr4rr_pin``, as the eager package gave, imported on first use."""
+    for name in ("app", "balancing", "chain", "design", "drives", "maps", "paper", "robot", "scara", "tasks"):
+        assert getattr(rr4rr_pin, name).__name__ == f"rr4rr_pin.{name}"
+    assert callable(rr4rr_pin.maps.sweep) and rr4rr_pin.sweep is rr4rr_pin.maps.sweep

@@ -169,3 +169,33 @@ def test_the_two_metrics_of_a_task_share_one_pass(robot, monkeypatch):
     assert len(calls) == 1  # one candidate: the index asked for, by its own kernel
     for name, value in alone.items():
         assert value == both[name][1], name  # the same operations in the same order: the same bits
+
+
+def test_the_shared_pass_is_keyed_by_values_and_hands_out_copies(robot):
+    """New velocities or times for the same torques, a basis changed in place, a result written to:
+    each gets what a fresh computation gives (the memo never answers for other samples)."""
+    base = base_dynamics(robot, "S", 0.2, 0.9)
+    basis, coefficients, _, _ = base.moments("LS", [0.8, 0.9, 1.2, 1.4])
+    ice, peak = METRICS["ICE"], METRICS["tau3_max"]
+
+    def fresh(t, tau, theta_d, b):
+        return kernels.crank_columns(t, tau[:, 2], theta_d[:, 2], b, coefficients)
+
+    state = ice.prepare(base.t, base.tau, base.theta_d)
+    first = ice.evaluate_moments(state, basis, coefficients)
+    slower = base.theta_d * 0.5
+    other = ice.prepare(base.t, base.tau, slower)
+    assert np.array_equal(
+        ice.evaluate_moments(other, basis, coefficients), other[0] + fresh(base.t, base.tau, slower, basis)[0]
+    )
+    changed = basis.copy()
+    crank = peak.prepare(base.t, base.tau, base.theta_d)
+    crank(changed, coefficients)
+    changed *= 2.0  # in place, after the memo saw it
+    assert np.array_equal(crank(changed, coefficients)[1], fresh(base.t, base.tau, base.theta_d, changed)[1])
+    got = peak.evaluate_moments(crank, basis, coefficients)
+    got[:] = 0.0  # a caller writing to its result
+    assert np.array_equal(
+        peak.evaluate_moments(crank, basis, coefficients), fresh(base.t, base.tau, base.theta_d, basis)[1]
+    )
+    assert np.array_equal(ice.evaluate_moments(state, basis, coefficients), first)

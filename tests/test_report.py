@@ -102,15 +102,20 @@ def test_report_of_another_robot_compares_nothing_and_drops_the_papers_notes(tmp
     assert "paper's robot (reference)" in page and "unexplained" not in page.split("</style>")[1]
 
 
-def test_studies_side_by_side_give_what_one_after_another_gives(tmp_path):
+def test_studies_side_by_side_give_what_one_after_another_gives(tmp_path, monkeypatch):
     """The pool of ``reproduce`` (jobs=2) and the serial run (jobs=1): the same entries, the same PNG bytes."""
+    from rr4rr_pin.paper import report
     from rr4rr_pin.paper.studies import kinematics_study, payload_study
 
+    pools = []
+    real_pool = report.process_pool
+    monkeypatch.setattr(report, "process_pool", lambda jobs: pools.append(jobs) or real_pool(jobs))
     studies = [("Kinematics", kinematics_study), *STUDIES, ("Variable payload", payload_study)]
     runs = {}
     for jobs in (1, 2):
         out = tmp_path / f"jobs{jobs}"
         reproduce(out, progress=False, studies=studies, jobs=jobs)
+        assert pools == ([2] if jobs == 2 else [])  # the second run did go to a pool of two
         data = json.loads((out / "results.json").read_text())
         pngs = {p.name: p.read_bytes() for p in sorted(out.glob("*.png"))}
         runs[jobs] = (data["entries"], data["summary"], pngs)
@@ -131,3 +136,12 @@ def test_studies_that_cannot_be_pickled_run_in_this_process(tmp_path):
     reproduce(tmp_path / "out", progress=False, studies=[("closure", closure), *STUDIES], jobs=2)
     assert marker == [RobotParams().m1]  # ran in this process
     assert (tmp_path / "out" / "validation_closed_form.png").read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("jobs", [0, -1, 2.5, True, "2"])
+def test_a_bad_jobs_value_is_refused(tmp_path, jobs):
+    from rr4rr_pin import ParameterError
+
+    with pytest.raises(ParameterError, match="jobs must be an integer >= 1 or None"):
+        reproduce(tmp_path / "out", progress=False, studies=STUDIES, jobs=jobs)
+    assert not (tmp_path / "out" / "results.json").exists()

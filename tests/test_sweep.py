@@ -71,7 +71,8 @@ def test_save_load_round_trip(small, tmp_path):
     assert back.attrs["rr4rr_pin_version"] and back.attrs["dt"] == 1e-3
 
 
-def test_process_pool_gives_the_same_data_set(small):
+def test_process_pool_gives_the_same_data_set(small, monkeypatch):
+    monkeypatch.setenv("RR4RR_WORKERS", "2")  # a pool even on a one-core machine
     pooled = sweep(P, **SMALL, executor="process", progress=False)
     xr.testing.assert_identical(pooled, small)
 

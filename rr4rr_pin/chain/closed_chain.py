@@ -65,27 +65,49 @@ Method = Literal["auto", "newton"]
 #: Most verified affine maps kept per process (:func:`kinematic_key` -> ``(c, G)`` or ``None``).
 AFFINE_CACHE_SIZE = 256
 _AFFINE_CACHE: OrderedDict[str, tuple[np.ndarray, np.ndarray] | None] = OrderedDict()
+#: Model vectors that are dynamics, not kinematics (zeroed in :func:`kinematic_key`; absent ones skipped).
+_DYNAMIC_FIELDS = (
+    "armature",
+    "damping",
+    "friction",
+    "rotorInertia",
+    "rotorGearRatio",
+    "effortLimit",
+    "velocityLimit",
+    "lowerEffortLimit",
+    "upperEffortLimit",
+    "lowerVelocityLimit",
+    "upperVelocityLimit",
+    "lowerDryFrictionLimit",
+    "upperDryFrictionLimit",
+)
 
 
 def kinematic_key(model: pin.Model, description: LoopDescription, reference: np.ndarray, n: int) -> str:
     """A digest of everything the affine-map check reads, and nothing else.
 
-    The check (:meth:`ClosedChain._check_affine_map`) depends on the joint
-    types, parents and placements, the position limits it samples within,
-    the frames the loops close, the loop description, the reference
-    configuration and the sample count: the kinematics. Masses, inertias,
-    armature and gravity do not enter it, so robots that differ only in those
-    (another payload, other motors) share one verified map.
+    The check (:meth:`ClosedChain._check_affine_map`) depends on the model's
+    kinematics: the joints with all their parameters (types, axes, parents,
+    placements, mimic relations), the position limits it samples within and
+    the frames the loops close; and on the loop description, the reference
+    configuration and the sample count. The digest serializes a copy of the
+    model whose inertias, rotor and friction data, effort and velocity limits
+    and gravity are set to zero, so robots that differ only in those (another
+    payload, other motors) share one verified map.
     """
-    h = hashlib.sha256()
-    for j in range(model.njoints):
-        h.update(f"{model.joints[j].shortname()}|{model.parents[j]}|".encode())
-        h.update(np.ascontiguousarray(model.jointPlacements[j].homogeneous).tobytes())
-    for frame in model.frames:
-        h.update(f"{frame.name}|{frame.parentJoint}|".encode())
-        h.update(np.ascontiguousarray(frame.placement.homogeneous).tobytes())
-    for arr in (model.lowerPositionLimit, model.upperPositionLimit, reference):
-        h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
+    kinematics = model.copy()
+    for j in range(kinematics.njoints):
+        kinematics.inertias[j] = pin.Inertia.Zero()
+    for i in range(len(kinematics.frames)):
+        frame = kinematics.frames[i]
+        frame.inertia = pin.Inertia.Zero()
+        kinematics.frames[i] = frame
+    for name in _DYNAMIC_FIELDS:
+        if hasattr(kinematics, name):
+            setattr(kinematics, name, np.zeros_like(getattr(kinematics, name)))
+    kinematics.gravity = pin.Motion.Zero()
+    h = hashlib.sha256(kinematics.saveToString().encode())
+    h.update(np.ascontiguousarray(reference, dtype=float).tobytes())
     h.update(f"{description.actuated!r}|{description.loops!r}|{n}".encode())
     return h.hexdigest()
 

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Literal
 
@@ -29,6 +29,7 @@ import numpy as np
 
 from ..robot.model import Robot
 from ..robot.params import RobotParams
+from ..workers import process_pool, worker_count
 from .mix import TaskMix, TaskSpec, as_mix, robot_for
 from .objectives import MixEvaluator, Objective
 from .search import combine
@@ -116,10 +117,10 @@ def pareto_ts(
     robot = robot if robot is not None else Robot()
     params = robot.params
     args = [(params, mix.tasks, mix.dt, float(w), bounds) for w in weights]
-    if executor == "serial":
+    if executor == "serial" or (executor == "process" and worker_count() == 1):
         points = [_point(*a) for a in args]
     elif executor == "process":
-        with ProcessPoolExecutor() as pool:
+        with process_pool() as pool:
             points = list(pool.map(_point, *zip(*args, strict=True)))
     else:
         points = list(executor.map(_point, *zip(*args, strict=True)))

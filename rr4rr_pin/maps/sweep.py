@@ -234,20 +234,19 @@ def sweep(
             f"executor must be 'process', 'serial' or a concurrent.futures.Executor, got {executor!r}"
         )
     results = []
-    bar = tqdm(
-        total=len(jobs),
-        desc="rr4rr sweep",
-        unit="map cell",
-        disable=None if progress is None else not progress,
-    )
+    bar = None
+    hide = None if progress is None else not progress
     try:
         if pool is None:
+            bar = tqdm(total=len(jobs), desc="rr4rr sweep", unit="map cell", disable=hide)
             with threadpool_limits(1, user_api="blas"):
                 for job in jobs:
                     results.append(_task(p, *job, tn, dt, method, labels, names, opts))
                     bar.update()
         else:
             futures = [pool.submit(_task, p, *job, tn, dt, method, labels, names, opts) for job in jobs]
+            # the workers fork on submit, before the bar starts its monitor thread
+            bar = tqdm(total=len(jobs), desc="rr4rr sweep", unit="map cell", disable=hide)
             for future in as_completed(futures):
                 results.append(future.result())
                 bar.update()
@@ -257,7 +256,8 @@ def sweep(
             own_pool = False  # stopped: do not wait for it below
         raise
     finally:
-        bar.close()
+        if bar is not None:
+            bar.close()
         if own_pool and pool is not None:
             pool.shutdown(cancel_futures=True)
     ok, why = feasibility(p, tn, labels, opts)

@@ -34,6 +34,7 @@ from threadpoolctl import threadpool_limits
 from tqdm.auto import tqdm
 
 from .. import __version__
+from ..errors import ParameterError
 from ..files import OutputFolder
 from ..maps.sweep import save
 from ..robot.model import Robot
@@ -231,40 +232,36 @@ def run_rendered(
     they run here one after another: the same computation, the same bytes
     (``tests/test_report.py``). Results come back in the order of ``studies``.
     """
+    if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1):
+        raise ParameterError(f"jobs must be an integer >= 1 or None, got {jobs!r}")
     robot = robot if robot is not None else Robot()
     jobs = min(jobs or worker_count(), len(studies))
-    bar = tqdm(
-        total=len(studies),
-        desc="rr4rr reproduce",
-        unit="study",
-        disable=None if progress is None else not progress,
-    )
+    hide = None if progress is None else not progress
     done: dict[int, tuple[str, StudyResult, float]] = {}
-    try:
-        if jobs <= 1 or not _can_pool(robot, studies):
+    if jobs <= 1 or not _can_pool(robot, studies):
+        with tqdm(total=len(studies), desc="rr4rr reproduce", unit="study", disable=hide) as bar:
             for i, (title, study) in enumerate(studies):
                 bar.set_postfix_str(title)
                 t0 = time.perf_counter()
                 with threadpool_limits(1, user_api="blas"):
                     done[i] = (title, render_figures(study(robot)), time.perf_counter() - t0)
                 bar.update()
-        else:
-            pool = process_pool(jobs)
-            try:
-                futures = {
-                    pool.submit(_rendered_study, title, study, robot.params): i
-                    for i, (title, study) in reversed(list(enumerate(studies)))
-                }
-                for future in as_completed(futures):
-                    done[futures[future]] = future.result()
-                    bar.set_postfix_str(done[futures[future]][0])
-                    bar.update()
-            except BaseException:  # an error, Ctrl-C or SIGTERM: end the workers now
-                stop_pool(pool)
-                raise
-            pool.shutdown()
-    finally:
-        bar.close()
+        return [done[i] for i in range(len(studies))]
+    pool = process_pool(jobs)
+    try:
+        futures = {  # submitted (the workers forked) before the progress bar starts its thread
+            pool.submit(_rendered_study, title, study, robot.params): i
+            for i, (title, study) in reversed(list(enumerate(studies)))
+        }
+        with tqdm(total=len(studies), desc="rr4rr reproduce", unit="study", disable=hide) as bar:
+            for future in as_completed(futures):
+                done[futures[future]] = future.result()
+                bar.set_postfix_str(done[futures[future]][0])
+                bar.update()
+    except BaseException:  # an error, Ctrl-C or SIGTERM: end the workers now
+        stop_pool(pool)
+        raise
+    pool.shutdown()
     return [done[i] for i in range(len(studies))]
 
 

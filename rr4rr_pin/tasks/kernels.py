@@ -138,32 +138,42 @@ class CrankColumns:
     """One task's crank: :func:`crank_columns` of the candidates last asked for, kept for the next metric.
 
     The ICE and tau3,max metrics of a task share one (:func:`crank_of`): asked
-    for the same ``basis`` object and equal coefficients, the second metric
-    reads what the first computed, so a map cell has both indexes of its
-    candidates from one pass over the samples.
+    for an equal basis and equal coefficients (compared by value: O(N m) against
+    the pass's O(N m K)), the second metric reads what the first computed, so a
+    map cell has both indexes of its candidates from one pass over the samples.
+    Each call returns new arrays: nothing a caller does to them reaches the memo.
 
     Args:
         t: sample times [s], (N,), as :func:`crank_columns`.
         tau3_wb: crank torque without balancing [N m], (N,).
         theta_d3: crank velocity [rad/s], (N,).
-        source: the object the task's torques came from (held, so that its identity stays unique).
     """
 
-    def __init__(self, t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, source: object = None):
-        self.t = np.ascontiguousarray(t, dtype=float)
-        self.tau3_wb = np.ascontiguousarray(tau3_wb, dtype=float)
-        self.theta_d3 = np.ascontiguousarray(theta_d3, dtype=float)
-        self.source = source
+    def __init__(self, t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray):
+        self.t = np.array(t, dtype=float)
+        self.tau3_wb = np.array(tau3_wb, dtype=float)
+        self.theta_d3 = np.array(theta_d3, dtype=float)
         self._last: tuple[np.ndarray, np.ndarray, tuple[np.ndarray, np.ndarray]] | None = None
+
+    def holds(self, t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray) -> bool:
+        """Whether this is the crank of these samples (equal values, not only the same arrays)."""
+        return all(
+            np.shape(a) == b.shape and np.array_equal(a, b)
+            for a, b in ((t, self.t), (tau3_wb, self.tau3_wb), (theta_d3, self.theta_d3))
+        )
 
     def __call__(self, basis: np.ndarray, coefficients: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(ice, peak)`` (K,) each of ``tau3_wb + basis @ coefficients``."""
         last = self._last
-        if last is not None and last[0] is basis and np.array_equal(last[1], coefficients):
-            return last[2]
-        result = crank_columns(self.t, self.tau3_wb, self.theta_d3, basis, coefficients)
-        self._last = (basis, np.array(coefficients, dtype=float), result)
-        return result
+        if (
+            last is None
+            or np.shape(basis) != last[0].shape
+            or not np.array_equal(basis, last[0])
+            or not np.array_equal(coefficients, last[1])
+        ):
+            result = crank_columns(self.t, self.tau3_wb, self.theta_d3, basis, coefficients)
+            last = self._last = (np.array(basis, dtype=float), np.array(coefficients, dtype=float), result)
+        return last[2][0].copy(), last[2][1].copy()
 
     def ice(self, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
         """ICE (K,): from the shared pass for many candidates, alone for a few (a root search's one)."""
@@ -182,9 +192,15 @@ _CRANKS: weakref.WeakValueDictionary[int, CrankColumns] = weakref.WeakValueDicti
 
 
 def crank_of(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray) -> CrankColumns:
-    """The :class:`CrankColumns` of a task's torques ``tau`` (N, 4): one per array, shared while it lives."""
+    """The :class:`CrankColumns` of a task (``tau``, ``theta_d`` (N, 4)), shared by the metrics asking.
+
+    Looked up by the identity of ``tau`` and kept only while a metric's state holds it; an entry is
+    reused only if it holds the same samples (:meth:`CrankColumns.holds`), so new or changed arrays
+    get a new one.
+    """
+    tau3, speed = np.asarray(tau)[:, 2], np.asarray(theta_d)[:, 2]
     found = _CRANKS.get(id(tau))
-    if found is None or found.source is not tau or found.t.shape != np.shape(t):
-        found = CrankColumns(t, tau[:, 2], theta_d[:, 2], source=tau)
+    if found is None or not found.holds(t, tau3, speed):
+        found = CrankColumns(t, tau3, speed)
         _CRANKS[id(tau)] = found
     return found
