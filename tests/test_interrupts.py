@@ -12,6 +12,14 @@ import pytest
 from rr4rr_pin.files import MANIFEST, TEMP_PREFIX
 
 
+def _deliverable_signals():
+    """In the child: Ctrl-C and SIGTERM as a terminal gives them. A test run may leave them ignored or
+    blocked (libraries' threads block signals), and both survive fork and exec."""
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
 def start(*args, cwd=None):
     return subprocess.Popen(
         [sys.executable, "-m", "rr4rr_pin.app.cli", *args],
@@ -19,6 +27,7 @@ def start(*args, cwd=None):
         stderr=subprocess.PIPE,
         text=True,
         cwd=cwd,
+        preexec_fn=_deliverable_signals,
     )
 
 
