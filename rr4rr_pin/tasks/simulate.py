@@ -90,8 +90,9 @@ def simulate(
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
     tr = trajectory
     tau = np.empty_like(tr.theta)
-    for mass in np.unique(tr.payload):
-        rows = tr.payload == mass
+    masses = np.unique(tr.payload)
+    for mass in masses:
+        rows: slice | np.ndarray = slice(None) if len(masses) == 1 else tr.payload == mass  # one: no copies
         carrying = robot.with_payload(float(mass))
         balancing.check_fits(carrying.params)
         theta, theta_d, theta_dd = tr.theta[rows], tr.theta_d[rows], tr.theta_dd[rows]
