@@ -18,6 +18,24 @@ def _torque(tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray, i:
     return tau3_wb[i] + moment
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _crossing(h: float, x0: float, x: float, p0: float, p: float, positive0: bool) -> float:
+    """The correction of one step where the power changes sign (Eq. 48, as ``ice_integral``).
+
+    The trapezoid of ``sigma tau^2`` over the step is replaced by the exact integral of its
+    positive part up to (or from) the crossing, found by linear interpolation of the power.
+    """
+    sq = 0.0 if positive0 else x * x  # the sign changes: the later sample is positive if the earlier is not
+    sq0 = x0 * x0 if positive0 else 0.0
+    frac = p0 / (p0 - p)
+    tc = x0 + frac * (x - x0)
+    if positive0:
+        exact = 0.5 * h * frac * (x0 * x0 + tc * tc)
+    else:
+        exact = 0.5 * h * (1.0 - frac) * (tc * tc + x * x)
+    return exact - 0.5 * h * (sq0 + sq)
+
+
 @numba.njit(cache=True, nogil=True)
 def _ice_by_candidate(
     t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
@@ -33,7 +51,7 @@ def _ice_by_candidate(
     for c in range(k):
         total = 0.0
         correction = 0.0
-        tau0 = p0 = sq0 = 0.0
+        tau0 = p0 = 0.0
         sigma0 = False
         for i in range(n):
             tau = _torque(tau3_wb, basis, coefficients, i, c)
@@ -42,15 +60,8 @@ def _ice_by_candidate(
             sq = tau * tau if sigma else 0.0
             total += weight[i] * sq
             if i > 0 and sigma != sigma0:
-                h = t[i] - t[i - 1]
-                frac = p0 / (p0 - p)
-                tc = tau0 + frac * (tau - tau0)
-                if sigma0:
-                    exact = 0.5 * h * frac * (tau0 * tau0 + tc * tc)
-                else:
-                    exact = 0.5 * h * (1.0 - frac) * (tc * tc + tau * tau)
-                correction += exact - 0.5 * h * (sq0 + sq)
-            tau0, p0, sq0, sigma0 = tau, p, sq, sigma
+                correction += _crossing(t[i] - t[i - 1], tau0, tau, p0, p, sigma0)
+            tau0, p0, sigma0 = tau, p, sigma
         out[c] = total + correction
     return out
 
@@ -120,16 +131,7 @@ def _crank_general(
             for c in range(k):
                 if sigma[c] != sigma0[c]:
                     x, x0 = tau[c], tau0[c]
-                    p, p0 = x * speed, x0 * speed0
-                    sq = x * x if sigma[c] else 0.0
-                    sq0 = x0 * x0 if sigma0[c] else 0.0
-                    frac = p0 / (p0 - p)
-                    tc = x0 + frac * (x - x0)
-                    if sigma0[c]:
-                        exact = 0.5 * h * frac * (x0 * x0 + tc * tc)
-                    else:
-                        exact = 0.5 * h * (1.0 - frac) * (tc * tc + x * x)
-                    correction[c] += exact - 0.5 * h * (sq0 + sq)
+                    correction[c] += _crossing(h, x0, x, x0 * speed0, x * speed, sigma0[c])
     ice = np.empty(k)
     for c in range(k):
         ice[c] = total[c] + correction[c]
@@ -179,16 +181,7 @@ def _crank_pair(
                 s0 = p0 >= 0.0
                 if s0 != sigma[c]:
                     x = wb + (b0 * c0[c] + b1 * c1[c])
-                    p = x * speed
-                    sq = x * x if sigma[c] else 0.0
-                    sq0 = x0 * x0 if s0 else 0.0
-                    frac = p0 / (p0 - p)
-                    tc = x0 + frac * (x - x0)
-                    if s0:
-                        exact = 0.5 * h * frac * (x0 * x0 + tc * tc)
-                    else:
-                        exact = 0.5 * h * (1.0 - frac) * (tc * tc + x * x)
-                    correction[c] += exact - 0.5 * h * (sq0 + sq)
+                    correction[c] += _crossing(h, x0, x, p0, x * speed, s0)
     ice = np.empty(k)
     for c in range(k):
         ice[c] = total[c] + correction[c]
