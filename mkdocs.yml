@@ -6,6 +6,8 @@ nav:
   - Home: index.md
   - Design: design.md
   - Errata: errata.md
+  - "Tutorial: your own robot, end to end": tutorial.md
+  - "Any closed chain": chains.md
   - API reference:
       - api/index.md
       - core: api/core.md

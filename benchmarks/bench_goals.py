@@ -31,9 +31,9 @@ import pinocchio as pin
 from rr4rr_pin import Robot
 from rr4rr_pin.balancing import LinearSpring
 from rr4rr_pin.jit import kernel
-from rr4rr_pin.maps.cell import _tuned_grid
 from rr4rr_pin.maps.sweep import grid_from_step, sweep
 from rr4rr_pin.robot.closed_form import constants_vector, torques
+from rr4rr_pin.tasks.dynamics import _tuned_grid
 from rr4rr_pin.tasks.simulate import simulate
 from rr4rr_pin.tasks.trajectories import sample, square_task
 

@@ -17,7 +17,6 @@ from . import (
     tasks,
     workers,
 )
-from .app.config import Config, load_config, load_params
 from .app.viz import RobotViewer, write_html
 from .balancing import (
     DEVICES,
@@ -51,6 +50,7 @@ from .design import (
     order_spring,
     size_spring,
 )
+from .design_file import Config, DesignFile, load_config, load_design, load_params
 from .drives import (
     Drive,
     Driver,

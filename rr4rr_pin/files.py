@@ -79,6 +79,31 @@ def check_target(path: str | Path, what: str = "output") -> Path:
     return target
 
 
+def check_inputs(path: str | Path | None, what: str, *inputs: str | Path | None) -> Path | None:
+    """:func:`check_target`, and refuse an output that is one of the command's inputs.
+
+    Args:
+        path: the output [path], or ``None`` (nothing to check).
+        what: how to name it in an error (``"--csv"``).
+        inputs: the files the command reads (``None`` for an option not given).
+
+    Raises:
+        OutputError: see :func:`check_target`; or ``path`` is the same file as an input (it would be
+            replaced by the output: never).
+    """
+    if path is None:
+        return None
+    target = check_target(path, what)
+    for source in inputs:
+        if source is None or not os.path.exists(source) or not os.path.lexists(target):
+            continue
+        if os.path.samefile(source, target):
+            raise OutputError(
+                f"{what} {str(path)!r} is an input of this command ({str(source)!r}): not replaced"
+            )
+    return target
+
+
 def _umask() -> int:
     old = os.umask(0o022)
     os.umask(old)
@@ -278,6 +303,24 @@ class OutputFolder:
 def _plain_name(name: str) -> bool:
     special = not name or name.startswith(".") or name == MANIFEST
     return not special and "/" not in name and "\\" not in name
+
+
+def read_text(path: str | Path, what: str) -> str:
+    """The text of an input file (UTF-8), bounded in size; a :class:`ParameterError` naming it.
+
+    Raises:
+        ParameterError: missing, not a regular file, too large or not UTF-8.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise ParameterError(f"{what} file not found: {p}")
+    size = p.stat().st_size
+    if size > MAX_FILE_BYTES:
+        raise ParameterError(f"{what} file {p} is {size} bytes, above the limit of {MAX_FILE_BYTES}")
+    try:
+        return p.read_text(encoding="utf-8")
+    except UnicodeDecodeError as err:
+        raise ParameterError(f"cannot read {p}: not UTF-8 text ({err.reason})") from None
 
 
 def read_table(path: str | Path, what: str) -> Any:

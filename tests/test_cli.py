@@ -123,23 +123,24 @@ def test_simulate_prints_indexes_and_writes_csv(tmp_path):
     )
     assert run.returncode == 0, run.stderr
     data = json.loads(run.stdout)
-    assert data["task"]["cycle"] == pytest.approx(12 * (1.6 + 0.16), abs=1e-9)
+    (task,) = data["tasks"]
+    assert task["cycle"] == pytest.approx(12 * (1.6 + 0.16), abs=1e-9) and task["weight"] == 1.0
     indexes = data["indexes"]
+    assert indexes == task["indexes"]  # one task: the mean is the task's
     assert indexes["ICE"] > 0 and indexes["tau3_max"] == pytest.approx(
-        data["peaks"]["tau"]["tau3"], abs=1e-12
+        task["peaks"]["tau"]["tau3"], abs=1e-12
     )
-    assert data["units"]["ICE"] == "N^2 m^2 s" and data["balancing"] == {
-        "label": "TS",
-        "T_n": 0.9,
-        "tuned_with_payload": 0.5,
-    }
+    balancing = data["balancing"]
+    assert data["units"]["ICE"] == "N^2 m^2 s" and data["units"]["k_ts"] == "N m/rad"
+    assert (balancing["label"], balancing["T_n"], balancing["tuned_with_payload"]) == ("TS", 0.9, 0.5)
+    assert set(balancing["parameters"]) == {"k_ts", "theta3n"}
     import numpy as np
     from scipy.interpolate import CubicSpline
 
     table = np.loadtxt(csv, delimiter=",", skiprows=1)
     header = csv.read_text().splitlines()[0].split(",")
-    assert header[:4] == ["t_s", "phase", "moving", "left_limit"] and "tau3_Nm" in header
-    assert table.shape == (data["task"]["samples"], len(header))
+    assert header[:5] == ["task", "t_s", "phase", "moving", "left_limit"] and "tau3_Nm" in header
+    assert table.shape == (task["samples"], len(header))
     assert np.abs(np.abs(table[:, header.index("tau3_Nm")]).max() - indexes["tau3_max"]) < 1e-9
     col = {name: table[:, i] for i, name in enumerate(header)}
     right = col["left_limit"] == 0
@@ -155,14 +156,14 @@ def test_simulate_a_longer_arm_on_a_task_that_fits_it(tmp_path):
     params.write_text("[robot]\nl3 = 0.8\n")
     run = rr4rr("simulate", "--params", str(params), "--balancing", "EB", "--json")
     assert run.returncode == 0, run.stderr  # the paper's C is out of reach: the task is scaled to the arm
-    task = json.loads(run.stdout)["task"]
+    (task,) = json.loads(run.stdout)["tasks"]
     assert task["centre"] == pytest.approx([0.707 * 1.3, 0.0, 0.3], abs=1e-12) and task[
         "size"
     ] == pytest.approx(0.26)
     run = rr4rr(
         "simulate", "--params", str(params), "--centre", "0.9", "0.1", "0.3", "--size", "0.1", "--json"
     )
-    assert json.loads(run.stdout)["task"]["centre"] == [0.9, 0.1, 0.3]
+    assert json.loads(run.stdout)["tasks"][0]["centre"] == [0.9, 0.1, 0.3]
     run = rr4rr("simulate", "--params", str(params), "--centre", "0.707", "0", "0.3", "--size", "0.2")
     assert run.returncode == 2 and "unreachable" in run.stderr
 
@@ -181,7 +182,7 @@ def test_simulate_prints_rounded_torques_and_says_when_the_payload_retunes_the_s
     run = rr4rr("simulate", "--payload", "1.0")
     assert run.returncode == 0, run.stderr
     assert "tau4 0 N m" in run.stdout and "e-20" not in run.stdout  # tau4 has no load: rounding noise
-    assert "tuned for T_n with the payload m_p = 1 kg (--payload retunes it)" in run.stdout
+    assert "tuned to T_n = 1 s with the payload m_p = 1 kg (--payload retunes it)" in run.stdout
     assert "retunes" not in rr4rr("simulate").stdout
 
 
@@ -238,7 +239,7 @@ def test_params_from_toml_and_yaml(tmp_path):
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["tune", "--tn", "0"], "argument --tn: --tn must be in [0.001, 100], got '0'"),
+        (["tune", "--tn", "0"], "argument --tn: --tn must be a finite number in [0.001, 100] s, got '0'"),
         (["tune"], "the following arguments are required: --tn"),
         (["simulate", "--trajectory", "Q"], "invalid choice: 'Q'"),
         (["simulate", "--t-vert", "abc"], "--t-vert must be a number, got 'abc'"),
@@ -270,7 +271,7 @@ def test_bad_params_file_names_the_field(tmp_path):
     unknown = tmp_path / "unknown.yaml"
     unknown.write_text("l9: 1.0\n")
     run = rr4rr("tune", "--tn", "1", "--params", str(unknown))
-    assert run.returncode == 2 and "unknown RobotParams field(s) ['l9']" in run.stderr
+    assert run.returncode == 2 and "unknown key(s) ['l9']" in run.stderr
 
 
 def test_every_command_has_help():

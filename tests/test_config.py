@@ -29,9 +29,9 @@ def test_top_level_fields_and_yaml(tmp_path):
     [
         ("l1 = -5.0\n[robot]\nl3 = 0.6\n", "top-level keys ['l1'] beside a [robot] table are ambiguous"),
         ("[robot]\nxS2 = 0.1\n", "['xS2'] describe the spring, not the robot: put them in a [spring] table"),
-        ("[spring]\nk = 3\n", "unknown [spring] field(s) ['k']"),
+        ("[spring]\nk = 3\n", "[spring]: unknown key(s) ['k']; valid keys: ['kind', 'T_n'"),
         ("[robot]\nl3 = -1\n", "l3 must be > 0, got -1"),
-        ("[robot]\nbogus = 1\n", "unknown RobotParams field(s) ['bogus']"),
+        ("[robot]\nbogus = 1\n", "[robot]: unknown key(s) ['bogus']; valid keys: ['base', 'stretch', 'bars'"),
         ("[spring]\nxS4 = -0.35\n", "C = 2 (zS2 xS4 - xS2 zS4)"),
     ],
 )

@@ -119,12 +119,14 @@ def test_length_range_is_exact(robot):
 
 def test_bad_bounds_are_refused():
     with pytest.raises(
-        ParameterError, match=r"bounds of xS4 must be finite with low < high, got \(0.3, 0.2\)"
+        ParameterError, match=r"xS4 must be a \(low, high\) pair with low < high, got \(0.3, 0.2\)"
     ):
         LSBounds(xS4=(0.3, 0.2))
-    with pytest.raises(ParameterError, match="max_force must be > 0, got 0.0"):
+    with pytest.raises(
+        ParameterError, match=r"max_force must be a finite number in \(0, 1e\+07\] N, got 0.0"
+    ):
         LSBounds(max_force=0.0)
-    with pytest.raises(ParameterError, match=r"unknown LS bound\(s\) \['x'\]"):
+    with pytest.raises(ParameterError, match=r"\[ls\]: unknown key\(s\) \['x'\]"):
         LSBounds.from_dict({"x": 1.0})
 
 

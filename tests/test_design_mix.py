@@ -42,17 +42,17 @@ def test_yaml_and_toml_give_the_same_mix(tmp_path):
 @pytest.mark.parametrize(
     ("text", "message"),
     [
-        ("[[task]]\nT_vert = -1\n", "T_vert must be a finite number > 0, got -1"),
+        ("[[task]]\nT_vert = -1\n", "T_vert must be a finite number in (0, 1000] s, got -1"),
         ("[[task]]\ntrajectory = 'Q'\n", "trajectory must be one of ['S', 'R', 'waypoints'], got 'Q'"),
         ("[[task]]\nT_vrt = 1\n", "task 0: unknown key(s) ['T_vrt']"),
         (
             "[[task]]\npayload = [0, 1]\n",
             "a payload schedule needs one mass per move (4 for trajectory S), got 2",
         ),
-        ("[[task]]\nweight = 0\n", "weight must be a finite number > 0, got 0"),
+        ("[[task]]\nweight = 0\n", "weight must be a finite number in (0, 1e+09], got 0"),
         ("[[task]]\nwaypoints = [[0.7, 0, 0.3]]\n", "needs waypoints: at least 2 points"),
         ("dt = 0.001\n", "must hold at least one [[task]] table"),
-        ("[[task]]\n[extra]\n", "unknown top-level key(s) ['extra']"),
+        ("[[task]]\n[extra]\n", "bad.toml: unknown key(s) ['extra']; valid keys: ['task', 'dt']"),
     ],
 )
 def test_invalid_mix_files_name_the_problem(tmp_path, text, message):

@@ -1,4 +1,4 @@
-"""Objectives over a task mix: names, weighted sums, pluggable metrics, and the same numbers as simulate."""
+"""Objectives over a task mix: names, weighted means, pluggable metrics, and the same numbers as simulate."""
 
 import numpy as np
 import pytest
@@ -27,23 +27,23 @@ def test_objective_names():
 
 
 @pytest.mark.parametrize("device", [TorsionalSpring.tuned, LinearSpring.tuned])
-def test_the_mix_objective_is_the_weighted_sum_of_simulate(robot, dynamics, device):
-    """One spring on two tasks: the evaluator (WB dynamics + basis moment) equals Pinocchio with the spring."""
+def test_the_mix_objective_is_the_weighted_mean_of_simulate(robot, dynamics, device):
+    """One spring on two tasks (weights 1 and 3: shares 1/4, 3/4): the evaluator equals Pinocchio."""
     spring = device(robot.params, 0.6)
     ev = MixEvaluator(dynamics, objective("ice"))
     value = ev.of_device(lambda i, d: spring.torque(d.params, d.base.theta3))
     reference = 0.0
-    for d in dynamics:
-        reference += d.weight * simulate(robot, d.spec.sample(robot.params), spring).ice
+    for d, share in zip(dynamics, (0.25, 0.75)):
+        reference += share * simulate(robot, d.spec.sample(robot.params), spring).ice
     assert value == pytest.approx(reference, rel=1e-9)  # closed-form moment vs Pinocchio force elements
 
 
 def test_the_eb_reference_is_exact_balancing_of_each_payload(robot, dynamics):
     ev = MixEvaluator(dynamics, objective("tau3_max"))
     reference = sum(
-        d.weight
+        share
         * simulate(robot.with_payload(d.spec.payload), d.spec.sample(robot.params), ExactBalancing()).tau3_max
-        for d in dynamics
+        for d, share in zip(dynamics, (0.25, 0.75))
     )
     assert ev.reference("EB") == pytest.approx(reference, rel=1e-9)  # two paths, see above
 
@@ -70,5 +70,5 @@ def rms_metric():
 def test_a_metric_registered_later_plugs_in(dynamics, rms_metric):
     ev = MixEvaluator(dynamics, objective("tau3_rms_test"))
     zero = [np.zeros((len(d.base.t), 1)) for d in dynamics]
-    expected = sum(d.weight * np.sqrt(np.mean(d.base.tau[:, 2] ** 2)) for d in dynamics)
+    expected = sum(s * np.sqrt(np.mean(d.base.tau[:, 2] ** 2)) for d, s in zip(dynamics, (0.25, 0.75)))
     assert ev(zero)[0] == pytest.approx(expected, rel=1e-14)  # the same sums in another order

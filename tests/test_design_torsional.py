@@ -75,7 +75,9 @@ def test_active_bounds_are_reported_and_hold(robot, mix):
 
 
 def test_bad_bounds_are_refused(robot, mix):
-    with pytest.raises(ParameterError, match="the lower bound of k_ts must be > 0 N m/rad, got -1.0"):
+    with pytest.raises(
+        ParameterError, match=r"k_ts\[0\] must be a finite number in \[0, 1e\+08\] N m/rad, got -1.0"
+    ):
         optimize_ts(mix, robot=robot, bounds=TSBounds(k_ts=(-1.0, 10.0)))
-    with pytest.raises(ParameterError, match="bounds of theta3n must be finite with low < high"):
+    with pytest.raises(ParameterError, match=r"theta3n must be a \(low, high\) pair with low < high"):
         optimize_ts(mix, robot=robot, bounds=TSBounds(theta3n=(1.0, 0.0)))

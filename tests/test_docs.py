@@ -19,6 +19,13 @@ def test_every_module_has_a_reference_page():
     assert modules - documented == set(), "add them to docs/api/*.md"
 
 
+def test_the_api_index_lists_every_subpackage():
+    index = (ROOT / "docs" / "api" / "index.md").read_text()
+    subpackages = {p.parent.name for p in (ROOT / "rr4rr_pin").glob("*/__init__.py")} - {"examples"}
+    missing = {name for name in subpackages if f"[`{name}`]({name}.md)" not in index}
+    assert missing == set(), "add them to docs/api/index.md"
+
+
 def test_mkdocs_builds_strict(tmp_path):
     run = subprocess.run(
         [sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(tmp_path / "site")],

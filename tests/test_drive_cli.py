@@ -34,8 +34,11 @@ def test_energy_json_is_the_api(capsys):
     p = with_drives(RobotParams(), dt)
     task = sample(p, square_task(0.8, 0.16), dt=4e-3)
     e = drive_task(p, task, LinearSpring.tuned(p, 0.8), dt).cycle.energy
-    assert out["supply_J"] == pytest.approx(e.supply, rel=1e-12)  # the same computation
-    assert len(out["axes"]) == 4 and all("margins" in a for a in out["axes"])
+    (task_out,) = out["tasks"]
+    assert out["supply"] == pytest.approx(e.supply, rel=1e-12)  # the same computation
+    assert task_out["supply"] == out["supply"] and out["units"]["supply"] == "J"
+    assert len(task_out["axes"]) == 4 and all("margins" in a for a in task_out["axes"])
+    assert out["units"]["margins"].startswith("- (fraction")
 
 
 def test_energy_with_a_drive_file_and_a_year(tmp_path, capsys):
@@ -54,9 +57,10 @@ def test_energy_with_a_drive_file_and_a_year(tmp_path, capsys):
     ]
     assert main([*args, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["driver"] == "dc_bus" and out["axes"][2]["motor"] == "DD-40"
-    assert out["year"]["kWh"] == pytest.approx(1e6 * out["supply_J"] / 3.6e6, rel=1e-12)
-    assert out["year"]["kg_CO2"] == pytest.approx(0.3 * out["year"]["kWh"], rel=1e-12)
+    assert out["driver"] == "dc_bus" and out["tasks"][0]["axes"][2]["motor"] == "DD-40"
+    assert out["year"]["energy"] == pytest.approx(1e6 * out["supply"] / 3.6e6, rel=1e-12)
+    assert out["year"]["co2"] == pytest.approx(0.3 * out["year"]["energy"], rel=1e-12)
+    assert out["units"]["energy"] == "kWh" and out["units"]["co2"] == "kg CO2"
 
 
 @pytest.mark.parametrize(

@@ -134,3 +134,97 @@ def test_drive_task_uses_the_robot_with_the_rotors():
     # Pinocchio and the closed form, both with the armature: to rounding of ~10 J
     assert a.cycle.energy.supply == pytest.approx(b.cycle.energy.supply, rel=1e-9)
     assert np.allclose(a.result.tau[:, 2] - b.result.tau[:, 2], 0.0, atol=1e-9)
+
+
+def numbers(data, path=()):
+    """Every number of a JSON-ready dict with its path of keys (bools and strings are not numbers)."""
+    if isinstance(data, dict):
+        for key, value in data.items():
+            yield from numbers(value, (*path, key))
+    elif isinstance(data, list):
+        for i, value in enumerate(data):
+            yield from numbers(value, (*path, i))
+    elif isinstance(data, (int, float)) and not isinstance(data, bool):
+        yield path, data
+
+
+def unit_of(path, units):
+    """The unit of a number: that of the first key on its path in the units table (summary_units)."""
+    return next((units[k] for k in path if isinstance(k, str) and k in units), None)
+
+
+def test_cycle_summary_is_the_cycle_in_one_convention():
+    import json
+
+    from rr4rr_pin.balancing import LinearSpring
+    from rr4rr_pin.drives import cycle_summary, example_drivetrain, size_axes, summary_units
+
+    dt = example_drivetrain()
+    p = with_drives(RobotParams(), dt)
+    task = sample(p, square_task(T_vert=0.8, T_stop=0.1), dt=4e-3)
+    cycle = drive_task(p, task, LinearSpring.tuned(p, 0.8), dt).cycle
+    sizing = size_axes(cycle, dt)
+    s = cycle_summary(cycle, sizing, dt)
+    units = summary_units()
+    found = list(numbers(s))
+    assert len(found) == 4 + 4 * 4 + 4 * (7 + 3)  # scalars, 4 lists of 4, per axis 7 values and 3 margins
+    assert all(unit_of(path, units) is not None for path, _ in found), [
+        p for p, _ in found if not unit_of(p, units)
+    ]
+    assert unit_of(("axes", 0, "margins", "rms"), units) == "- (fraction of the rating)"
+    assert unit_of(("axes", 0, "rms"), units) == "N m" and unit_of(("copper", 1), units) == "J"
+    # the numbers are the cycle's, bit for bit, in plain Python types
+    e = cycle.energy
+    assert (s["supply"], s["regenerated"], s["dumped"], s["cycle"]) == (
+        e.supply,
+        e.regenerated,
+        e.dumped,
+        cycle.duration,
+    )
+    for key in ("copper", "friction", "gear", "positive_work"):
+        assert s[key] == getattr(e, key).tolist() and all(type(v) is float for v in s[key])
+    assert s["driver"] == "per_axis"
+    for axis, a in zip(s["axes"], sizing):
+        assert axis["motor"] == a.motor and axis["passes"] == a.passes and axis["failed"] == a.failed
+        assert [
+            axis[k] for k in ("rms", "tau_cont", "peak", "tau_peak", "speed", "speed_max", "outside")
+        ] == [a.rms, a.tau_cont, a.peak, a.tau_peak, a.speed, a.speed_max, a.outside]
+        assert axis["margins"] == a.margins  # fractions (rating / required - 1), not percents
+    assert s["axes"][0]["margins"]["rms"] == sizing[0].tau_cont / sizing[0].rms - 1.0
+    assert json.loads(json.dumps(s, allow_nan=False)) == s
+
+
+def test_cycle_summary_writes_an_infinite_margin_as_none_and_checks_its_inputs():
+    import json
+
+    from rr4rr_pin import ParameterError
+    from rr4rr_pin.drives import cycle_summary, size_axes
+
+    dt = same(Drive(motor()))
+    t = np.linspace(0.0, 1.0, 11)
+    cycle = drive_cycle(t, np.zeros((11, 4)), np.zeros((11, 4)), np.zeros((11, 4)), dt)  # nothing required
+    sizing = size_axes(cycle, dt)
+    s = cycle_summary(cycle, sizing, dt)
+    assert s["axes"][0]["margins"] == {"rms": None, "peak": None, "speed": None} and s["axes"][0]["passes"]
+    json.dumps(s, allow_nan=False)  # valid JSON
+    with pytest.raises(ParameterError, match=r"^sizing must be 4 AxisSizing \(J1..J4\)"):
+        cycle_summary(cycle, sizing[:3], dt)
+    other = same(
+        Drive(Motor(k_t=1.0, R=1.0, J_m=0.0, tau_cont=1.0, tau_peak=1.0, speed_max=1.0, name="other"))
+    )
+    with pytest.raises(
+        ParameterError, match="^sizing of J1 is of motor 'motor', the drivetrain's is 'other'$"
+    ):
+        cycle_summary(cycle, sizing, other)
+
+
+def test_the_units_table_has_no_key_the_summaries_lack():
+    from rr4rr_pin.drives import LineYear, cycle_summary, size_axes, summary_units, year_summary
+
+    dt = same(Drive(motor()))
+    t = np.linspace(0.0, 1.0, 11)
+    cycle = drive_cycle(t, np.ones((11, 4)), np.zeros((11, 4)), np.ones((11, 4)), dt)
+    keys = set()
+    for data in (cycle_summary(cycle, size_axes(cycle, dt), dt), year_summary(LineYear(1e6, 10.0, 0.3))):
+        keys |= {k for path, _ in numbers(data) for k in path if isinstance(k, str)}
+    assert set(summary_units()) <= keys

@@ -3,6 +3,7 @@
 import pytest
 
 from rr4rr_pin import ParameterError
+from rr4rr_pin.drives import summary_units, year_summary
 from rr4rr_pin.drives.year import LineYear, cycles_per_year
 
 
@@ -23,6 +24,34 @@ def test_every_input_is_required_and_checked():
     with pytest.raises(TypeError):
         LineYear(1e6, 100.0)  # type: ignore[call-arg]  # no default grid intensity
     with pytest.raises(
-        ParameterError, match=r"hours_per_day must be a finite number in \[0.0, 24.0\], got 25"
+        ParameterError, match=r"^hours_per_day must be a finite number in \[0, 24\] h, got 25$"
     ):
         cycles_per_year(2.0, 25, 200)
+    with pytest.raises(ParameterError, match=r"^cycle_time must be a finite number > 0 s, got 0$"):
+        cycles_per_year(0, 16, 200)
+    with pytest.raises(
+        ParameterError, match=r"^grid_intensity must be a finite number >= 0 kg CO2/kWh, got -0.1$"
+    ):
+        LineYear(1e6, 100.0, -0.1)
+    with pytest.raises(ParameterError, match=r"^robots must be an integer >= 1, got 2.5$"):
+        LineYear(1e6, 100.0, 0.3, robots=2.5)  # type: ignore[arg-type]
+
+
+def test_year_summary_numbers_and_units():
+    year = LineYear(cycles_per_year(2.4, 16.0, 250.0), energy_per_cycle=120.0, grid_intensity=0.3, robots=10)
+    s = year_summary(year)
+    assert s == {
+        "energy": year.energy_kwh,
+        "co2": year.co2_kg,
+        "robots": 10,
+        "cycles_per_year": year.cycles_per_year,
+        "grid_intensity": 0.3,
+    }
+    units = summary_units()
+    assert {k: units[k] for k in s} == {
+        "energy": "kWh",
+        "co2": "kg CO2",
+        "robots": "-",
+        "cycles_per_year": "- (cycles of one robot per year)",
+        "grid_intensity": "kg CO2/kWh",
+    }

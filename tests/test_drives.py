@@ -22,26 +22,61 @@ def drivetrain(n: float = 1.0, j3: float = 0.05) -> Drivetrain:
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        ({"k_t": 0.0}, "k_t must be a finite number in (0.0, inf), got 0.0"),
-        ({"R": -1.0}, "R must be a finite number in [0.0, inf), got -1.0"),
+        ({"k_t": 0.0}, "k_t must be a finite number > 0 N m/A, got 0.0"),
+        ({"R": -1.0}, "R must be a finite number >= 0 ohm, got -1.0"),
+        ({"J_m": True}, "J_m must be a finite number >= 0 kg m^2, got True"),
         ({"tau_peak": 0.5}, "tau_peak must be >= tau_cont = 1.0 N m, got 0.5 (m)"),
-        ({"speed_max": math.nan}, "speed_max must be a finite number in (0.0, inf), got nan"),
+        ({"speed_max": math.nan}, "speed_max must be a finite number > 0 rad/s, got nan"),
+        ({"voltage": 10**400}, "voltage must be a finite number > 0 V, got an integer of 401 digits"),
+        ({"name": ""}, "name must be a non-empty string of at most 200 characters, got ''"),
     ],
 )
 def test_motor_validation(kwargs, message):
     fields = {"k_t": 0.5, "R": 1.2, "J_m": 2e-4, "tau_cont": 1.0, "tau_peak": 3.0, "speed_max": 300.0}
     with pytest.raises(ParameterError) as err:
-        Motor(**{**fields, **kwargs}, name="m")
+        Motor(**{**fields, "name": "m", **kwargs})
     assert str(err.value) == message
 
 
 def test_drive_and_driver_validation():
-    with pytest.raises(ParameterError, match=r"gear_efficiency must be a finite number in \(0.0, 1.0\]"):
+    with pytest.raises(
+        ParameterError, match=r"^gear_efficiency must be a finite number in \(0, 1\], got 1.2$"
+    ):
         Drive(MOTOR, gear_efficiency=1.2)
-    with pytest.raises(ParameterError, match=r"driver mode must be one of \('none', 'per_axis', 'dc_bus'\)"):
+    with pytest.raises(ParameterError, match=r"^input_inertia must be a finite number >= 0 kg m\^2, got -1$"):
+        Drive(MOTOR, input_inertia=-1)
+    with pytest.raises(ParameterError, match=r"^motor must be a Motor, got 'm'$"):
+        Drive("m")  # type: ignore[arg-type]
+    with pytest.raises(ParameterError, match=r"^stribeck_speed must be a finite number > 0 rad/s, got 0$"):
+        Friction(stribeck_speed=0)
+    with pytest.raises(ParameterError, match=r"^coulomb must be a finite number >= 0 N m, got '1'$"):
+        Friction(coulomb="1")  # type: ignore[arg-type]
+    with pytest.raises(
+        ParameterError, match=r"^driver mode must be one of \['none', 'per_axis', 'dc_bus'\], got 'grid'$"
+    ):
         Driver("grid")
+    with pytest.raises(ParameterError, match=r"^efficiency must be a finite number in \[0, 1\], got 1.5$"):
+        Driver("dc_bus", 1.5)
+    with pytest.raises(ParameterError, match=r"^drives must be 4 Drive objects \(J1..J4\)"):
+        Drivetrain((Drive(MOTOR),) * 3)  # type: ignore[arg-type]
     with pytest.raises(ParameterError, match="armature must be 4 finite reflected rotor inertias"):
         RobotParams(armature=(0.0, 0.0, -1.0, 0.0))
+
+
+def test_numbers_are_stored_as_floats():
+    m = Motor(k_t=1, R=np.float64(0.5), J_m=0, tau_cont=2, tau_peak=np.int64(3), speed_max=10, voltage=48)
+    assert all(
+        type(getattr(m, f)) is float
+        for f in ("k_t", "R", "J_m", "tau_cont", "tau_peak", "speed_max", "voltage")
+    )
+    d = Drive(m, gear_ratio=50, gear_efficiency=1, input_inertia=0, backdrive_efficiency=np.float32(0.5))
+    assert (
+        type(d.gear_ratio) is float
+        and type(d.backdrive_efficiency) is float
+        and d.backdrive_efficiency == 0.5
+    )
+    assert type(Friction(coulomb=1).coulomb) is float and type(Driver("dc_bus", 1).efficiency) is float
+    assert Drivetrain([d, d, d, d]).drives == (d, d, d, d)  # a list given is stored as a tuple
 
 
 def test_friction_known_values():

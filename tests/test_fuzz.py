@@ -230,7 +230,7 @@ def test_api_types_and_shapes():
         square_task(T_vert="1")
     with pytest.raises(ParameterError, match="dt = 10 s resolves the shortest move"):
         sample(RobotParams(), square_task(1.0), dt=10)
-    with pytest.raises(ParameterError, match="above the limit max_samples"):
+    with pytest.raises(ParameterError, match="above max_samples = "):
         sample(RobotParams(), square_task(1.0, 1e5))
 
 

@@ -60,8 +60,11 @@ def test_a_link_that_is_not_a_prism_is_refused():
 @pytest.mark.parametrize(
     ("make", "message"),
     [
-        (lambda: UniformBar(0.5, 0.0, 0.04, 2700.0), "UniformBar.width must be a finite number > 0, got 0.0"),
-        (lambda: stretch_links(P, l3=math.nan), "l3 must be a finite length > 0 m, got nan"),
+        (
+            lambda: UniformBar(0.5, 0.0, 0.04, 2700.0),
+            "UniformBar.width must be a finite number in (0, 1000] m, got 0.0",
+        ),
+        (lambda: stretch_links(P, l3=math.nan), "l3 must be a finite number in (0, 1000] m, got nan"),
         (
             lambda: with_bars(P, BAR, UniformBar(0.4, 0.03, 0.04, 2700.0)),
             "the bars of a parallelogram have one length",

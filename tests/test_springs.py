@@ -111,10 +111,13 @@ def test_forward_dynamics_with_springs_inverts_inverse_dynamics(robot):
 @pytest.mark.parametrize(
     ("make", "message"),
     [
-        (lambda: TorsionalSpring(0.0, -0.5), "k_ts must be > 0 N m/rad, got 0.0"),
-        (lambda: TorsionalSpring(50.0, float("nan")), "theta3n must be a finite number, got nan"),
-        (lambda: LinearSpring(-1.0, 0.2), "k_ls must be > 0 N/m, got -1.0"),
-        (lambda: LinearSpring(800.0, -0.1), "l_und must be >= 0 m, got -0.1"),
+        (lambda: TorsionalSpring(0.0, -0.5), "k_ts must be a finite number in (0, 1e+09] N m/rad, got 0.0"),
+        (
+            lambda: TorsionalSpring(50.0, float("nan")),
+            "theta3n must be a finite number in [-1e+07, 1e+07] rad, got nan",
+        ),
+        (lambda: LinearSpring(-1.0, 0.2), "k_ls must be a finite number in (0, 1e+10] N/m, got -1.0"),
+        (lambda: LinearSpring(800.0, -0.1), "l_und must be a finite number in [0, 100] m, got -0.1"),
         (
             lambda: LinearSpring(800.0, 0.2, Attachment(xS2=0.4, zS2=0.05, xS4=0.05, zS4=0.3)),
             "C = 2 (zS2 xS4 - xS2 zS4) = -0.235 m^2 <= 0",
@@ -127,7 +130,7 @@ def test_forward_dynamics_with_springs_inverts_inverse_dynamics(robot):
             lambda: LinearSpring(800.0, 0.2, Attachment(xS4=0.6)).check_fits(P),
             "attachment xS4 = 0.6 m does not fit the robot: S4 must lie on L4, in [0, l3] = [0, 0.5] m",
         ),
-        (lambda: LinearSpring(float("inf"), 0.2), "k_ls must be a finite number, got inf"),
+        (lambda: LinearSpring(float("inf"), 0.2), "k_ls must be a finite number in (0, 1e+10] N/m, got inf"),
         (lambda: TorsionalSpring.tuned(P, 0.0), "T_n must be a finite period > 0 s, got 0.0"),
         (lambda: LinearSpring.from_length_ratio(P, 1.0), r"ratio = l_und / l_o must be in [0, 1), got 1.0"),
     ],

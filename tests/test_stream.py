@@ -53,7 +53,7 @@ def test_stream_refuses_bad_chunks_and_tasks(robot):
     spring = LinearSpring.tuned(robot.params, 1.0)
     with pytest.raises(ParameterError, match="chunk_samples must be an integer >= 1"):
         simulate_stream(robot, square_task(), spring, chunk_samples=0)
-    with pytest.raises(ParameterError, match="above the limit max_samples"):
+    with pytest.raises(ParameterError, match="above max_samples = "):
         simulate_stream(robot, square_task(1.0, 2000.0), spring)
     with pytest.raises(ParameterError, match="a task needs at least one move"):
         simulate_stream(robot, [], spring)

@@ -157,7 +157,7 @@ def test_bad_sweep_arguments():
         sweep(P, T_n=[1.0], executor="serial", progress=False)
     with pytest.raises(ParameterError, match="T_vert must be increasing"):
         sweep(P, T_vert=[1.0, 0.5], executor="serial", progress=False)
-    with pytest.raises(ParameterError, match=r"trajectory must be one of \('S', 'R'\), got 'X'"):
+    with pytest.raises(ParameterError, match=r"trajectory must be one of \['S', 'R'\], got 'X'"):
         sweep(P, trajectories=["X"], executor="serial", progress=False)
 
 

@@ -120,10 +120,13 @@ def test_user_waypoints_follow_the_same_law():
 @pytest.mark.parametrize(
     ("make", "message"),
     [
-        (lambda: Move((0.7, 0, 0.3, 0), (0.8, 0, 0.3, 0), T=0.0), "T must be finite and > 0, got 0.0"),
-        (lambda: Move((0.7, 0, 0.3, 0), (0.8, 0, 0.3, 0), T=1.0, stop=-1.0), "stop must be finite and >= 0"),
+        (lambda: Move((0.7, 0, 0.3, 0), (0.8, 0, 0.3, 0), T=0.0), "T must be a finite number > 0 s, got 0.0"),
+        (
+            lambda: Move((0.7, 0, 0.3, 0), (0.8, 0, 0.3, 0), T=1.0, stop=-1.0),
+            "stop must be a finite number >= 0 s",
+        ),
         (lambda: square_task([1.0, 1.0]), "T_vert needs 1 or 4 values, got 2"),
-        (lambda: sample(P, square_task(1.0), dt=0.0), "dt must be > 0 s, got 0.0"),
+        (lambda: sample(P, square_task(1.0), dt=0.0), "dt must be a finite number > 0 s, got 0.0"),
         (lambda: waypoint_task([[0.7, 0, 0.3]]), "a task needs at least 2 waypoints, got 1"),
     ],
 )

@@ -165,9 +165,9 @@ def test_live_viewer_serves_on_localhost():
         with urllib.request.urlopen(url.group(0), timeout=10) as page:
             assert page.status == 200 and b"meshcat" in page.read().lower()
     finally:
-        run.send_signal(signal.SIGINT)  # the CLI stops its meshcat server on Ctrl-C
+        run.send_signal(signal.SIGINT)  # the CLI stops its meshcat server on Ctrl-C, and says so
         try:
-            assert run.wait(timeout=20) == 0
+            assert run.wait(timeout=20) == 130  # 128 + SIGINT, as every command
         finally:
             run.kill()
 

@@ -24,14 +24,16 @@ robot it is used on, naming both.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from abc import ABC, abstractmethod
-from typing import ClassVar
+from typing import Any, ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ..chain.forces import ForceElement
+from ..checks import is_real, real, shown
 from ..errors import ParameterError
 from ..robot.closed_form import constants
 from ..robot.params import RobotParams
@@ -74,6 +76,21 @@ class Balancing(ABC):
         """The device's label with its parameters, for legends and logs."""
         return self.label
 
+    def to_dict(self) -> dict[str, Any]:
+        """The ``[spring]`` table of the device: ``kind`` (its label) and its fields, SI units.
+
+        A field that is itself an object with ``to_dict`` (the LS attachment) is written flat;
+        :class:`~rr4rr_pin.balancing.spec.SpringSpec` reads the table back to an equal device.
+        """
+        out: dict[str, Any] = {"kind": self.label}
+        for f in dataclasses.fields(self):  # type: ignore[arg-type]
+            value = getattr(self, f.name)
+            if hasattr(value, "to_dict"):
+                out.update(value.to_dict())
+            else:
+                out[f.name] = value
+        return out
+
 
 def gravity_moment(params: RobotParams) -> float:
     """``m_eq g l3`` [N m]: the gravity moment on J3 with the bars horizontal (Eq. 21)."""
@@ -82,15 +99,9 @@ def gravity_moment(params: RobotParams) -> float:
 
 def check_period(T_n: object, name: str = "T_n") -> float:
     """``T_n`` as a float, or a :class:`ParameterError` naming it: a finite period > 0 s."""
-    if isinstance(T_n, bool) or not isinstance(T_n, (int, float, np.integer, np.floating)):
-        raise ParameterError(f"{name} must be a finite period > 0 s, got {T_n!r}")
-    try:
-        value = float(T_n)
-    except OverflowError:
-        raise ParameterError(f"{name} must be a finite period > 0 s, got an integer too large") from None
-    if not (math.isfinite(value) and value > 0):
-        raise ParameterError(f"{name} must be a finite period > 0 s, got {T_n!r}")
-    return value
+    if not is_real(T_n) or float(T_n) <= 0:  # type: ignore[arg-type]
+        raise ParameterError(f"{name} must be a finite period > 0 s, got {shown(T_n)}")
+    return float(T_n)  # type: ignore[arg-type]
 
 
 def stiffness_for_period(params: RobotParams, T_n: float) -> float:
@@ -116,13 +127,7 @@ def period_for_stiffness(params: RobotParams, k: float) -> float:
 def check_finite(**values: float) -> None:
     """Raise :class:`ParameterError` naming the first value that is not a finite number."""
     for name, value in values.items():
-        ok = isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
-        try:
-            ok = ok and math.isfinite(value)
-        except OverflowError:  # an integer too large for a float
-            ok = False
-        if not ok:
-            raise ParameterError(f"{name} must be a finite number, got {value!r}")
+        real(value, name)
 
 
 def as_angles(theta3: ArrayLike) -> np.ndarray:

@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..chain.forces import ForceElement, PointToPointSpring
+from ..checks import real
 from ..errors import ParameterError
 from ..robot.params import RobotParams
 from ..robot.urdf import S2_FRAME, S4_FRAME
@@ -29,6 +30,11 @@ from .base import Balancing, as_angles, check_finite, gravity_moment, stiffness_
 
 #: Samples of the J3 range on which a spring is checked against a robot.
 RANGE_SAMPLES = 201
+#: Largest |coordinate| of an attachment point [m]: a spring on a robot of any size.
+MAX_COORDINATE = 10.0
+#: Largest coil stiffness [N/m] and undeformed length [m]: beyond any spring that can be made.
+MAX_K_LS = 1e10
+MAX_L_UND = 100.0
 
 
 @dataclass(frozen=True)
@@ -46,7 +52,8 @@ class Attachment:
     zS4: float = 0.050
 
     def __post_init__(self) -> None:
-        check_finite(xS2=self.xS2, zS2=self.zS2, xS4=self.xS4, zS4=self.zS4)
+        for name in ("xS2", "zS2", "xS4", "zS4"):
+            real(getattr(self, name), name, -MAX_COORDINATE, MAX_COORDINATE, unit="m")
         if self.C <= 0:
             raise ParameterError(
                 f"attachment {self} gives C = 2 (zS2 xS4 - xS2 zS4) = {self.C:.6g} m^2 <= 0: "
@@ -86,6 +93,10 @@ class Attachment:
         """
         u = self.C * c3 - self.B * s3
         return np.column_stack((0.5 * u, -0.5 * u / np.sqrt(self.A + self.B * c3 + self.C * s3)))
+
+    def to_dict(self) -> dict[str, float]:
+        """The coordinates by name [m] (the ``[spring]`` table writes them flat)."""
+        return {"xS2": self.xS2, "zS2": self.zS2, "xS4": self.xS4, "zS4": self.zS4}
 
     def scaled(self, horizontal: float, vertical: float) -> Attachment:
         """Re-anchored by scaling: x by ``horizontal``, z by ``vertical`` [-] (e.g. l3'/l3, l2'/l2)."""
@@ -131,11 +142,8 @@ class LinearSpring(Balancing):
     label: ClassVar[str] = "LS"
 
     def __post_init__(self) -> None:
-        check_finite(k_ls=self.k_ls, l_und=self.l_und)
-        if self.k_ls <= 0:
-            raise ParameterError(f"k_ls must be > 0 N/m, got {self.k_ls!r}")
-        if self.l_und < 0:
-            raise ParameterError(f"l_und must be >= 0 m, got {self.l_und!r}")
+        real(self.k_ls, "k_ls", 0.0, MAX_K_LS, low_open=True, unit="N/m")
+        real(self.l_und, "l_und", 0.0, MAX_L_UND, unit="m")
         if not isinstance(self.attachment, Attachment):
             raise ParameterError(f"attachment must be an Attachment, got {self.attachment!r}")
 

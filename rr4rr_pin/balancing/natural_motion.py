@@ -369,3 +369,12 @@ def period_vs_payload(params: RobotParams, balancing: Balancing, payloads: Array
         raise ParameterError(f"{balancing.label} has no positive stiffness at theta3 = 0")
     inertia = np.array([constants(params.with_payload(float(m))).I_eq for m in np.atleast_1d(payloads)])
     return 2.0 * np.pi * np.sqrt(inertia / k)
+
+
+def unloaded_period(params: RobotParams, balancing: Balancing) -> float:
+    """The natural period [s] of a spring tuned on ``params`` once the payload is removed (Eq. 41, Fig. 6).
+
+    :func:`period_vs_payload` at ``m_p = 0``: the stiffness at ``theta3 = 0`` kept, ``I_eq``
+    of the robot without payload.
+    """
+    return float(period_vs_payload(params.with_payload(0.0), balancing, [0.0])[0])

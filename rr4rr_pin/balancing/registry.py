@@ -13,6 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from ..checks import shown
 from ..errors import ParameterError
 from ..robot.params import RobotParams
 from .base import Balancing
@@ -35,6 +36,9 @@ class DeviceEntry:
         color: its colour in every plot.
         factory: ``(params, T_n, **options) -> device``; ``T_n`` is ignored
             by devices that are not tuned.
+        parameters: the device's own numbers (its class's fields), with their units: what a
+            ``[spring]`` table gives instead of a natural period.
+        attached: whether the device takes an attachment (LS: the points S2, S4 of Fig. 4).
     """
 
     label: str
@@ -43,6 +47,8 @@ class DeviceEntry:
     tuned: bool
     color: str
     factory: Callable[..., Balancing]
+    parameters: tuple[tuple[str, str], ...] = ()
+    attached: bool = False
 
     def make(self, params: RobotParams, T_n: float | None = None, **options: Any) -> Balancing:
         """The device for a robot, tuned to ``T_n`` [s] when it is a tuned device.
@@ -64,8 +70,25 @@ DEVICES: dict[str, DeviceEntry] = {
         DeviceEntry(
             "EB", "exact balancing", ExactBalancing, False, "tab:green", lambda p, t: ExactBalancing()
         ),
-        DeviceEntry("TS", "torsional spring", TorsionalSpring, True, "tab:red", TorsionalSpring.tuned),
-        DeviceEntry("LS", "linear coil spring", LinearSpring, True, "tab:blue", LinearSpring.tuned),
+        DeviceEntry(
+            "TS",
+            "torsional spring",
+            TorsionalSpring,
+            True,
+            "tab:red",
+            TorsionalSpring.tuned,
+            (("k_ts", "N m/rad"), ("theta3n", "rad")),
+        ),
+        DeviceEntry(
+            "LS",
+            "linear coil spring",
+            LinearSpring,
+            True,
+            "tab:blue",
+            LinearSpring.tuned,
+            (("k_ls", "N/m"), ("l_und", "m")),
+            attached=True,
+        ),
     )
 }
 
@@ -80,7 +103,7 @@ def entry(label: str) -> DeviceEntry:
     try:
         return DEVICES[label]
     except (KeyError, TypeError):
-        raise ParameterError(f"balancing must be one of {list(DEVICES)}, got {label!r}") from None
+        raise ParameterError(f"balancing must be one of {list(DEVICES)}, got {shown(label)}") from None
 
 
 def make_device(label: str, params: RobotParams, T_n: float | None = None, **options: Any) -> Balancing:

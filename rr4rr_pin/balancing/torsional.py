@@ -11,7 +11,6 @@ the joints of the four-bar add up to one equivalent stiffness).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -19,9 +18,13 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..chain.forces import ForceElement, joint_spring
-from ..errors import ParameterError
+from ..checks import real
 from ..robot.params import RobotParams
-from .base import Balancing, as_angles, check_finite, gravity_moment, stiffness_for_period
+from .base import Balancing, as_angles, gravity_moment, stiffness_for_period
+
+#: Largest torsional stiffness [N m/rad] and |preload| [rad]: beyond any spring that can be made.
+MAX_K_TS = 1e9
+MAX_THETA3N = 1e7  # a very soft spring tuned to balance is preloaded many turns
 
 
 @dataclass(frozen=True)
@@ -38,9 +41,8 @@ class TorsionalSpring(Balancing):
     label: ClassVar[str] = "TS"
 
     def __post_init__(self) -> None:
-        check_finite(k_ts=self.k_ts, theta3n=self.theta3n)
-        if self.k_ts <= 0:
-            raise ParameterError(f"k_ts must be > 0 N m/rad, got {self.k_ts!r}")
+        real(self.k_ts, "k_ts", 0.0, MAX_K_TS, low_open=True, unit="N m/rad")
+        real(self.theta3n, "theta3n", -MAX_THETA3N, MAX_THETA3N, unit="rad")
 
     @classmethod
     def tuned(cls, params: RobotParams, T_n: float) -> TorsionalSpring:
@@ -57,10 +59,8 @@ class TorsionalSpring(Balancing):
     @classmethod
     def balanced(cls, params: RobotParams, k_ts: float) -> TorsionalSpring:
         """A spring of stiffness ``k_ts`` [N m/rad] preloaded to balance at ``theta3 = 0`` (Eq. 34)."""
-        check_finite(k_ts=k_ts)
-        if not (math.isfinite(k_ts) and k_ts > 0):
-            raise ParameterError(f"k_ts must be > 0 N m/rad, got {k_ts!r}")
-        return cls(float(k_ts), -gravity_moment(params) / k_ts)
+        k = real(k_ts, "k_ts", 0.0, MAX_K_TS, low_open=True, unit="N m/rad")
+        return cls(k, -gravity_moment(params) / k)
 
     @property
     def name(self) -> str:

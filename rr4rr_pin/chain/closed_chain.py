@@ -44,7 +44,7 @@ from .batched import BatchedTree
 from .closure import ConstrainedDynamics, LoopClosure, force_vector
 from .dynamics import ChainDynamics
 from .forces import ForceElement, joint_id, total_wrenches
-from .loops import LoopDescription
+from .loops import LoopDescription, q_order, reference_hint
 
 #: Tolerance [-] of the load-time check that the passive map is affine.
 AFFINE_TOL = 1e-11
@@ -118,13 +118,34 @@ METHODS = ("auto", "newton")
 class ClosedChain:
     """A closed chain: a Pinocchio model of its open-chain equivalent, its loops, its actuators.
 
+    Coordinates: a tree configuration ``q`` (nq,) is in Pinocchio's order, by
+    joint index (the URDF's tree order, depth first; joint ``j`` holds
+    ``q[model.idx_qs[j] : model.idx_qs[j] + model.nqs[j]]``; list it with
+    ``[model.names[j] for j in range(1, model.njoints)]``), velocities ``v``
+    (nv,) likewise by ``model.idx_vs``. The actuated coordinates ``theta``
+    (na,) or (N, na) [rad or m] follow the order of ``description.actuated``,
+    whatever their order in ``q`` (:attr:`actuated_q` maps one to the other).
+
+    The assembly branch is fixed by continuation from :attr:`reference`, a
+    closed configuration found at load time by Newton from ``reference``, else
+    from the description's ``reference``, else from the zero configuration
+    ``pin.neutral``; a chain none of which closes is refused (see
+    ``docs/chains.md``).
+
     Args:
         model: the open-chain model (e.g. ``pin.buildModelFromUrdf``).
-        description: loops and actuated joints.
+        description: loops and actuated joints (and optionally a reference).
         gravity: gravity vector [m/s^2] in world axes; ``None`` keeps ``model.gravity``.
         affine_samples: configurations sampled for the affine-map check (0 skips it).
-        reference: a tree configuration on the wanted assembly branch (closed by
-            Newton at load time); ``None`` closes ``pin.neutral``.
+        reference: a tree configuration (nq,) [rad or m] on the wanted assembly
+            branch (closed by Newton at load time); ``None`` takes
+            ``description.reference``, or ``pin.neutral`` if that is ``None`` too.
+
+    Raises:
+        ShapeError: a ``reference=`` argument that is not of shape (nq,).
+        ParameterError: a description's reference of another length than nq, a
+            non-finite reference, or one (or the zero configuration) that does
+            not assemble; the message lists the joint order of ``q``.
 
     Attributes:
         model, data: the Pinocchio model (with ``gravity`` set) and its data.
@@ -172,12 +193,26 @@ class ClosedChain:
 
     @classmethod
     def from_files(
-        cls, urdf: str | Path | None = None, loops: str | Path | None = None, gravity: ArrayLike | None = None
+        cls,
+        urdf: str | Path | None = None,
+        loops: str | Path | None = None,
+        gravity: ArrayLike | None = None,
+        reference: ArrayLike | None = None,
     ) -> ClosedChain:
         """Load a URDF and its loop sidecar (``loops``; the URDF may be named inside it).
 
+        Args:
+            urdf: the URDF of the open-chain equivalent; ``None`` takes the sidecar's ``urdf``.
+            loops: the loop sidecar (``.toml``, ``.yaml``; see :mod:`~rr4rr_pin.chain.loops`).
+            gravity: gravity vector [m/s^2] in world axes; ``None`` keeps Pinocchio's default (-9.81 along z).
+            reference: a tree configuration (nq,) [rad or m] on the wanted assembly
+                branch, in Pinocchio's ``q`` order; it overrides the sidecar's
+                ``reference``; ``None`` takes that, or ``pin.neutral``.
+
         Raises:
-            ParameterError: a missing file, an invalid sidecar, or names that are not in the URDF.
+            ParameterError: a missing file, an invalid sidecar, names that are not in the URDF,
+                or a reference (or zero configuration) that does not assemble.
+            ShapeError: a ``reference`` that is not of shape (nq,).
         """
         if loops is None:
             raise ParameterError("a closed chain needs its loop description file (loops=...)")
@@ -187,7 +222,7 @@ class ClosedChain:
             raise ParameterError(f"{loops} names no urdf and none was given")
         if not Path(path).is_file():
             raise ParameterError(f"URDF not found: {path}")
-        return cls(pin.buildModelFromUrdf(str(path)), description, gravity)
+        return cls(pin.buildModelFromUrdf(str(path)), description, gravity, reference=reference)
 
     @property
     def n_actuated(self) -> int:
@@ -262,14 +297,32 @@ class ClosedChain:
         return q
 
     def _reference(self, reference: ArrayLike | None) -> np.ndarray:
-        q = self.neutral() if reference is None else np.array(reference, dtype=float)
-        if q.shape != (self.model.nq,):
-            raise ShapeError(f"reference must have shape ({self.model.nq},), got {q.shape}")
+        """The closed configuration from the ``reference=`` argument, the description's, or pin.neutral."""
+        model, nq = self.model, self.model.nq
+        if reference is not None:
+            q, where = np.array(reference, dtype=float), "the given reference (reference= argument)"
+            if q.shape != (nq,):
+                raise ShapeError(
+                    f"reference must have shape (nq,) = ({nq},) for model {model.name!r}, got {q.shape}; "
+                    f"Pinocchio's q order: {q_order(model)}"
+                )
+        elif self.description.reference is not None:
+            q, where = np.array(self.description.reference), "the given reference (the loop file's reference)"
+            if q.shape != (nq,):
+                raise ParameterError(
+                    f"the loop description's reference has {len(q)} values, but model {model.name!r} has "
+                    f"nq = {nq}; Pinocchio's q order: {q_order(model)}"
+                )
+        else:
+            q, where = self.neutral(), "its zero configuration pin.neutral"
+        if not np.all(np.isfinite(q)):
+            raise ParameterError(f"reference must be finite [rad or m], got {q.tolist()}")
         closed, norm = self.closure.solve_passive(q, self.passive_v)
         if not norm < CLOSURE_TOL:
             raise ParameterError(
-                f"model {self.model.name!r} does not assemble at its reference configuration "
-                f"(closure residual {norm:.3g}): give a reference= configuration on the wanted branch"
+                f"model {model.name!r} does not assemble at {where}: Newton from it stops at a closure "
+                f"residual of {norm:.3g} [m, rad]. The assembly branch is fixed by continuation from a "
+                f"closed configuration, so {reference_hint(model)}"
             )
         return closed
 
@@ -463,10 +516,19 @@ class ClosedChain:
     def energy(
         self, theta: ArrayLike, theta_d: ArrayLike, elements: Sequence[ForceElement] = ()
     ) -> dict[str, np.ndarray]:
-        """Kinetic, gravity and elastic energy [J] of closed-chain states, each (N,) (or scalars).
+        """Kinetic, gravity and elastic energy [J] of closed-chain states, and their sum.
 
-        The gravity potential is Pinocchio's (``- m g . c``, zero at the world
-        origin); the elastic one the elements' potentials.
+        Args:
+            theta: actuated positions, (na,) or (N, na) [rad or m].
+            theta_d: actuated velocities, same shape [rad/s or m/s].
+            elements: force elements (springs) whose potentials make the elastic energy.
+
+        Returns:
+            A dict of arrays (N,) [J], or floats [J] for one sample (na,):
+            ``"kinetic"`` (``v^T M(q) v / 2``), ``"gravity"`` (Pinocchio's
+            potential ``- m g . c``, zero at the world origin), ``"elastic"``
+            (the sum of the elements' potentials) and ``"total"``, the sum of
+            the three (conserved by an unforced, undamped motion).
         """
         th, single = as_samples(theta, "theta", self.n_actuated)
         thd = self.same_shape(theta_d, "theta_d", th)

@@ -17,18 +17,87 @@ sidecar of Gepetto's toolbox-parallel-robots. The sidecar is TOML (or YAML)::
                                     # "weld": the frames coincide (a cut rigid joint)
 
 Every joint that is not actuated is passive: it follows from the loop closure.
+
+The chain's assembly branch is fixed by continuation from one closed tree
+configuration, its *reference*: the zero configuration ``pin.neutral`` (so a
+URDF should be written to assemble there), or the optional top-level key::
+
+    reference = [0.0, 0.7751933733103613, 1.369438406004566]   # crank, coupler_pin, rocker_pivot
+
+of ``nq`` numbers [rad or m]: the tree configuration in Pinocchio's ``q``
+order (:func:`q_order` lists it), on the wanted branch (here the open branch
+of the example four-bar written with all its joint origins at zero angle). Newton closes it at
+load time, so it need only be near a closed configuration. A ``reference=``
+argument in Python overrides it. The page ``docs/chains.md`` walks through it all.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
+import numpy as np
+
+from ..checks import shown, table, vector
 from ..errors import ParameterError
 from ..files import read_table
 
+if TYPE_CHECKING:
+    import pinocchio as pin
+
 LOOP_TYPES = ("point", "weld")
+#: The top-level keys of a sidecar.
+KEYS = ("urdf", "actuated", "loop", "reference")
+#: The keys of a ``[[loop]]`` table.
+LOOP_KEYS = ("name", "frame_a", "frame_b", "type")
+#: Joints listed in full by :func:`q_order` (a longer model is shortened in the middle).
+Q_ORDER_SHOWN = 8
+
+
+def q_order(model: pin.Model, most: int = Q_ORDER_SHOWN) -> str:
+    """The joint order of a model's configuration ``q``: each joint's name and its ``q`` indices.
+
+    Pinocchio orders ``q`` by joint index (the tree order of the URDF, depth
+    first), joint ``j`` holding ``q[idx_qs[j] : idx_qs[j] + nqs[j]]``. A
+    model of more than ``most`` joints is shortened to its first ``most - 1``
+    and its last. The shipped four-bar gives
+    ``"crank q[0], coupler_pin q[1], rocker_pivot q[2]"``; a continuous
+    (unbounded revolute) joint holds two entries, ``(cos, sin)``: ``"rocker_pivot q[2:4]"``.
+    """
+    names = []
+    for j in range(1, model.njoints):
+        i, n = model.idx_qs[j], model.nqs[j]
+        if n:
+            names.append(f"{model.names[j]} q[{i}]" if n == 1 else f"{model.names[j]} q[{i}:{i + n}]")
+    if len(names) > most:
+        names = [*names[: most - 1], f"... ({len(names) - most} more)", names[-1]]
+    return ", ".join(names)
+
+
+def reference_hint(model: pin.Model) -> str:
+    """How to give a reference configuration of ``model``: the end of every reference error."""
+    return (
+        f"give a tree configuration on the wanted assembly branch, nq = {model.nq} values [rad or m] "
+        f"in Pinocchio's q order ({q_order(model)}): in the loop file, reference = [...]; in Python, "
+        "ClosedChain.from_files(..., reference=q) or ClosedChain(model, description, reference=q)"
+    )
+
+
+def reference_values(value: Any, name: str = "reference") -> tuple[float, ...]:
+    """A reference configuration as a tuple of finite numbers [rad or m] (a list, tuple or 1-D array).
+
+    Raises:
+        ParameterError: not a non-empty list of numbers, or a number that is not finite.
+    """
+    if isinstance(value, np.ndarray) and value.ndim == 1:
+        value = value.tolist()
+    if not isinstance(value, (list, tuple)) or not value:
+        raise ParameterError(
+            f"{name} must be a list of nq numbers [rad or m] (the tree configuration in Pinocchio's "
+            f"q order), got {shown(value)}"
+        )
+    return vector(value, name, len(value), unit="rad or m")
 
 
 @dataclass(frozen=True)
@@ -66,13 +135,20 @@ class LoopDescription:
         loops: the cuts.
         urdf: the URDF file, if the description names one (absolute, or
             relative to the description's own file when loaded).
+        reference: a tree configuration (nq,) [rad or m] in Pinocchio's ``q``
+            order on the wanted assembly branch, or ``None`` for the zero
+            configuration ``pin.neutral`` (its length is checked against the
+            model's ``nq`` by :class:`~rr4rr_pin.chain.closed_chain.ClosedChain`).
     """
 
     actuated: tuple[str, ...]
     loops: tuple[LoopConstraint, ...]
     urdf: Path | None = None
+    reference: tuple[float, ...] | None = None
 
     def __post_init__(self) -> None:
+        if self.reference is not None:
+            object.__setattr__(self, "reference", reference_values(self.reference))
         if not self.actuated:
             raise ParameterError("a loop description needs at least one actuated joint")
         if len(set(self.actuated)) != len(self.actuated):
@@ -85,13 +161,7 @@ class LoopDescription:
         cls, data: dict[str, Any], base: Path | None = None, source: str = "loop description"
     ) -> LoopDescription:
         """Build from a parsed sidecar; ``base`` resolves a relative ``urdf`` path."""
-        if not isinstance(data, dict):
-            raise ParameterError(f"{source} must be a table, got {type(data).__name__}")
-        unknown = sorted(set(data) - {"urdf", "actuated", "loop"})
-        if unknown:
-            raise ParameterError(
-                f"{source}: unknown key(s) {unknown}; valid keys: ['actuated', 'loop', 'urdf']"
-            )
+        data = table(data, source, KEYS)
         actuated = data.get("actuated")
         if not isinstance(actuated, list) or not all(isinstance(a, str) for a in actuated):
             raise ParameterError(f"{source}: actuated must be a list of joint names, got {actuated!r}")
@@ -102,9 +172,13 @@ class LoopDescription:
         for i, entry in enumerate(raw):
             if not isinstance(entry, dict):
                 raise ParameterError(f"{source}: loop {i} must be a table, got {entry!r}")
-            extra = sorted(set(entry) - {"name", "frame_a", "frame_b", "type"})
+            extra = sorted(set(entry) - set(LOOP_KEYS))
             if extra:
-                raise ParameterError(f"{source}: loop {i} has unknown key(s) {extra}")
+                top = [key for key in extra if key in KEYS]  # written after a [[loop]], so inside it
+                hint = f"; {top[0]} is a top-level key: put it before the first [[loop]]" if top else ""
+                raise ParameterError(
+                    f"{source}: loop {i} has unknown key(s) {extra}; valid keys: {list(LOOP_KEYS)}{hint}"
+                )
             try:
                 loops.append(
                     LoopConstraint(
@@ -122,7 +196,10 @@ class LoopDescription:
             if not isinstance(urdf, str):
                 raise ParameterError(f"{source}: urdf must be a path, got {urdf!r}")
             path = Path(urdf) if base is None else base / urdf
-        return cls(tuple(actuated), tuple(loops), path)
+        reference = data.get("reference")
+        if reference is not None:
+            reference = reference_values(reference, f"{source}: reference")
+        return cls(tuple(actuated), tuple(loops), path, reference)
 
     @classmethod
     def load(cls, path: str | Path) -> LoopDescription:
@@ -141,6 +218,8 @@ class LoopDescription:
         if self.urdf is not None:
             lines.append(f'urdf = "{self.urdf.as_posix()}"')
         lines.append("actuated = [" + ", ".join(f'"{a}"' for a in self.actuated) + "]")
+        if self.reference is not None:
+            lines.append("reference = [" + ", ".join(repr(x) for x in self.reference) + "]")
         for lp in self.loops:
             lines += [
                 "",

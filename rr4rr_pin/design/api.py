@@ -15,13 +15,13 @@ and/or an ``[ls]`` table (:class:`~rr4rr_pin.design.packaging.LSBounds`), SI uni
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
 
+from ..checks import table
 from ..errors import ParameterError
+from ..files import read_table
 from ..robot.model import Robot
 from .linear import optimize_ls
 from .materials import Material
@@ -32,40 +32,28 @@ from .packaging import LSBounds
 from .result import SpringDesign
 from .torsional import TSBounds, optimize_ts
 
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - Python 3.10
-    import tomli as tomllib
-
-SPRINGS = ("ts", "ls")
+#: The springs a design is made for, by device label (:data:`rr4rr_pin.balancing.DEVICES`).
+DESIGNERS = {"TS": optimize_ts, "LS": optimize_ls}
+#: Their names as ``design_spring`` and ``rr4rr design --spring`` take them.
+SPRINGS = tuple(label.lower() for label in DESIGNERS)
 
 
 def load_bounds(path: str | Path) -> tuple[TSBounds, LSBounds]:
     """The ``[ts]`` and ``[ls]`` bounds of a file (the defaults for a table left out).
 
+    Read by the package's one reader (:func:`rr4rr_pin.files.read_table`: size limit, YAML
+    errors, depth); both tables are checked, whichever spring is designed.
+
     Raises:
         ParameterError: a missing or unreadable file, an unknown table or key, a bad value.
     """
     path = Path(path)
-    if not path.is_file():
-        raise ParameterError(f"bounds file not found: {path}")
-    try:
-        if path.suffix.lower() == ".toml":
-            data: Any = tomllib.loads(path.read_text())
-        elif path.suffix.lower() in (".yaml", ".yml"):
-            import yaml
-
-            data = yaml.safe_load(path.read_text()) or {}
-        else:
-            raise ParameterError(f"bounds file must be .toml, .yaml or .yml, got {path.name!r}")
-    except tomllib.TOMLDecodeError as err:
-        raise ParameterError(f"cannot parse {path}: {err}") from None
-    if not isinstance(data, dict) or set(data) - {"ts", "ls"}:
-        raise ParameterError(f"{path}: a bounds file holds [ts] and [ls] tables only")
-    try:
-        return TSBounds.from_dict(data.get("ts", {})), LSBounds.from_dict(data.get("ls", {}))
-    except (ParameterError, TypeError, ValueError) as err:
-        raise ParameterError(f"{path}: {err}") from None
+    data = read_table(path, "bounds")
+    values = table({} if data is None else data, str(path), ("ts", "ls"))
+    return (
+        TSBounds.from_dict(values.get("ts", {}), f"{path}: [ts]"),
+        LSBounds.from_dict(values.get("ls", {}), f"{path}: [ls]"),
+    )
 
 
 def design_spring(

@@ -28,7 +28,7 @@ import numpy as np
 
 from ..balancing.base import as_angles
 from ..jit import kernel
-from .mix import TaskDynamics
+from ..tasks.dynamics import TaskDynamics, shares
 from .packaging import abc_gradient, attachment_of
 from .search import quadratic, trapezoid_weights
 
@@ -60,7 +60,7 @@ class LSTerms:
         angles = [np.ravel(as_angles(d.base.theta3)) for d in dynamics]
         cos = tuple(np.cos(t) for t in angles)
         sin = tuple(np.sin(t) for t in angles)
-        weights = [trapezoid_weights(d.base.t) * d.weight for d in dynamics]
+        weights = [trapezoid_weights(d.base.t) * w for d, w in zip(dynamics, shares(dynamics), strict=True)]
         return cls(
             tuple(dynamics),
             cos,

@@ -48,7 +48,7 @@ from ..errors import ParameterError
 from ..robot.model import Robot
 from ..robot.params import RobotParams
 from .kernels import LSTerms, compiled_qp
-from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, mean_T_vert
+from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, tuned_spring
 from .objectives import MixEvaluator, Objective, objective
 from .packaging import (
     COORDINATES,
@@ -299,7 +299,9 @@ def optimize_ls(
     value, x = results[0]
     others = [v for v, _ in results[1:]] + [v for v, _, _ in outer[refined:]]
     grid_best = min(others) if others else value
-    return _design(evaluator, dynamics, x, outer[0][0], grid_best, bounds, params, count, start_time)
+    return _design(
+        evaluator, dynamics, x, outer[0][0], grid_best, bounds, params, count, start_time, robot.params
+    )
 
 
 def _paper() -> np.ndarray:
@@ -379,16 +381,14 @@ def _design(
     params: RobotParams,
     count: int,
     start_time: float,
+    robot_params: RobotParams,
 ) -> SpringDesign:
     a, k_ls, l_und = x[:4], float(x[4]), float(x[5])
     device = LinearSpring(k_ls, l_und, attachment_of(a))
     device.check_fits(params)
     moments = [device.torque(d.params, d.base.theta3)[:, None] for d in dynamics]
     value = float(evaluator(moments)[0])
-    try:
-        tuned: LinearSpring | None = LinearSpring.tuned(params, mean_T_vert(dynamics))
-    except ParameterError:  # no spring of this kind has T_n = T_vert here
-        tuned = None
+    tuned = tuned_spring("LS", robot_params, dynamics)
     slack = all_constraints(a, k_ls, l_und, bounds, params)
     active = tuple(n for n, v in slack.items() if v <= ACTIVE_TOL * _scale(n, bounds))
     d_min, d_max = length_range(a, params.theta3_range)

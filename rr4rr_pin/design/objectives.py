@@ -11,7 +11,8 @@ crank torque :math:`\tau_{3,i}^{WB}` and a candidate elastic moment
 
 with :math:`M_t` a registered metric (:data:`rr4rr_pin.tasks.METRICS`, so an
 energy metric registered later plugs in by name), :math:`w_i` the task
-weights, :math:`\omega_t` the term weights and :math:`R_t` a reference: 1 for
+shares (the weights normalized to a sum of 1: the objective of a mix is a
+weighted mean, in the metric's unit), :math:`\omega_t` the term weights and :math:`R_t` a reference: 1 for
 a single term (the objective is then the metric itself, in its unit), the WB
 value of the mix for a weighted sum of several (each term a fraction of WB,
 as in the paper's Figs. 14-17). Every candidate is evaluated through the
@@ -28,8 +29,8 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
+from ..tasks.dynamics import TaskDynamics, shares
 from ..tasks.metrics import METRICS, metric
-from .mix import TaskDynamics
 from .search import combine
 
 #: Aliases of the objectives' names (case-insensitive) -> metric names.
@@ -152,8 +153,8 @@ class MixEvaluator:
 
     @property
     def weights(self) -> np.ndarray:
-        """Task weights [-], (T,)."""
-        return np.array([d.weight for d in self.dynamics])
+        """The tasks' shares [-], (T,): their weights normalized to a sum of 1 (a weighted mean)."""
+        return shares(self.dynamics)
 
     def per_task(self, moments: Sequence[np.ndarray]) -> dict[str, np.ndarray]:
         """``{metric: (T, K)}`` of each task for candidate moments, one (N_i, K) array per task."""
@@ -163,7 +164,7 @@ class MixEvaluator:
         }
 
     def mix_metrics(self, moments: Sequence[np.ndarray]) -> dict[str, np.ndarray]:
-        """``{metric: (K,)}``: the weighted sums over the tasks."""
+        """``{metric: (K,)}``: the means over the tasks, weighted by their shares."""
         w = self.weights
         return {name: w @ values for name, values in self.per_task(moments).items()}
 

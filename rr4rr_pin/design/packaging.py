@@ -28,10 +28,23 @@ from typing import Any
 import numpy as np
 
 from ..balancing.linear import Attachment
+from ..checks import pair, real, table
 from ..errors import ParameterError
 from ..robot.params import RobotParams
 
 COORDINATES = ("xS2", "zS2", "xS4", "zS4")
+#: Largest attachment coordinate or spring length of a bound [m]: far beyond any robot.
+MAX_LENGTH = 10.0
+#: Largest stiffness bound [N/m].
+MAX_STIFFNESS = 1e8
+#: The scalar bounds: name, unit, largest value.
+_SCALARS = (
+    ("pivot_clearance", "m", MAX_LENGTH),
+    ("l_und_min", "m", MAX_LENGTH),
+    ("max_force", "N", 1e7),
+    ("max_stretch", "-", 100.0),
+    ("min_C", "m^2", MAX_LENGTH**2),
+)
 
 
 @dataclass(frozen=True)
@@ -63,16 +76,13 @@ class LSBounds:
     min_C: float = 1e-4
 
     def __post_init__(self) -> None:
-        for name in (*COORDINATES, "length", "k_ls"):
-            lo, hi = getattr(self, name)
-            if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-                raise ParameterError(f"bounds of {name} must be finite with low < high, got {(lo, hi)!r}")
-        for name in ("pivot_clearance", "l_und_min", "max_force", "max_stretch", "min_C"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ParameterError(f"{name} must be > 0, got {value!r}")
-        if self.k_ls[0] <= 0:
+        for name in (*COORDINATES, "length"):
+            pair(getattr(self, name), name, -MAX_LENGTH, MAX_LENGTH, unit="m")
+        low, _ = pair(self.k_ls, "k_ls", 0.0, MAX_STIFFNESS, unit="N/m")
+        if low <= 0:
             raise ParameterError(f"the lower bound of k_ls must be > 0 N/m, got {self.k_ls[0]!r}")
+        for name, unit, high in _SCALARS:
+            real(getattr(self, name), name, 0.0, high, low_open=True, unit=unit)
 
     @property
     def low(self) -> np.ndarray:
@@ -85,14 +95,19 @@ class LSBounds:
         return np.array([getattr(self, n)[1] for n in COORDINATES])
 
     @classmethod
-    def from_dict(cls, data: Mapping[str, Any]) -> LSBounds:
-        """From an ``[ls]`` table of a bounds file; unknown keys are an error naming them."""
-        names = [f.name for f in fields(cls)]
-        unknown = sorted(set(data) - set(names))
-        if unknown:
-            raise ParameterError(f"unknown LS bound(s) {unknown}; valid: {names}")
-        values = {k: tuple(float(x) for x in v) if isinstance(v, list) else float(v) for k, v in data.items()}
-        return cls(**values)  # type: ignore[arg-type]
+    def from_dict(cls, data: Mapping[str, Any], where: str = "[ls]") -> LSBounds:
+        """From an ``[ls]`` table of a bounds file; unknown keys are an error naming them.
+
+        Raises:
+            ParameterError: an unknown key, a pair that is not two numbers, a number that is not one.
+        """
+        values = table(data, where, [f.name for f in fields(cls)])
+        pairs = (*COORDINATES, "length", "k_ls")
+        try:
+            out = {k: (tuple(v) if k in pairs and isinstance(v, list) else v) for k, v in values.items()}
+            return cls(**out)  # type: ignore[arg-type]
+        except ParameterError as err:
+            raise ParameterError(f"{where}: {err}") from None
 
 
 def length_range(a: np.ndarray, theta3_range: tuple[float, float]) -> tuple[float, float]:

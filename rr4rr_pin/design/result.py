@@ -9,6 +9,11 @@ import numpy as np
 
 from ..balancing.base import Balancing
 
+#: The unit of the slacks of an LS design's constraints (:func:`~rr4rr_pin.design.packaging.all_constraints`).
+SLACK_UNIT = (
+    "each constraint's own: m (lengths, clearances), N (force), N/m (stiffness), m^2 (C), - (stretch)"
+)
+
 
 @dataclass(frozen=True)
 class SpringDesign:
@@ -48,22 +53,29 @@ class SpringDesign:
     extra: dict[str, Any] = field(default_factory=dict)
 
     @property
+    def vs_eb(self) -> float:
+        """Change of the objective w.r.t. exact balancing, a fraction of EB [-] (negative: better)."""
+        return (self.value - self.references["EB"]) / self.references["EB"]
+
+    @property
     def vs_eb_pct(self) -> float:
-        """Change of the objective w.r.t. exact balancing [%] (negative: better than EB)."""
-        return 100.0 * (self.value - self.references["EB"]) / self.references["EB"]
+        """:attr:`vs_eb` in percent [%], for text."""
+        return 100.0 * self.vs_eb
 
     def to_dict(self) -> dict[str, Any]:
-        """A JSON-ready summary: ``objective`` (its value), the parameters by name (SI, rad), the rest."""
+        """A JSON-ready summary: ``objective`` (its value), ``parameters`` by name (SI, rad), the rest.
+
+        Keys with numbers have their units in :meth:`units` (the objective's, the coil's) and
+        :mod:`rr4rr_pin.units`; ``vs_EB`` is a fraction of EB.
+        """
         return {
             "spring": self.device.label,
             "objective": self.value,
             "objective_name": self.objective,
-            "unit": self.unit,
-            **self.parameters,
             "parameters": dict(self.parameters),
             "references": dict(self.references),
             "metrics": dict(self.metrics),
-            "vs_EB_pct": self.vs_eb_pct,
+            "vs_EB": self.vs_eb,
             "start": self.start,
             "grid_best": self.grid_best,
             "grid_gap": self.grid_gap,
@@ -72,6 +84,14 @@ class SpringDesign:
             "seconds": self.seconds,
             **{k: _plain(v) for k, v in self.extra.items()},
         }
+
+    def units(self) -> dict[str, str]:
+        """The units of :meth:`to_dict`'s keys that this design owns: its objective's and its coil's."""
+        from .sizing import UNITS
+
+        own = {k: self.unit for k in ("objective", "references", "start", "grid_best")}
+        own |= {"length_range": "m", "force_range": "N", "slack": SLACK_UNIT}
+        return own | (UNITS if "coil" in self.extra else {})
 
 
 def _plain(value: Any) -> Any:

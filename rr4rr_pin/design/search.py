@@ -22,7 +22,7 @@ import numpy as np
 from scipy.optimize import minimize
 from threadpoolctl import threadpool_limits
 
-from .mix import TaskDynamics
+from ..tasks.dynamics import TaskDynamics, shares
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -65,11 +65,11 @@ def combine(basis: np.ndarray, c: np.ndarray) -> np.ndarray:
 def quadratic(
     dynamics: Sequence[TaskDynamics], bases: Sequence[np.ndarray]
 ) -> tuple[np.ndarray, np.ndarray, float]:
-    """``(G, h, q)`` of the integral of tau3^2 over the mix (module docstring) [N^2 m^2 s]."""
+    """``(G, h, q)`` of the integral of tau3^2, its mean over the mix (module docstring) [N^2 m^2 s]."""
     m = bases[0].shape[1]
     G, h = np.zeros((m, m)), np.zeros(m)
-    for d, b in zip(dynamics, bases, strict=True):
-        w = trapezoid_weights(d.base.t) * d.weight
+    for d, b, share in zip(dynamics, bases, shares(dynamics), strict=True):
+        w = trapezoid_weights(d.base.t) * share
         tau = d.base.tau[:, 2]
         G += np.einsum("n,ni,nj->ij", w, b, b)  # einsum's own loops, no BLAS: the same bits anywhere
         h += np.einsum("n,ni,n->i", w, b, tau)
@@ -79,8 +79,8 @@ def quadratic(
 def square_integral(dynamics: Sequence[TaskDynamics]) -> float:
     """``q`` of :func:`quadratic`: the integral of the WB tau3^2 over the mix [N^2 m^2 s]."""
     q = 0.0
-    for d in dynamics:
-        w = trapezoid_weights(d.base.t) * d.weight
+    for d, share in zip(dynamics, shares(dynamics), strict=True):
+        w = trapezoid_weights(d.base.t) * share
         q += float(np.einsum("n,n,n->", w, d.base.tau[:, 2], d.base.tau[:, 2]))
     return q
 

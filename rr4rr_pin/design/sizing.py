@@ -86,6 +86,35 @@ class Requirements:
         return float(np.abs(theirs - mine).max() / np.abs(mine).max())
 
 
+#: The units of the keys of :meth:`CoilSpring.to_dict` and :meth:`Sizing.to_dict` (SI).
+UNITS = {
+    "d": "m",
+    "D": "m",
+    "C": "- (spring index D/d)",
+    "N_a": "- (coils)",
+    "N_b": "- (coils)",
+    "free_length": "m",
+    "initial_tension": "N",
+    "solid_length": "m",
+    "rate": "N/m",
+    "mass": "kg",
+    "ratios": "- (demand / capacity, <= 1 passes)",
+    "S_ut": "Pa",
+    "tau_body": "Pa",
+    "sigma_hook_A": "Pa",
+    "tau_hook_B": "Pa",
+    "tau_initial": "Pa",
+    "tau_max": "Pa",
+    "K_B": "- (Bergstraesser factor)",
+    "static_factor_body": "-",
+    "fatigue_factor": "-",
+    "max_force": "N",
+    "nearest_k": "N/m",
+    "nearest_l_und": "m",
+    "nearest_force_change": "- (relative)",
+}
+
+
 @dataclass(frozen=True)
 class CoilSpring:
     """A sized helical spring, SI units.

@@ -24,16 +24,19 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from ..balancing.base import stiffness_for_period
 from ..balancing.torsional import TorsionalSpring
+from ..checks import pair, table
 from ..errors import ParameterError
 from ..robot.model import Robot
-from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, mean_T_vert
+from ..robot.params import RobotParams
+from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, tuned_spring
 from .objectives import MixEvaluator, Objective, objective
 from .result import SpringDesign
 from .search import least_squares, local_search, one_blas_thread
@@ -44,6 +47,9 @@ PERIOD_BOUNDS = (0.2, 5.0)
 THETA3N_BOUNDS = (-2.0 * math.pi, 2.0 * math.pi)
 #: Default grid (k_ts, theta3n) of the certificate.
 GRID = (41, 81)
+#: Largest stiffness bound [N m/rad] and preload bound [rad] of a design box: any real spring is inside.
+MAX_STIFFNESS = 1e8
+MAX_ANGLE = 8 * math.pi
 
 
 @dataclass(frozen=True)
@@ -64,24 +70,28 @@ class TSBounds:
         if k is None:
             fast, slow = PERIOD_BOUNDS
             k = (stiffness_for_period(dyn.params, slow), stiffness_for_period(dyn.params, fast))
-        for name, (lo, hi) in (("k_ts", k), ("theta3n", self.theta3n)):
-            if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-                raise ParameterError(f"bounds of {name} must be finite with low < high, got {(lo, hi)!r}")
+        pair(k, "k_ts", 0.0, MAX_STIFFNESS, unit="N m/rad")
         if k[0] <= 0:
             raise ParameterError(f"the lower bound of k_ts must be > 0 N m/rad, got {k[0]!r}")
         return np.array([k[0], self.theta3n[0]]), np.array([k[1], self.theta3n[1]])
 
+    def __post_init__(self) -> None:
+        if self.k_ts is not None:
+            pair(self.k_ts, "k_ts", 0.0, MAX_STIFFNESS, unit="N m/rad")
+        pair(self.theta3n, "theta3n", -MAX_ANGLE, MAX_ANGLE, unit="rad")
+
     @classmethod
-    def from_dict(cls, data: dict[str, Sequence[float]]) -> TSBounds:
-        """From a ``[ts]`` table: ``k_ts = [lo, hi]``, ``theta3n = [lo, hi]``."""
-        unknown = sorted(set(data) - {"k_ts", "theta3n"})
-        if unknown:
-            raise ParameterError(f"unknown TS bound(s) {unknown}; valid: ['k_ts', 'theta3n']")
-        k = data.get("k_ts")
-        return cls(
-            None if k is None else (float(k[0]), float(k[1])),
-            tuple(float(v) for v in data.get("theta3n", THETA3N_BOUNDS)),  # type: ignore[arg-type]
-        )
+    def from_dict(cls, data: Mapping[str, Any], where: str = "[ts]") -> TSBounds:
+        """From a ``[ts]`` table: ``k_ts = [lo, hi]`` [N m/rad], ``theta3n = [lo, hi]`` [rad].
+
+        Raises:
+            ParameterError: an unknown key, or a bound that is not a (low, high) pair of numbers.
+        """
+        values = table(data, where, ("k_ts", "theta3n"))
+        try:
+            return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
+        except ParameterError as err:
+            raise ParameterError(f"{where}: {err}") from None
 
 
 def ts_bases(dynamics: Sequence[TaskDynamics]) -> list[np.ndarray]:
@@ -149,7 +159,9 @@ def optimize_ts(
         x2, value2, _ = local_search(f, grid_x[:, best], low, high)
         if value2 < value:
             x, value = x2, value2
-    return _design(evaluator, dynamics, x, value, start, grid_best, low, high, count, start_time)
+    return _design(
+        evaluator, dynamics, x, value, start, grid_best, low, high, count, start_time, robot.params
+    )
 
 
 def _design(
@@ -163,14 +175,12 @@ def _design(
     high: np.ndarray,
     count: int,
     start_time: float,
+    params: RobotParams,
 ) -> SpringDesign:
     device = TorsionalSpring(float(x[0]), float(x[1]))
     moments = [device.torque(d.params, d.base.theta3)[:, None] for d in dynamics]
     metrics = {k: float(v[0]) for k, v in evaluator.mix_metrics(moments).items()}
-    try:
-        tuned: TorsionalSpring | None = TorsionalSpring.tuned(dynamics[0].params, mean_T_vert(dynamics))
-    except ParameterError:  # no spring of this kind has T_n = T_vert here
-        tuned = None
+    tuned = tuned_spring("TS", params, dynamics)
     references = {
         "WB": evaluator.reference("WB"),
         "EB": evaluator.reference("EB"),

@@ -1,28 +1,34 @@
-"""Motor catalogues and the selection of the smallest motor that passes a cycle.
+"""Motor catalogues: read, written, combined, and the selection of the smallest motor that passes.
 
 :func:`example_catalogue` is the package's small example, whose values are
 illustrative (its file says so and :attr:`Catalogue.illustrative` is true);
-:func:`load_catalogue` reads the user's own (format in :mod:`rr4rr_pin.drives.files`).
+:func:`load_catalogue` reads the user's own (format in :mod:`rr4rr_pin.drives.files`),
+:func:`combine` puts several together (a motor name must not appear twice).
 :func:`select_motor` tries the motors in order of continuous torque and returns
 the first whose sizing check passes.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import functools
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
+from ..checks import shown, table, text
 from ..errors import ParameterError
-from .files import build, read_file
+from .files import read_file
 from .motor import Motor
 
 if TYPE_CHECKING:  # the sizing reads drivetrains, which read catalogues
     from .sizing import AxisSizing
 
 EXAMPLE = "example_motors.toml"
+#: The keys of a catalogue file and of its ``[catalogue]`` table.
+KEYS = ("catalogue", "motor")
+HEAD_KEYS = ("name", "illustrative")
 
 
 @dataclass(frozen=True)
@@ -31,8 +37,12 @@ class Catalogue:
 
     Attributes:
         name: the catalogue's name.
-        motors: its motors.
+        motors: its motors (a list given is stored as a tuple).
         illustrative: whether the values are illustrative (not a vendor's data).
+
+    Raises:
+        ParameterError: no motor, a motor name twice, a value that is not a :class:`Motor`,
+            a name that is not a string or ``illustrative`` not a bool.
 
     """
 
@@ -41,6 +51,21 @@ class Catalogue:
     illustrative: bool = False
 
     def __post_init__(self) -> None:
+        text(self.name, "catalogue name")
+        if not isinstance(self.illustrative, bool):
+            raise ParameterError(
+                f"catalogue {self.name!r}: illustrative must be true or false, got {shown(self.illustrative)}"
+            )
+        if isinstance(self.motors, (str, bytes, Mapping)) or not isinstance(self.motors, (list, tuple)):
+            raise ParameterError(
+                f"catalogue {self.name!r}: motors must be a tuple of Motor, got {shown(self.motors)}"
+            )
+        object.__setattr__(self, "motors", tuple(self.motors))
+        odd = [m for m in self.motors if not isinstance(m, Motor)]
+        if odd:
+            raise ParameterError(
+                f"catalogue {self.name!r}: motors must be Motor objects, got {shown(odd[0])}"
+            )
         names = [m.name for m in self.motors]
         twice = sorted({n for n in names if names.count(n) > 1})
         if twice:
@@ -52,32 +77,128 @@ class Catalogue:
         for m in self.motors:
             if m.name == name:
                 return m
-        known = [m.name for m in self.motors]
-        raise ParameterError(f"motor {name!r} is not in catalogue {self.name!r}: {known}")
+        raise ParameterError(f"motor {shown(name)} is not in catalogue {self.name!r}: {self.names}")
+
+    @property
+    def names(self) -> list[str]:
+        """The names of the motors, in the catalogue's order."""
+        return [m.name for m in self.motors]
 
     def by_size(self) -> list[Motor]:
         """The motors from the smallest continuous torque up."""
         return sorted(self.motors, key=lambda m: m.size)
 
+    def merged(self, other: Catalogue) -> Catalogue:
+        """The motors of this catalogue and of ``other`` (see :func:`combine`)."""
+        return combine(self, other)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The catalogue as a file's tables: ``catalogue`` (name, illustrative) and ``motor`` (a list)."""
+        head = {"name": self.name, "illustrative": self.illustrative}
+        return {"catalogue": head, "motor": [m.to_dict() for m in self.motors]}
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "catalogue", default_name: str | None = None) -> Catalogue:
+        """A catalogue from a file's tables (as :meth:`to_dict` gives).
+
+        Args:
+            data: ``catalogue`` (a table: ``name``, ``illustrative``, both optional) and
+                ``motor`` (a list of tables of :class:`Motor` fields).
+            where: what the data is, for the messages (the file's path).
+            default_name: the name when the data gives none (default: ``where``).
+
+        Raises:
+            ParameterError: a structure or a value that is not valid, named with ``where`` and its key.
+        """
+        fields = table(data, where, KEYS)
+        head = table(fields.get("catalogue", {}), f"{where}: [catalogue]", HEAD_KEYS)
+        name = default_name if default_name is not None else where
+        if "name" in head:
+            name = text(head["name"], f"{where}: [catalogue] name")
+        illustrative = head.get("illustrative", False)
+        if not isinstance(illustrative, bool):
+            raise ParameterError(
+                f"{where}: [catalogue] illustrative must be true or false, got {shown(illustrative)}"
+            )
+        rows = fields.get("motor", [])
+        if isinstance(rows, (str, bytes, Mapping)) or not isinstance(rows, (list, tuple)):
+            raise ParameterError(f"{where}: 'motor' must be a list of [[motor]] tables, got {shown(rows)}")
+        motors = tuple(Motor.from_dict(row, f"{where}: [[motor]] {i + 1}") for i, row in enumerate(rows))
+        try:
+            return cls(name, motors, illustrative)
+        except ParameterError as err:
+            raise ParameterError(f"{where}: {err}") from None
+
+
+def combine(*catalogues: Catalogue, name: str | None = None) -> Catalogue:
+    """One catalogue of the motors of several, in order; illustrative if any of them is.
+
+    Args:
+        catalogues: the catalogues, at least one.
+        name: the name of the result (default: the names joined by ``" + "``).
+
+    Raises:
+        ParameterError: no catalogue, or a motor name in two of them (named, with both catalogues).
+    """
+    if not catalogues:
+        raise ParameterError("combine needs at least one catalogue")
+    owner: dict[str, str] = {}
+    for cat in catalogues:
+        if not isinstance(cat, Catalogue):
+            raise ParameterError(f"combine takes Catalogue objects, got {shown(cat)}")
+        for motor in cat.motors:
+            if motor.name in owner:
+                raise ParameterError(
+                    f"motor {motor.name!r} is in catalogue {owner[motor.name]!r} and in catalogue "
+                    f"{cat.name!r}: rename it, or use only one catalogue"
+                )
+            owner[motor.name] = cat.name
+    return Catalogue(
+        name if name is not None else " + ".join(c.name for c in catalogues),
+        tuple(m for c in catalogues for m in c.motors),
+        any(c.illustrative for c in catalogues),
+    )
+
 
 def load_catalogue(path: str | Path) -> Catalogue:
-    """Read a catalogue file (``[catalogue]`` and ``[[motor]]`` tables)."""
-    data = read_file(path, "motor catalogue")
-    unknown = sorted(set(data) - {"catalogue", "motor"})
-    if unknown:
-        raise ParameterError(f"{path}: unknown table(s) {unknown}; valid: ['catalogue', 'motor']")
-    head = data.get("catalogue", {})
-    rows = data.get("motor", [])
-    if not isinstance(rows, list):
-        raise ParameterError(f"{path}: 'motor' must be a list of tables ([[motor]])")
-    motors = tuple(build(Motor, row, f"{path}: motor {i}") for i, row in enumerate(rows))
-    return Catalogue(str(head.get("name", Path(path).stem)), motors, bool(head.get("illustrative", False)))
+    """Read a catalogue file (``[catalogue]`` and ``[[motor]]`` tables); its name defaults to the stem."""
+    return Catalogue.from_dict(read_file(path, "motor catalogue"), str(path), Path(path).stem)
 
 
+@functools.cache
 def example_catalogue() -> Catalogue:
     """The package's example catalogue; its values are ILLUSTRATIVE, not any vendor's data."""
     with resources.as_file(resources.files(__package__) / "data" / EXAMPLE) as path:
         return load_catalogue(path)
+
+
+def lookup_motor(value: Any, catalogue: Catalogue | None, where: str) -> Motor:
+    """The motor a drive's ``motor`` entry gives: a name in ``catalogue``, or a table of Motor fields.
+
+    Args:
+        value: the entry: a name, a table (:meth:`Motor.from_dict`) or a :class:`Motor`.
+        catalogue: where names are looked up (``None``: the example catalogue, ILLUSTRATIVE).
+        where: what the entry is, for the messages (``"d.toml: axis J1: motor"``).
+
+    Raises:
+        ParameterError: a name not in the catalogue (the known names listed), or neither a name
+            nor a table.
+    """
+    if isinstance(value, Motor):
+        return value
+    if isinstance(value, Mapping):
+        return Motor.from_dict(value, where)
+    cat = catalogue if catalogue is not None else example_catalogue()
+    if isinstance(value, str):
+        if value in cat.names:
+            return cat[value]
+        raise ParameterError(
+            f"{where} {shown(value)} is not in catalogue {cat.name!r}; known motors: {cat.names}"
+        )
+    raise ParameterError(
+        f"{where} must be a motor name in catalogue {cat.name!r} or a table of Motor fields, "
+        f"got {shown(value)}"
+    )
 
 
 def select_motor(

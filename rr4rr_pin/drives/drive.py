@@ -33,7 +33,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._checks import check_number
+from ..checks import real, shown
+from ..errors import ParameterError
+from .catalogue import Catalogue, lookup_motor
+from .files import build
 from .friction import Friction
 from .motor import Motor
 
@@ -55,8 +58,12 @@ class Drive:
     A prismatic joint works the same way in its units: force [N], speed [m/s],
     ``gear_ratio`` in [rad/m] (a ball screw of lead ``p``: ``2 pi / p``).
 
+    The numbers are stored as Python floats.
+
     Raises:
-        ParameterError: a gear ratio that is not > 0, or an efficiency outside (0, 1].
+        ParameterError: a gear ratio that is not > 0, a gear efficiency outside (0, 1], a
+            back-drive efficiency outside [0, 1], a negative input inertia, or a motor or
+            friction of another type.
 
     """
 
@@ -68,11 +75,20 @@ class Drive:
     backdrive_efficiency: float | None = None
 
     def __post_init__(self) -> None:
-        check_number("gear_ratio", self.gear_ratio)
-        check_number("gear_efficiency", self.gear_efficiency, high=1.0)
-        check_number("input_inertia", self.input_inertia, strict=False)
+        if not isinstance(self.motor, Motor):
+            raise ParameterError(f"motor must be a Motor, got {shown(self.motor)}")
+        if not isinstance(self.friction, Friction):
+            raise ParameterError(f"friction must be a Friction, got {shown(self.friction)}")
+        checked = {
+            "gear_ratio": real(self.gear_ratio, "gear_ratio", 0.0, low_open=True),
+            "gear_efficiency": real(self.gear_efficiency, "gear_efficiency", 0.0, 1.0, low_open=True),
+            "input_inertia": real(self.input_inertia, "input_inertia", 0.0, unit="kg m^2"),
+        }
         if self.backdrive_efficiency is not None:
-            check_number("backdrive_efficiency", self.backdrive_efficiency, strict=False, high=1.0)
+            back = self.backdrive_efficiency
+            checked["backdrive_efficiency"] = real(back, "backdrive_efficiency", 0.0, 1.0)
+        for name, value in checked.items():
+            object.__setattr__(self, name, value)
 
     @property
     def rotating_inertia(self) -> float:
@@ -114,6 +130,39 @@ class Drive:
         """The same gear and friction with another motor."""
         return dataclasses.replace(self, motor=motor)
 
+    @classmethod
+    def from_dict(cls, data: Any, catalogue: Catalogue | None = None, where: str = "drive") -> Drive:
+        """A drive from its table, as :meth:`to_dict` gives or a drivetrain file's ``[[axis]]`` holds.
+
+        Args:
+            data: ``motor`` (required: a name in ``catalogue`` or a table of :class:`Motor`
+                fields), ``friction`` (a table of :class:`Friction` fields) and the other fields.
+            catalogue: where a motor given by name is looked up (default: the example
+                catalogue, ILLUSTRATIVE values).
+            where: what the table is, for the messages (``"d.toml: axis J2"``).
+
+        Raises:
+            ParameterError: not a table, an unknown or missing field, or an invalid value
+                (named with ``where`` and the key).
+        """
+
+        def motor(value: Any, at: str) -> Motor:
+            return lookup_motor(value, catalogue, at)
+
+        return build(cls, data, where, {"motor": motor, "friction": Friction.from_dict})
+
     def to_dict(self) -> dict[str, Any]:
-        """The drive as plain data (for JSON)."""
-        return dataclasses.asdict(self)
+        """The drive as plain data (TOML, YAML, JSON): the motor and friction as full tables.
+
+        ``backdrive_efficiency`` is left out when ``None``; :meth:`from_dict` rebuilds an equal drive.
+        """
+        out: dict[str, Any] = {
+            "motor": self.motor.to_dict(),
+            "gear_ratio": self.gear_ratio,
+            "gear_efficiency": self.gear_efficiency,
+            "friction": self.friction.to_dict(),
+            "input_inertia": self.input_inertia,
+        }
+        if self.backdrive_efficiency is not None:
+            out["backdrive_efficiency"] = self.backdrive_efficiency
+        return out

@@ -18,9 +18,10 @@ power is what the supply gives).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
-from ..errors import ParameterError
-from ._checks import check_number
+from ..checks import choice, real
+from .files import build, plain
 
 MODES = ("none", "per_axis", "dc_bus")
 
@@ -31,7 +32,10 @@ class Driver:
 
     Attributes:
         mode: ``"none"``, ``"per_axis"`` or ``"dc_bus"`` (module docstring).
-        efficiency: regeneration efficiency ``eta_r`` in [0, 1] (unused with ``"none"``).
+        efficiency: regeneration efficiency ``eta_r`` in [0, 1] (unused with ``"none"``) [-].
+
+    Raises:
+        ParameterError: a mode not in :data:`MODES`, or an efficiency outside [0, 1].
 
     """
 
@@ -39,9 +43,21 @@ class Driver:
     efficiency: float = 0.0
 
     def __post_init__(self) -> None:
-        if self.mode not in MODES:
-            raise ParameterError(f"driver mode must be one of {MODES}, got {self.mode!r}")
-        check_number("efficiency", self.efficiency, strict=False, high=1.0)
+        choice(self.mode, "driver mode", MODES)
+        object.__setattr__(self, "efficiency", real(self.efficiency, "efficiency", 0.0, 1.0))
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "driver") -> Driver:
+        """A driver from its table (``mode``, ``efficiency``, both optional), as :meth:`to_dict` gives.
+
+        Raises:
+            ParameterError: not a table, an unknown field (the valid ones listed), or an invalid value.
+        """
+        return build(cls, data, where)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The driver as a table: ``mode`` and ``efficiency`` [-]."""
+        return plain(self)
 
     @property
     def regeneration(self) -> float:

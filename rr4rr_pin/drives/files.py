@@ -5,8 +5,9 @@ and a list of ``[[motor]]`` tables of :class:`~rr4rr_pin.drives.Motor` fields
 in SI units (``data/example_motors.toml`` is an example). A drivetrain file
 holds a ``[driver]`` table (``mode``, ``efficiency``) and four ``[[axis]]``
 tables, J1..J4 in order: ``motor`` (a name in the catalogue, or a table of
-Motor fields), ``gear_ratio``, ``gear_efficiency`` and a ``friction`` table
-(``coulomb``, ``viscous``, ``stribeck``, ``stribeck_speed``)::
+Motor fields), ``gear_ratio``, ``gear_efficiency``, ``input_inertia``,
+``backdrive_efficiency`` and a ``friction`` table (``coulomb``, ``viscous``,
+``stribeck``, ``stribeck_speed``)::
 
     [driver]
     mode = "dc_bus"
@@ -18,16 +19,25 @@ Motor fields), ``gear_ratio``, ``gear_efficiency`` and a ``friction`` table
     gear_efficiency = 0.8
     friction = { coulomb = 0.5, viscous = 0.05 }
     # ... J2, J3, J4
+
+Every class of the drives reads its table with ``from_dict`` and writes it
+with ``to_dict`` (plain floats, strings and nested tables, ``None`` left out),
+so that writing then reading gives an equal object, bit for bit. The file
+itself is read by the package's one reader, :func:`rr4rr_pin.files.read_table`.
 """
 
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
+from ..checks import table
 from ..errors import ParameterError
 from ..files import read_table
+
+T = TypeVar("T")
 
 
 def read_file(path: str | Path, what: str) -> dict[str, Any]:
@@ -39,17 +49,44 @@ def read_file(path: str | Path, what: str) -> dict[str, Any]:
     return data
 
 
-def build(cls: Any, data: Any, where: str) -> Any:
-    """``cls(**data)`` for a dataclass, with unknown or missing fields named in the error."""
-    if not isinstance(data, dict):
-        raise ParameterError(f"{where} must be a table of {cls.__name__} fields, got {data!r}")
-    names = {f.name for f in dataclasses.fields(cls)}
-    unknown = sorted(set(data) - names)
-    if unknown:
-        raise ParameterError(f"{where}: unknown field(s) {unknown}; valid fields: {sorted(names)}")
+def required_fields(cls: type) -> list[str]:
+    """The fields of a dataclass that have no default (a table must give them)."""
+    return [
+        f.name
+        for f in dataclasses.fields(cls)
+        if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
+    ]
+
+
+def build(
+    cls: type[T], data: Any, where: str, parts: Mapping[str, Callable[[Any, str], Any]] | None = None
+) -> T:
+    """``cls(**data)`` for a dataclass, every failure a :class:`ParameterError` that starts with ``where``.
+
+    Args:
+        cls: the dataclass; its ``__post_init__`` validates the values.
+        data: its table (a mapping of field names).
+        where: what the table is, for the messages (``"d.toml: axis J2: friction"``).
+        parts: for a field that is itself a table, how to build it from its value and its ``where``.
+
+    Raises:
+        ParameterError: not a table, an unknown key (the valid ones listed), a missing
+            required field (named), or a value the dataclass refuses.
+    """
+    names = [f.name for f in dataclasses.fields(cls)]  # type: ignore[arg-type]
+    fields = table(data, where, names)
+    missing = [name for name in required_fields(cls) if name not in fields]
+    if missing:
+        raise ParameterError(f"{where}: missing field(s) {missing}; required: {required_fields(cls)}")
+    for key, part in (parts or {}).items():
+        if key in fields:
+            fields[key] = part(fields[key], f"{where}: {key}")
     try:
-        return cls(**data)
-    except TypeError as err:
-        raise ParameterError(f"{where}: {err}") from None
+        return cls(**fields)
     except ParameterError as err:
         raise ParameterError(f"{where}: {err}") from None
+
+
+def plain(obj: Any) -> dict[str, Any]:
+    """The fields of a dataclass of numbers and strings as a dict, ``None`` left out."""
+    return {f.name: getattr(obj, f.name) for f in dataclasses.fields(obj) if getattr(obj, f.name) is not None}

@@ -14,11 +14,16 @@ not for holding).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._checks import check_number
+from ..checks import real
+from .files import build, plain
+
+#: The unit of each field, for the messages.
+UNITS = {"coulomb": "N m", "viscous": "N m s/rad", "stribeck": "N m", "stribeck_speed": "rad/s"}
 
 
 @dataclass(frozen=True)
@@ -31,6 +36,12 @@ class Friction:
         stribeck: Stribeck excess of the breakaway torque over ``F_c``, ``F_s`` [N m].
         stribeck_speed: Stribeck speed ``v_s`` [rad/s].
 
+    The numbers are stored as Python floats.
+
+    Raises:
+        ParameterError: a torque or coefficient that is not a finite number >= 0, or a
+            Stribeck speed that is not > 0.
+
     """
 
     coulomb: float = 0.0
@@ -40,8 +51,22 @@ class Friction:
 
     def __post_init__(self) -> None:
         for field in ("coulomb", "viscous", "stribeck"):
-            check_number(field, getattr(self, field), strict=False)
-        check_number("stribeck_speed", self.stribeck_speed)
+            object.__setattr__(self, field, real(getattr(self, field), field, 0.0, unit=UNITS[field]))
+        speed = real(self.stribeck_speed, "stribeck_speed", 0.0, low_open=True, unit=UNITS["stribeck_speed"])
+        object.__setattr__(self, "stribeck_speed", speed)
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "friction") -> Friction:
+        """Friction from a table of its fields (every one optional), as :meth:`to_dict` gives.
+
+        Raises:
+            ParameterError: not a table, an unknown field (the valid ones listed), or an invalid value.
+        """
+        return build(cls, data, where)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The friction as a table of its four fields [N m, N m s/rad, N m, rad/s]."""
+        return plain(self)
 
     def torque(self, speed: ArrayLike) -> np.ndarray:
         """Friction torque ``tau_f`` [N m] opposing the joint speed ``speed`` [rad/s], any shape."""

@@ -19,12 +19,25 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..checks import real, text
 from ..errors import ParameterError
-from ._checks import check_number
+from .files import build, plain
+
+#: The unit of each number of a motor, for the messages.
+UNITS = {
+    "k_t": "N m/A",
+    "R": "ohm",
+    "J_m": "kg m^2",
+    "tau_cont": "N m",
+    "tau_peak": "N m",
+    "speed_max": "rad/s",
+    "voltage": "V",
+}
 
 
 @dataclass(frozen=True)
@@ -41,8 +54,11 @@ class Motor:
         voltage: supply voltage of the voltage limit [V]; ``None``: no voltage limit.
         name: its name in a catalogue.
 
+    The numbers are stored as Python floats (an ``int`` or a numpy scalar given is converted).
+
     Raises:
-        ParameterError: a value that is not finite and positive, or ``tau_peak < tau_cont``.
+        ParameterError: a value that is not a finite number > 0 (``R`` and ``J_m``: >= 0),
+            ``tau_peak < tau_cont``, or a name that is not a non-empty string.
 
     """
 
@@ -56,16 +72,35 @@ class Motor:
     name: str = "motor"
 
     def __post_init__(self) -> None:
-        for field in ("k_t", "tau_cont", "tau_peak", "speed_max"):
-            check_number(field, getattr(self, field))
-        check_number("R", self.R, strict=False)
-        check_number("J_m", self.J_m, strict=False)
-        if self.voltage is not None:
-            check_number("voltage", self.voltage)
+        text(self.name, "name")
+        for field in ("k_t", "tau_cont", "tau_peak", "speed_max", "voltage"):
+            value = getattr(self, field)
+            if field != "voltage" or value is not None:
+                object.__setattr__(self, field, real(value, field, 0.0, low_open=True, unit=UNITS[field]))
+        for field in ("R", "J_m"):
+            object.__setattr__(self, field, real(getattr(self, field), field, 0.0, unit=UNITS[field]))
         if self.tau_peak < self.tau_cont:
             raise ParameterError(
                 f"tau_peak must be >= tau_cont = {self.tau_cont!r} N m, got {self.tau_peak!r} ({self.name})"
             )
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "motor") -> Motor:
+        """A motor from a table of its fields (as :meth:`to_dict` gives).
+
+        Args:
+            data: the table: ``k_t``, ``R``, ``J_m``, ``tau_cont``, ``tau_peak``, ``speed_max``
+                (required), ``voltage`` and ``name`` (optional), SI units.
+            where: what the table is, for the messages.
+
+        Raises:
+            ParameterError: not a table, an unknown or missing field, or an invalid value.
+        """
+        return build(cls, data, where)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The motor as a full table of its fields: its name, then floats (no ``voltage`` if ``None``)."""
+        return {"name": self.name} | plain(self)
 
     @property
     def copper_coefficient(self) -> float:

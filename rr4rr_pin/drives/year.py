@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ._checks import check_number
+from ..checks import integer, real
 
 J_PER_KWH = 3.6e6
 
@@ -29,7 +29,10 @@ class LineYear:
         cycles_per_year: cycles of one robot per year [-].
         energy_per_cycle: supply energy of one cycle [J].
         grid_intensity: carbon intensity of the electricity [kg CO2/kWh].
-        robots: robots in the line [-].
+        robots: robots in the line [-], an integer >= 1.
+
+    Raises:
+        ParameterError: a number that is not finite and >= 0, or ``robots`` not an integer >= 1.
     """
 
     cycles_per_year: float
@@ -38,10 +41,10 @@ class LineYear:
     robots: int = 1
 
     def __post_init__(self) -> None:
-        check_number("cycles_per_year", self.cycles_per_year, strict=False)
-        check_number("energy_per_cycle", self.energy_per_cycle, strict=False)
-        check_number("grid_intensity", self.grid_intensity, strict=False)
-        check_number("robots", self.robots, low=1.0, strict=False)
+        real(self.cycles_per_year, "cycles_per_year", 0.0, unit="cycles/year")
+        real(self.energy_per_cycle, "energy_per_cycle", 0.0, unit="J")
+        real(self.grid_intensity, "grid_intensity", 0.0, unit="kg CO2/kWh")
+        integer(self.robots, "robots", 1)
 
     @property
     def energy_kwh(self) -> float:
@@ -59,8 +62,12 @@ class LineYear:
 
 
 def cycles_per_year(cycle_time: float, hours_per_day: float, days_per_year: float) -> float:
-    """Cycles of one robot per year from its cycle time [s] and the line's hours and days [-]."""
-    check_number("cycle_time", cycle_time)
-    check_number("hours_per_day", hours_per_day, strict=False, high=24.0)
-    check_number("days_per_year", days_per_year, strict=False, high=366.0)
+    """Cycles of one robot per year from its cycle time [s] and the line's hours [h] and days [-].
+
+    Raises:
+        ParameterError: a cycle time that is not > 0, hours outside [0, 24] or days outside [0, 366].
+    """
+    real(cycle_time, "cycle_time", 0.0, low_open=True, unit="s")
+    real(hours_per_day, "hours_per_day", 0.0, 24.0, unit="h")
+    real(days_per_year, "days_per_year", 0.0, 366.0, unit="days")
     return hours_per_day * 3600.0 * days_per_year / cycle_time

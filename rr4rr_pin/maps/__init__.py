@@ -1,6 +1,7 @@
 """Design maps over (T_n, T_vert): one cell's separated evaluation, the sweep over executors (Section 9)."""
 
-from .cell import BaseDynamics, DeviceColumns, base_dynamics, task_trajectory, thresholds
+from ..tasks.dynamics import BaseDynamics, DeviceColumns
+from .cell import base_dynamics, scenario, task_trajectory, thresholds
 from .sweep import (
     DEFAULT_GRID,
     INDEXES,
@@ -24,6 +25,7 @@ __all__ = [
     "infeasible_summary",
     "load",
     "robot_params",
+    "scenario",
     "save",
     "sweep",
     "task_trajectory",

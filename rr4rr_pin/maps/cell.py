@@ -1,45 +1,35 @@
-r"""One design-map cell: the robot dynamics of a task once, every device and natural period after (Section 9).
+"""One design-map cell: a task's dynamics once, then every device and natural period (Section 9).
 
-A balancing device changes only the crank torque, through an elastic moment
-that depends on :math:`\theta_3` alone:
-
-.. math::
-
-    \tau_3^{X}(t) = \tau_3^{WB}(t) + \tau_{3el}^{X}(\theta_3(t))
-
-:class:`BaseDynamics` holds the WB dynamics of one task (the compiled closed
-form of Eqs. 29-31 by default, Pinocchio's constrained RNEA as the referee:
-``tests/test_sweep.py`` and ``tests/test_consistency.py`` hold them equal to
-1e-9 relative over random robots) and evaluates any registered device
-(:data:`rr4rr_pin.balancing.DEVICES`) at any number of natural periods, for
-any registered metric (:data:`rr4rr_pin.tasks.METRICS`). The elastic moment of
-each device is ``moment_basis(theta3) @ moment_coefficients`` (exactly its
-``torque``), so K natural periods cost one (N, m) x (m, K) product. A tuning
-that does not exist (e.g. LS needing ``l_und < 0``) gives NaN with its
-reason. :func:`thresholds` finds where a spring is as good as EB (Fig. 18) by
-Brent's method on that continuous function.
+A scenario is a named task (:func:`scenario`: S or R of the task registry at
+a ``T_vert`` with stops a fraction of it). :func:`base_dynamics` computes its
+WB dynamics (:class:`~rr4rr_pin.tasks.dynamics.BaseDynamics`) through the
+compiled closed form of Eqs. 29-31 by default, or Pinocchio's constrained
+RNEA as the referee (``tests/test_sweep.py`` and ``tests/test_consistency.py``
+hold them equal to 1e-9 relative over random robots); every device and
+natural period is then a basis product. :func:`thresholds` finds where a
+spring is as good as EB (Fig. 18) by Brent's method on that continuous
+function.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
-from functools import lru_cache
+from collections.abc import Mapping
 from typing import Any, Literal
 
 import numpy as np
 from scipy.optimize import brentq
 
-from ..balancing.base import Balancing
-from ..balancing.registry import entry
 from ..errors import ParameterError
 from ..robot.closed_form import torques
 from ..robot.model import Robot
 from ..robot.params import RobotParams
-from ..tasks.metrics import metric
-from ..tasks.trajectories import Trajectory, radial_task, sample, square_task
+from ..tasks.dynamics import BaseDynamics
+from ..tasks.registry import NAMED, task_kind
+from ..tasks.spec import TaskSpec
+from ..tasks.trajectories import Trajectory
 
-TRAJECTORIES = ("S", "R")
+#: The trajectories of a map: the registry's named kinds (S, R).
+TRAJECTORIES = NAMED
 #: Tolerance of the threshold roots [s].
 THRESHOLD_XTOL = 1e-10
 
@@ -47,169 +37,22 @@ Method = Literal["pinocchio", "closed_form"]
 METHODS = ("pinocchio", "closed_form")
 
 
-@dataclass(frozen=True)
-class DeviceColumns:
-    """The elastic moments of one device at K natural periods.
+def scenario(trajectory: str, stop_ratio: float, T_vert: float) -> TaskSpec:
+    """The task of a map scenario: a named kind (S, R) at ``T_vert`` [s] with stops ``stop_ratio T_vert``.
 
-    Attributes:
-        moment: elastic moment along the task [N m], (N, K); NaN columns where infeasible.
-        feasible: whether each tuning exists, (K,).
-        reasons: why a tuning does not exist ('' where it does), (K,).
-        devices: the device objects (``None`` where infeasible), (K,).
+    Raises:
+        ParameterError: a kind that is not :data:`~rr4rr_pin.tasks.registry.NAMED`.
     """
-
-    moment: np.ndarray
-    feasible: np.ndarray
-    reasons: list[str]
-    devices: list[Balancing | None]
-
-
-@dataclass(frozen=True)
-class BaseDynamics:
-    """The robot dynamics along one task without balancing, reused for every device.
-
-    Attributes:
-        params: robot parameters.
-        t: sample times [s], (N,).
-        tau: WB actuator torques [N m], (N, 4).
-        theta_d: joint velocities [rad/s], (N, 4).
-        theta3: crank angle [rad], (N,).
-        options: per-device factory options, e.g. ``{"LS": {"attachment": ...}}``.
-    """
-
-    params: RobotParams
-    t: np.ndarray
-    tau: np.ndarray
-    theta_d: np.ndarray
-    theta3: np.ndarray
-    options: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
-    _bases: dict[str, np.ndarray] = field(default_factory=dict, init=False, repr=False, compare=False)
-    _prepared: dict[str, Any] = field(default_factory=dict, init=False, repr=False, compare=False)
-
-    def devices(
-        self, label: str, T_n: Sequence[float] | np.ndarray
-    ) -> tuple[list[Balancing | None], list[str]]:
-        """The device ``label`` tuned to each ``T_n`` [s] (one for an untuned device), and the failures."""
-        devices, reasons, _ = self._tunings(label, T_n)
-        return list(devices), list(reasons)
-
-    def _tunings(
-        self, label: str, T_n: Sequence[float] | np.ndarray
-    ) -> tuple[tuple[Balancing | None, ...], tuple[str, ...], np.ndarray | None]:
-        """Devices, reasons and coefficients (m, K) of ``label`` on a grid, memoized per process."""
-        e = entry(label)
-        options = dict(self.options.get(label, {}))
-        grid = tuple(float(x) for x in np.atleast_1d(np.asarray(T_n, dtype=float))) if e.tuned else (None,)
-        key = (label, self.params, tuple(sorted(options.items())))
-        try:
-            hash(key)
-        except TypeError:  # options that cannot be hashed: tune afresh
-            return _tune_grid(label, self.params, grid, options)
-        return _tuned_grid(key, grid)
-
-    def moments(
-        self, label: str, T_n: Sequence[float] | np.ndarray
-    ) -> tuple[np.ndarray | None, np.ndarray, list[str], list[Balancing | None]]:
-        """The elastic moments of device ``label`` at each ``T_n`` [s] as a basis product.
-
-        Returns:
-            ``basis`` (N, m) (``None`` when no tuning exists), ``coefficients``
-            (m, K) (NaN columns where infeasible), the reasons ('' where
-            feasible) and the devices (``None`` where infeasible).
-        """
-        devices, reasons, coefficients = self._tunings(label, T_n)
-        found = [d for d in devices if d is not None]
-        if coefficients is None:
-            return None, np.full((0, len(devices)), np.nan), list(reasons), list(devices)
-        if label not in self._bases:  # every tuning of a device shares its basis (its options fix it)
-            self._bases[label] = found[0].moment_basis(self.params, self.theta3)
-        return self._bases[label], coefficients, list(reasons), list(devices)
-
-    def columns(self, label: str, T_n: Sequence[float] | np.ndarray) -> DeviceColumns:
-        """Elastic moments of device ``label`` at each ``T_n`` [s]; one column for an untuned device."""
-        basis, coefficients, reasons, devices = self.moments(label, T_n)
-        n, k = len(self.t), len(devices)
-        moment = np.full((n, k), np.nan)
-        if basis is not None:
-            moment[:] = 0.0
-            for j in range(basis.shape[1]):  # an explicit sum, not BLAS: the same bits on any thread count
-                moment += basis[:, j : j + 1] * coefficients[j]
-        return DeviceColumns(moment, np.array([d is not None for d in devices]), reasons, devices)
-
-    def indexes(
-        self, label: str, T_n: Sequence[float] | np.ndarray, metrics: Sequence[str] = ("ICE", "tau3_max")
-    ) -> dict[str, np.ndarray]:
-        """``{metric: (K,)}`` of a device for each natural period (NaN where the tuning does not exist).
-
-        Metrics with an ``evaluate_moments`` kernel (ICE, tau3,max) never
-        write out the (N, K) crank torques; others get them written out.
-        """
-        basis, coefficients, _, devices = self.moments(label, T_n)
-        ok = np.array([d is not None for d in devices])
-        out = {}
-        tau3 = None
-        for name in metrics:
-            m = metric(name)
-            values = np.full(len(ok), np.nan)
-            if basis is not None:
-                if m.evaluate_moments is not None and m.prepare is not None:
-                    if name not in self._prepared:  # once per task: Brent's many calls reuse it
-                        self._prepared[name] = m.prepare(self.t, self.tau, self.theta_d)
-                    values[ok] = m.evaluate_moments(self._prepared[name], basis, coefficients[:, ok])
-                else:
-                    if tau3 is None:
-                        tau3 = self.tau[:, 2:3] + self.columns(label, T_n).moment[:, ok]
-                    values[ok] = m.evaluate(self.t, self.tau, self.theta_d, tau3)
-            out[name] = values
-        return out
-
-
-def _tune(
-    label: str, params: RobotParams, T_n: float | None, options: Mapping[str, Any]
-) -> tuple[Balancing | None, str]:
-    """The device ``label`` tuned to ``T_n`` [s] and checked to fit, or ``None`` and why not."""
-    try:
-        device = entry(label).make(params, T_n, **options)
-        device.check_fits(params)
-    except ParameterError as err:
-        return None, str(err)
-    return device, ""
-
-
-def _tune_grid(
-    label: str, params: RobotParams, grid: tuple[float | None, ...], options: Mapping[str, Any]
-) -> tuple[tuple[Balancing | None, ...], tuple[str, ...], np.ndarray | None]:
-    """:func:`_tune` on a grid, with the coefficients (m, K) (NaN where infeasible; ``None`` if none is)."""
-    tuned = [_tune(label, params, tn, options) for tn in grid]
-    devices = tuple(d for d, _ in tuned)
-    found = [d for d in devices if d is not None]
-    coefficients = None
-    if found:
-        m = len(found[0].moment_coefficients(params))
-        coefficients = np.column_stack(
-            [np.full(m, np.nan) if d is None else d.moment_coefficients(params) for d in devices]
-        )
-        coefficients.setflags(write=False)  # shared by every caller of the memo
-    return devices, tuple(r for _, r in tuned), coefficients
-
-
-@lru_cache(maxsize=1 << 12)
-def _tuned_grid(
-    key: tuple[Any, ...], grid: tuple[float | None, ...]
-) -> tuple[tuple[Balancing | None, ...], tuple[str, ...], np.ndarray | None]:
-    """:func:`_tune_grid` memoized per process: every T_vert of a map reuses the tunings (frozen devices)."""
-    label, params, options = key
-    return _tune_grid(label, params, grid, dict(options))
+    if not task_kind(trajectory).named:
+        raise ParameterError(f"trajectory must be one of {list(TRAJECTORIES)}, got {trajectory!r}")
+    return TaskSpec(trajectory, T_vert, stop_ratio * T_vert, name=trajectory)
 
 
 def task_trajectory(
     params: RobotParams, trajectory: str, stop_ratio: float, T_vert: float, dt: float
 ) -> Trajectory:
-    """The sampled trajectory of a scenario: S or R at ``T_vert`` [s], stops ``stop_ratio * T_vert``."""
-    if trajectory not in TRAJECTORIES:
-        raise ParameterError(f"trajectory must be one of {TRAJECTORIES}, got {trajectory!r}")
-    make = square_task if trajectory == "S" else radial_task
-    return sample(params, make(T_vert, stop_ratio * T_vert), dt=dt, label=trajectory)
+    """The sampled trajectory of a scenario (:func:`scenario`) on the robot ``params`` [s, rad]."""
+    return scenario(trajectory, stop_ratio, T_vert).sample(params, dt)
 
 
 def base_dynamics(

@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import json
 import math
-import numbers
 import threading
 from collections.abc import Mapping, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
@@ -42,11 +41,13 @@ from threadpoolctl import threadpool_limits
 from tqdm.auto import tqdm
 
 from ..balancing.registry import LABELS, SPRINGS
+from ..checks import real
 from ..errors import ParameterError
 from ..robot.model import Robot
 from ..robot.params import RobotParams
+from ..tasks.registry import check_named
 from ..workers import process_pool, stop_pool, worker_count
-from .cell import METHODS, TRAJECTORIES, BaseDynamics, Method, base_dynamics, thresholds
+from .cell import METHODS, TRAJECTORIES, BaseDynamics, Method, base_dynamics, scenario, thresholds
 
 #: The default grid of T_n and T_vert [s] (Figs. 14-17): 0.4 to 2.2 s by 0.05 s.
 DEFAULT_GRID = np.round(np.arange(0.4, 2.2 + 1e-9, 0.05), 10)
@@ -57,6 +58,10 @@ INDEXES = ("ICE", "tau3_max")
 MAX_CELLS = 200_000
 #: Most points of a grid made by :func:`grid_from_step`.
 MAX_GRID_POINTS = 10_000
+#: Largest period of a map's grid [s].
+MAX_PERIOD = 100.0
+#: Largest stop of a map scenario, as a fraction of T_vert [-].
+MAX_STOP_RATIO = 10.0
 
 _LOCAL = threading.local()
 
@@ -219,7 +224,7 @@ def sweep(
         metric(name)
     opts = {k: dict(v) for k, v in (options or {}).items()}
     jobs = [(tr, float(sr), float(t)) for tr in trajectories for sr in stop_ratios for t in tv]
-    jobs.sort(key=lambda j: -(j[2] * (1 + j[1]) * (12 if j[0] == "R" else 2)))  # longest first
+    jobs.sort(key=lambda j: -scenario(*j).duration)  # the longest tasks first
 
     own_pool = executor == "process" and worker_count() > 1
     pool: Executor | None
@@ -271,18 +276,11 @@ def check_scenarios(trajectories: Sequence[str], stop_ratios: Sequence[float]) -
     Raises:
         ParameterError: naming the value.
     """
-    if isinstance(trajectories, str) or not len(trajectories):
-        raise ParameterError(f"trajectories must be a non-empty list of {TRAJECTORIES}, got {trajectories!r}")
-    for tr in trajectories:
-        if tr not in TRAJECTORIES:
-            raise ParameterError(f"trajectory must be one of {TRAJECTORIES}, got {tr!r}")
-    if len(set(trajectories)) != len(trajectories):
-        raise ParameterError(f"trajectories must be distinct, got {list(trajectories)}")
-    if not len(stop_ratios):
+    check_named(trajectories)
+    if isinstance(stop_ratios, str) or not len(stop_ratios):
         raise ParameterError("stop_ratios must hold at least one ratio")
     for sr in stop_ratios:
-        if isinstance(sr, bool) or not isinstance(sr, numbers.Real) or not (math.isfinite(sr) and sr >= 0):
-            raise ParameterError(f"a stop ratio must be a finite number >= 0, got {sr!r}")
+        real(sr, "a stop ratio", 0.0, MAX_STOP_RATIO)
     if len(set(stop_ratios)) != len(stop_ratios):
         raise ParameterError(f"stop ratios must be distinct, got {list(stop_ratios)}")
 
@@ -295,12 +293,12 @@ def check_map_step(
     Raises:
         ParameterError: see :func:`rr4rr_pin.tasks.trajectories.check_step`.
     """
-    from ..tasks.trajectories import check_step, radial_task, square_task
+    from ..tasks.trajectories import check_step
 
-    for tr in trajectories:
-        make = square_task if tr == "S" else radial_task
-        check_step(make(float(T_vert.min()), 0.0), dt)
-        check_step(make(float(T_vert.max()), max(stop_ratios) * float(T_vert.max())), dt)
+    fastest, slowest = float(np.min(T_vert)), float(np.max(T_vert))
+    for tr in trajectories:  # the step and the count depend on the periods only, not on the geometry
+        check_step(scenario(tr, 0.0, fastest).moves(), dt)
+        check_step(scenario(tr, max(stop_ratios), slowest).moves(), dt)
 
 
 @dataclass(frozen=True)
@@ -426,12 +424,7 @@ def grid_from_step(
             or more than ``max_points`` points.
     """
     for name, value in (("step", step), ("low", low), ("high", high)):
-        if (
-            isinstance(value, bool)
-            or not isinstance(value, numbers.Real)
-            or not (math.isfinite(value) and value > 0)
-        ):
-            raise ParameterError(f"{name} must be a finite period > 0 s, got {value!r}")
+        real(value, name, 0.0, MAX_PERIOD, low_open=True, unit="s")
     if low >= high:
         raise ParameterError(f"low must be below high, got low = {low!r} s, high = {high!r} s")
     count = (high - low) / step + 1
@@ -442,3 +435,65 @@ def grid_from_step(
         )
     n = max(int(round((high - low) / step)), 1)
     return np.round(np.linspace(low, high, n + 1), 12)
+
+
+def map_grid(
+    step: float,
+    low: float,
+    high: float,
+    scenarios: int = 1,
+    max_cells: int = MAX_CELLS,
+    names: Mapping[str, str] | None = None,
+) -> np.ndarray:
+    """The grid of a square map (T_n = T_vert axes) from a step, its size checked before any work.
+
+    Args:
+        step: the grid step [s].
+        low: the smallest period [s].
+        high: the largest period [s].
+        scenarios: trajectories x stop ratios of the map.
+        max_cells: the most cells, ``points^2 * scenarios``.
+        names: what to call the arguments in a message (the command line's options).
+
+    Raises:
+        ParameterError: ``low >= high``, or more points than :data:`MAX_GRID_POINTS` or cells than
+            ``max_cells`` (the message gives both counts).
+    """
+    n = {k: dict(names or {}).get(k, k) for k in ("step", "low", "high", "max_cells")}
+    for key, value in (("step", step), ("low", low), ("high", high)):
+        real(value, n[key], 0.0, MAX_PERIOD, low_open=True, unit="s")
+    if low >= high:
+        raise ParameterError(f"{n['low']} {low:g} must be below {n['high']} {high:g}")
+    points = (high - low) / step + 1
+    cells = points**2 * scenarios
+    if points > MAX_GRID_POINTS or cells > max_cells:
+        raise ParameterError(
+            f"{n['step']} {step:g} from {n['low']} {low:g} to {n['high']} {high:g} gives {points:.3g} "
+            f"periods per axis, {cells:.3g} map cells, above {n['max_cells']} {max_cells}"
+            + (f" (and above {MAX_GRID_POINTS} points per axis)" if points > MAX_GRID_POINTS else "")
+        )
+    return grid_from_step(step, low, high)
+
+
+def resonance_rows(ds: xr.Dataset, T_vert: float) -> list[tuple[str, float, str, str, float | None]]:
+    """``(trajectory, stop ratio, spring, index, spring - EB)`` at resonance ``T_n = T_vert`` [% of WB].
+
+    ``None`` where the tuning does not exist (NaN in the map).
+    """
+    res = ds["resonance"].sel(T_vert=T_vert)
+    rows = []
+    for tr in res["trajectory"].values:
+        for sr in res["stop_ratio"].values:
+            for sp in res["spring"].values:
+                for ix in res["index"].values:
+                    v = float(res.sel(trajectory=tr, stop_ratio=sr, spring=sp, index=ix))
+                    rows.append((str(tr), float(sr), str(sp), str(ix), v if math.isfinite(v) else None))
+    return rows
+
+
+def resonance_dict(ds: xr.Dataset, T_vert: float) -> dict[str, Any]:
+    """:func:`resonance_rows` nested by trajectory, stop ratio (as text), spring and index, for JSON."""
+    nested: dict[str, Any] = {}
+    for tr, sr, sp, ix, value in resonance_rows(ds, T_vert):
+        nested.setdefault(tr, {}).setdefault(f"{sr:g}", {}).setdefault(sp, {})[ix] = value
+    return nested

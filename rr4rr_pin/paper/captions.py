@@ -75,6 +75,12 @@ CAPTIONS: dict[str, str] = {
         "Fig. 20b: as Fig. 20a with T_vert = T_n0 on the moves without payload and 1 s on those with it. "
         "Compared: fig20b.*."
     ),
+    "design": (
+        "The design file of this report: its own spring (design) beside WB, EB and the springs tuned "
+        "to resonance (T_n = the tasks' weighted mean T_vert) on the same robot, ICE and tau3,max in % of "
+        "WB per task and weighted over the mix. Entries design.*; the same numbers as rr4rr simulate "
+        "--design FILE --balancing X."
+    ),
 }
 
 VALIDATION_CAPTIONS: dict[str, str] = {

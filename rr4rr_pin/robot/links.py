@@ -34,15 +34,17 @@ link's geometry with its mass properties following:
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
+from ..checks import real
 from ..errors import ParameterError
-from .params import RobotParams
+from .params import LIMITS, RobotParams
 
 #: Relative slack on ``I_perp >= m l^2 / 12`` for printed (rounded) inertias.
 ROUNDING = 1e-2
+#: Largest density of a bar [kg/m^3] (osmium is 22,600).
+MAX_DENSITY = 3e4
 
 
 @dataclass(frozen=True)
@@ -62,10 +64,9 @@ class UniformBar:
     density: float
 
     def __post_init__(self) -> None:
-        for name in ("length", "width", "height", "density"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ParameterError(f"UniformBar.{name} must be a finite number > 0, got {value!r}")
+        for name in ("length", "width", "height"):
+            real(getattr(self, name), f"UniformBar.{name}", 0.0, LIMITS["length"], low_open=True, unit="m")
+        real(self.density, "UniformBar.density", 0.0, MAX_DENSITY, low_open=True, unit="kg/m^3")
 
     @property
     def mass(self) -> float:
@@ -124,8 +125,8 @@ def stretch_links(params: RobotParams, l1: float | None = None, l3: float | None
     """
     fields: dict[str, Any] = {}
     for name, value in (("l1", l1), ("l3", l3)):
-        if value is not None and not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-            raise ParameterError(f"{name} must be a finite length > 0 m, got {value!r}")
+        if value is not None:
+            real(value, name, 0.0, LIMITS["length"], low_open=True, unit="m")
     if l1 is not None:
         s = l1 / params.l1
         fields |= {"l1": l1, "m1": s * params.m1, "lG1": s * params.lG1}
@@ -141,3 +142,39 @@ def stretch_links(params: RobotParams, l1: float | None = None, l3: float | None
                 key = f"IP{link}{axis}"
                 fields[key] = _transverse(getattr(params, key), m, params.l3, s, key)
     return params.replace(**fields)
+
+
+@dataclass(frozen=True)
+class BarMaterial:
+    """A material of uniform bars.
+
+    Attributes:
+        name: the key of :data:`BAR_MATERIALS` (``"aluminium"``).
+        title: what it is, in words.
+        density: ``rho`` [kg/m^3].
+    """
+
+    name: str
+    title: str
+    density: float
+
+
+#: Materials of the parallel bars, declared once (typical handbook densities, kg/m^3).
+BAR_MATERIALS: dict[str, BarMaterial] = {
+    m.name: m
+    for m in (
+        BarMaterial("aluminium", "aluminium alloy (6061, 7075)", 2700.0),
+        BarMaterial("steel", "carbon steel", 7850.0),
+        BarMaterial("stainless_steel", "stainless steel (304)", 8000.0),
+        BarMaterial("titanium", "titanium alloy (Ti-6Al-4V)", 4430.0),
+        BarMaterial("carbon_fibre", "carbon-fibre reinforced polymer", 1550.0),
+    )
+}
+
+
+def bar_material(name: str) -> BarMaterial:
+    """The material ``name`` of :data:`BAR_MATERIALS`; a :class:`ParameterError` listing them."""
+    try:
+        return BAR_MATERIALS[name]
+    except (KeyError, TypeError):
+        raise ParameterError(f"bar material must be one of {list(BAR_MATERIALS)}, got {name!r}") from None

@@ -48,10 +48,10 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import numbers
 from dataclasses import dataclass
 from typing import Any
 
+from ..checks import is_real, shown
 from ..errors import ParameterError
 
 _DEG = math.pi / 180.0
@@ -120,14 +120,14 @@ class RobotParams:
                 _check_range(f.name, value)
             elif f.name == "armature":
                 _check_armature(value)
-            elif not _is_finite_number(value):
-                raise ParameterError(f"{f.name} must be a finite number, got {_show(value)}")
+            elif not is_real(value):
+                raise ParameterError(f"{f.name} must be a finite number, got {shown(value)}")
             else:
                 kind = _kind(f.name)
                 if abs(value) > LIMITS[kind]:
                     raise ParameterError(
                         f"{f.name} must be at most {LIMITS[kind]:g} in magnitude ({kind}, SI units), "
-                        f"got {_show(value)}"
+                        f"got {shown(value)}"
                     )
         for name in _LENGTHS + _MASSES + _INERTIAS:
             value = getattr(self, name)
@@ -199,9 +199,13 @@ class RobotParams:
         for name in (*_RANGES, "armature"):
             if name in data:
                 if not isinstance(data[name], (list, tuple)):
-                    raise ParameterError(f"{name} must be a (low, high) pair [rad], got {_show(data[name])}")
+                    raise ParameterError(f"{name} must be a (low, high) pair [rad], got {shown(data[name])}")
                 data[name] = tuple(data[name])
         return cls().replace(**data)
+
+
+#: The names of the fields, in order.
+FIELD_NAMES = tuple(f.name for f in dataclasses.fields(RobotParams))
 
 
 def _kind(name: str) -> str:
@@ -214,40 +218,25 @@ def _kind(name: str) -> str:
     return "inertia"
 
 
-def _show(value: Any) -> str:
-    """``repr`` of a value, a huge integer shortened to its size."""
-    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 10**20:
-        return f"an integer of {len(str(abs(value)))} digits"
-    text = repr(value)
-    return text if len(text) <= 80 else text[:77] + "..."
-
-
-def _is_finite_number(value: Any) -> bool:
-    if not isinstance(value, numbers.Real) or isinstance(value, bool):
-        return False
-    try:
-        return math.isfinite(value)
-    except OverflowError:  # an integer too large for a float
-        return False
-
-
 def _check_range(name: str, value: Any) -> None:
     ok = (
         isinstance(value, tuple)
         and len(value) == 2
-        and all(_is_finite_number(v) and abs(v) <= LIMITS["angle"] for v in value)
+        and all(is_real(v) and abs(v) <= LIMITS["angle"] for v in value)
         and value[0] < value[1]
     )
     if not ok:
         raise ParameterError(
             f"{name} must be a (low, high) pair of angles with low < high, within "
-            f"+-{LIMITS['angle']:.6g} rad, got {_show(value)}"
+            f"+-{LIMITS['angle']:.6g} rad, got {shown(value)}"
         )
 
 
 def _check_armature(value: Any) -> None:
-    ok = isinstance(value, tuple) and len(value) == 4 and all(_is_finite_number(v) and v >= 0 for v in value)
+    ok = isinstance(value, tuple) and len(value) == 4
+    ok = ok and all(is_real(v) and 0 <= v <= LIMITS["inertia"] for v in value)
     if not ok:
         raise ParameterError(
-            f"armature must be 4 finite reflected rotor inertias >= 0 kg m^2 (J1..J4), got {value!r}"
+            f"armature must be 4 finite reflected rotor inertias in [0, {LIMITS['inertia']:g}] kg m^2 "
+            f"(J1..J4), got {shown(value)}"
         )

@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from ..drives._checks import check_number
+from ..checks import real
 from ..drives.drive import Drive
 from ..drives.friction import Friction
 from ..drives.motor import Motor
@@ -43,11 +43,11 @@ class BallScrew:
     backdrive_efficiency: float | None = None
 
     def __post_init__(self) -> None:
-        check_number("lead", self.lead)
-        check_number("efficiency", self.efficiency, high=1.0)
-        check_number("screw_inertia", self.screw_inertia, strict=False)
+        real(self.lead, "lead", 0.0, low_open=True, unit="m/rev")
+        real(self.efficiency, "efficiency", 0.0, 1.0, low_open=True)
+        real(self.screw_inertia, "screw_inertia", 0.0, unit="kg m^2")
         if self.backdrive_efficiency is not None:
-            check_number("backdrive_efficiency", self.backdrive_efficiency, strict=False, high=1.0)
+            real(self.backdrive_efficiency, "backdrive_efficiency", 0.0, 1.0)
 
     @property
     def ratio(self) -> float:

@@ -26,7 +26,7 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 
-from ..drives._checks import check_number
+from ..checks import real, vector
 from ..drives.drivetrain import Drivetrain
 from ..robot.params import RobotParams
 
@@ -51,10 +51,9 @@ class ScaraParams:
     armature: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
 
     def __post_init__(self) -> None:
-        check_number("m_quill", self.m_quill)
-        check_number("I_quill", self.I_quill)
-        for i, a in enumerate(self.armature):
-            check_number(f"armature[{i}]", a, strict=False)
+        real(self.m_quill, "m_quill", 0.0, low_open=True, unit="kg")
+        real(self.I_quill, "I_quill", 0.0, low_open=True, unit="kg m^2")
+        vector(self.armature, "armature", 4, 0.0, unit="kg m^2 (J3: kg)")
 
     @property
     def stroke(self) -> tuple[float, float]:

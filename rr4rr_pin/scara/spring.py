@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..balancing.base import check_period
-from ..drives._checks import check_number
+from ..checks import real
 from .params import ScaraParams
 
 
@@ -40,8 +40,8 @@ class VerticalSpring:
     F0: float = 0.0
 
     def __post_init__(self) -> None:
-        check_number("k", self.k, strict=False)
-        check_number("F0", self.F0, low=-math.inf)
+        real(self.k, "k", 0.0, unit="N/m")
+        real(self.F0, "F0", unit="N")
 
     @classmethod
     def counterbalance(cls, sp: ScaraParams) -> VerticalSpring:

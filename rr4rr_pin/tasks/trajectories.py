@@ -29,12 +29,13 @@ from __future__ import annotations
 
 import math
 import numbers
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..checks import real, shown, vector
 from ..errors import JointLimitError, ParameterError, UnreachableError
 from ..robot.kinematics import check_elbow, ik, jacobian_derivative, solve_jacobian
 from ..robot.params import RobotParams
@@ -51,22 +52,44 @@ REST_TOL = 1e-9
 MIN_STEPS_PER_MOVE = 20
 #: Most samples a task may have unless the caller raises the limit (``max_samples``).
 MAX_SAMPLES = 1_000_000
+#: Largest coordinate of a task point, size or rise [m]: far beyond any robot's reach.
+MAX_LENGTH = 100.0
 
 
-def task_frame(params: RobotParams) -> tuple[tuple[float, float, float], float]:
-    """The paper's centre C and half side d of tasks S and R, scaled to a robot: ``(C, d)`` [m].
+def task_frame(
+    params: RobotParams | None = None,
+    centre: Sequence[float] | None = None,
+    size: float | None = None,
+) -> tuple[tuple[float, float, float], float]:
+    """The centre C and half side d of tasks S and R for a robot: ``(C, d)`` [m].
 
-    The paper's C lies at :data:`CENTRE` for a reach ``l1 + l3`` of 1 m, its
-    vertices a half rise below the mid-stroke height ``l0 - l5`` (so the path
-    swings about it). For another robot, ``x_C`` and ``d`` scale with
-    ``l1 + l3`` and ``z_C`` follows the mid-stroke height; the paper's robot
-    gets exactly :data:`CENTRE` and :data:`SQUARE_HALF_SIDE`.
+    The one place that decides the geometry of S and R: every task of the
+    package (Python, every command, mix and design files) is placed here.
+    By default, the paper's C lies at :data:`CENTRE` for a reach ``l1 + l3``
+    of 1 m, its vertices a half rise below the mid-stroke height ``l0 - l5``
+    (so the path swings about it). For another robot, ``x_C`` and ``d`` scale
+    with ``l1 + l3`` and ``z_C`` follows the mid-stroke height; the paper's
+    robot gets exactly :data:`CENTRE` and :data:`SQUARE_HALF_SIDE`.
+
+    Args:
+        params: the robot (default: the paper's).
+        centre: ``(x_C, y_C, z_C)`` [m] to use instead of the scaled one.
+        size: the half side ``d`` of S, the radius of R [m], instead of the scaled one.
     """
+    p = params if params is not None else RobotParams()
     paper = RobotParams()
-    scale = (params.l1 + params.l3) / (paper.l1 + paper.l3)
-    shift = (params.l0 - params.l5) - (paper.l0 - paper.l5)
+    scale = (p.l1 + p.l3) / (paper.l1 + paper.l3)
+    shift = (p.l0 - p.l5) - (paper.l0 - paper.l5)
     x, y, z = CENTRE
-    return (x * scale, y * scale, z + shift), SQUARE_HALF_SIDE * scale
+    c = (x * scale, y * scale, z + shift)
+    if centre is not None:
+        c = vector(tuple(centre), "centre", 3, -MAX_LENGTH, MAX_LENGTH, unit="m")  # type: ignore[assignment]
+    d = (
+        SQUARE_HALF_SIDE * scale
+        if size is None
+        else real(size, "size", 0.0, MAX_LENGTH, low_open=True, unit="m")
+    )
+    return c, d
 
 
 @dataclass(frozen=True)
@@ -91,15 +114,11 @@ class Move:
     payload: float | None = None
 
     def __post_init__(self) -> None:
-        for name in ("T", "rise", "stop"):
-            value = _real(getattr(self, name), name)
-            if not math.isfinite(value) or value < 0 or (name == "T" and value == 0):
-                bound = "> 0" if name == "T" else ">= 0"
-                raise ParameterError(f"{name} must be finite and {bound}, got {value!r}")
-        if self.payload is not None and not (
-            math.isfinite(_real(self.payload, "payload")) and self.payload >= 0
-        ):
-            raise ParameterError(f"payload must be >= 0 kg, got {self.payload!r}")
+        real(self.T, "T", 0.0, low_open=True, unit="s")
+        real(self.rise, "rise", 0.0, unit="m")
+        real(self.stop, "stop", 0.0, unit="s")
+        if self.payload is not None:
+            real(self.payload, "payload", 0.0, unit="kg")
 
 
 @dataclass(frozen=True)
@@ -159,27 +178,15 @@ class Trajectory:
                     f"payload change at t = {when:.6g} s: the end effector moves at {speed:.6g} m/s there; "
                     "payloads change only at rest (the ends of moves or stop phases)"
                 )
-            if not (math.isfinite(mass) and mass >= 0):
-                raise ParameterError(f"payload must be >= 0 kg, got {mass!r}")
+            real(mass, "payload", 0.0, unit="kg")
             payload[i:] = mass
         return replace(self, payload=payload)
 
 
-def _real(value: object, name: str) -> float:
-    """A real number (numpy scalars included, bools not) as a float; a ParameterError naming it."""
-    try:
-        if isinstance(value, bool) or not isinstance(value, numbers.Real):
-            raise TypeError
-        return float(value)
-    except (TypeError, OverflowError):
-        shown = repr(value) if len(repr(value)) < 40 else repr(value)[:37] + "..."
-        raise ParameterError(f"{name} must be a finite number, got {shown}") from None
-
-
 def _as_list(value: float | Sequence[float], n: int, name: str) -> list[float]:
     if isinstance(value, numbers.Real) or np.ndim(value) == 0:
-        return [_real(value, name)] * n
-    values = [_real(v, name) for v in np.ravel(np.asarray(value, dtype=object))]
+        return [real(value, name)] * n
+    values = [real(v, name) for v in np.ravel(np.asarray(value, dtype=object))]
     if len(values) != n:
         raise ParameterError(f"{name} needs 1 or {n} values, got {len(values)}")
     return values
@@ -195,9 +202,10 @@ def square_task(
     T_vert: float | Sequence[float] = 1.0,
     T_stop: float | Sequence[float] = 0.0,
     payload: float | Sequence[float] | None = None,
-    d: float = SQUARE_HALF_SIDE,
-    centre: tuple[float, float, float] = CENTRE,
+    d: float | None = None,
+    centre: tuple[float, float, float] | None = None,
     rise: float = RISE,
+    params: RobotParams | None = None,
 ) -> list[Move]:
     """The square trajectory S of Fig. 7: A1 -> A2 -> A3 -> A4 -> A1.
 
@@ -205,11 +213,15 @@ def square_task(
         T_vert: duration of each move [s], one value or four (Fig. 20b).
         T_stop: stop after each move [s], one value or four.
         payload: payload during each move [kg], one value or four (Section 10); ``None`` keeps ``m_p``.
-        d: half side of the square [m].
-        centre: the centre C ``(xC, yC, zC)`` [m]; ``zC`` is the height of the vertices.
+        d: half side of the square [m]; ``None``: :func:`task_frame` of ``params``.
+        centre: the centre C ``(xC, yC, zC)`` [m], ``zC`` the height of the vertices; ``None``:
+            :func:`task_frame` of ``params``.
         rise: the vertical rise ``h_t`` [m].
+        params: the robot the square is placed for (default: the paper's, whose C and d are
+            :data:`CENTRE` and :data:`SQUARE_HALF_SIDE`); :class:`~rr4rr_pin.tasks.spec.TaskSpec`
+            passes it, so ``"S"`` is one square per robot everywhere.
     """
-    xc, yc, zc = centre
+    (xc, yc, zc), d = task_frame(params, centre, d)
     corners = [(xc + d, yc + d), (xc - d, yc + d), (xc - d, yc - d), (xc + d, yc - d)]
     points = [(x, y, zc, 0.0) for x, y in corners]
     return waypoint_task([*points, points[0]], T_vert, T_stop, payload, rise)
@@ -218,29 +230,40 @@ def square_task(
 def radial_task(
     T_vert: float = 1.0,
     T_stop: float = 0.0,
-    payload: float | None = None,
-    d: float = SQUARE_HALF_SIDE,
-    centre: tuple[float, float, float] = CENTRE,
+    payload: float | Sequence[float] | None = None,
+    d: float | None = None,
+    centre: tuple[float, float, float] | None = None,
     rise: float = RISE,
     directions: int = RADIAL_DIRECTIONS,
+    params: RobotParams | None = None,
 ) -> list[Move]:
     """The radial trajectory R of Fig. 13: C -> B_i -> C in ``directions`` equally spaced directions.
 
     Each movement C B_i C lasts ``2 T_vert`` with two vertical rises; the stop
     ``T_stop`` follows the return to C.
+
+    Args:
+        T_vert: duration of each move [s].
+        T_stop: stop after each return to C [s].
+        payload: payload [kg], one value or one per move (``2 directions``); ``None`` keeps ``m_p``.
+        d: radius of the star [m]; ``None``: :func:`task_frame` of ``params``.
+        centre: the centre C [m]; ``None``: :func:`task_frame` of ``params``.
+        rise: the vertical rise ``h_t`` [m].
+        directions: number of directions B_i, >= 1.
+        params: the robot the star is placed for (default: the paper's).
     """
     if isinstance(directions, bool) or not isinstance(directions, numbers.Integral) or directions < 1:
-        raise ParameterError(f"directions must be an integer >= 1, got {directions!r}")
-    T_vert, T_stop = _real(T_vert, "T_vert"), _real(T_stop, "T_stop")
-    payload = None if payload is None else _real(payload, "payload")
-    xc, yc, zc = centre
+        raise ParameterError(f"directions must be an integer >= 1, got {shown(directions)}")
+    T_vert, T_stop = real(T_vert, "T_vert"), real(T_stop, "T_stop")
+    masses = _payloads(payload, 2 * directions)
+    (xc, yc, zc), d = task_frame(params, centre, d)
     c = (xc, yc, zc, 0.0)
     moves = []
     for i in range(directions):
         phi = 2 * math.pi * i / directions
         b = (xc + d * math.cos(phi), yc + d * math.sin(phi), zc, 0.0)
-        moves.append(Move(c, b, T_vert, rise, 0.0, payload))
-        moves.append(Move(b, c, T_vert, rise, T_stop, payload))
+        moves.append(Move(c, b, T_vert, rise, 0.0, masses[2 * i]))
+        moves.append(Move(b, c, T_vert, rise, T_stop, masses[2 * i + 1]))
     return moves
 
 
@@ -322,26 +345,36 @@ def sample_count(moves: Sequence[Move], dt: float) -> float:
     return sum(_steps(m.T, dt) + 1 + (_steps(m.stop, dt) + 1 if m.stop else 0.0) for m in moves)
 
 
-def check_step(moves: Sequence[Move], dt: float, max_samples: int = MAX_SAMPLES) -> None:
+def check_step(
+    moves: Sequence[Move], dt: float, max_samples: int = MAX_SAMPLES, names: Mapping[str, str] | None = None
+) -> None:
     """Refuse a step that does not resolve every move, or a task above ``max_samples`` samples.
+
+    Args:
+        moves: the task.
+        dt: the time step [s].
+        max_samples: the most samples allowed.
+        names: what to call ``dt`` and ``max_samples`` in a message (the command line passes
+            ``{"dt": "--dt", "max_samples": "--max-samples", "T_vert": "--t-vert"}``).
 
     Raises:
         ParameterError: ``dt`` not finite and > 0, fewer than :data:`MIN_STEPS_PER_MOVE`
             steps in a move, or more than ``max_samples`` samples (the estimate in the message).
     """
-    if not (math.isfinite(_real(dt, "dt")) and dt > 0):
-        raise ParameterError(f"dt must be > 0 s, got {dt!r}")
+    step, limit, period = (dict(names or {}).get(k, k) for k in ("dt", "max_samples", "T_vert"))
+    real(dt, step, 0.0, low_open=True, unit="s")
     shortest = min(m.T for m in moves)
     if shortest / dt < MIN_STEPS_PER_MOVE:
         raise ParameterError(
-            f"dt = {dt!r} s resolves the shortest move (T = {shortest:g} s) in {shortest / dt:.3g} steps; "
-            f"at least {MIN_STEPS_PER_MOVE} are needed (dt <= {shortest / MIN_STEPS_PER_MOVE:.3g} s)"
+            f"{step} = {dt!r} s resolves the shortest move ({period} = {shortest:g} s) in "
+            f"{shortest / dt:.3g} steps; at least {MIN_STEPS_PER_MOVE} are needed "
+            f"({step} <= {shortest / MIN_STEPS_PER_MOVE:.3g} s)"
         )
     count = sample_count(moves, dt)
     if count > max_samples:
         raise ParameterError(
-            f"the task ({sum(m.T + m.stop for m in moves):.6g} s) at dt = {dt!r} s has {count:.3g} samples, "
-            f"above the limit max_samples = {max_samples}; raise the limit or the step"
+            f"the task ({sum(m.T + m.stop for m in moves):.6g} s) at {step} = {dt!r} s has {count:.3g} "
+            f"samples, above {limit} = {max_samples}; raise {limit} or {step}"
         )
 
 

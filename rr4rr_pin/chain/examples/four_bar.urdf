@@ -26,6 +26,11 @@
   a pitch of -theta (a rotation about +y by -theta turns x by +theta about -y).
   So coupler_pin = theta3 - theta2 - theta3_0 and rocker_pivot = theta4 - theta4_0
   in terms of the absolute angles theta2, theta3, theta4 of the textbook.
+  This is the rule for any closed-chain URDF: the zero configuration should
+  assemble, on the wanted branch, because the branch is fixed by continuation
+  from it. Otherwise give a closed configuration instead: reference = [...]
+  (nq values in Pinocchio's q order, here crank, coupler_pin, rocker_pivot) in
+  the loop sidecar, or reference= in Python (see docs/chains.md).
 
   Frames: cut_coupler / cut_rocker are the two halves of the cut pin B;
   spring_ground (on the ground) and spring_coupler (on the coupler plate, off

@@ -1,0 +1,116 @@
+"""``rr4rr design``: the task-optimal spring (TS, or LS and its attachment) for a task mix, and its file."""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from pathlib import Path
+from typing import Any
+
+from ..options import add_files
+from ..output import emit
+
+NAME = "design"
+HELP = "the task-optimal spring (TS or LS and its attachment) for a task mix; --save writes the design file"
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """The options of ``design``."""
+    from ...design.api import DESIGNERS
+    from ...design.materials import MATERIALS
+    from ...tasks.metrics import METRICS
+
+    add_files(p)
+    p.add_argument("--tasks", type=Path, help="task mix, a TOML or YAML file of [[task]] (or --design FILE)")
+    p.add_argument(
+        "--spring",
+        choices=[k.lower() for k in DESIGNERS],
+        default="ts",
+        help="torsional or linear (default ts)",
+    )
+    p.add_argument(
+        "--objective",
+        default="ice",
+        help=f"one of {', '.join(sorted(METRICS))}, or a weighted sum such as 0.7*ice+0.3*tau3_max "
+        "(default ice)",
+    )
+    p.add_argument("--bounds", type=Path, help="design bounds, a TOML or YAML file with [ts] / [ls] tables")
+    p.add_argument(
+        "--material",
+        choices=tuple(MATERIALS),
+        default="music_wire",
+        help="wire of the LS coil spring sized for the design (default music_wire)",
+    )
+    p.add_argument("--save", type=Path, help="write the design file (robot, spring, tasks, drives) here")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Design the spring of the mix on the design's robot; print it; write the design file."""
+    from ...design.api import design_spring, load_bounds
+    from ...errors import ParameterError
+    from ...files import check_inputs
+    from ...robot.model import Robot
+    from ...tasks.mix import load_mix
+    from ..options import load_files
+
+    check_inputs(args.save, "--save", args.params, args.design, args.tasks, args.bounds)
+    design = load_files(args)
+    if args.tasks is not None:
+        if design.tasks:
+            raise ParameterError(f"--tasks and the design file {args.design} both give tasks: give one")
+        mix = load_mix(args.tasks)
+        design = design.with_tasks(mix.tasks, mix.dt)
+    mix = design.mix
+    bounds = None
+    if args.bounds is not None:
+        ts_bounds, ls_bounds = load_bounds(args.bounds)  # both tables checked, whichever is designed
+        bounds = ts_bounds if args.spring == "ts" else ls_bounds
+    result = design_spring(
+        mix,
+        args.spring,
+        args.objective,
+        robot=Robot(design.params()),
+        bounds=bounds,
+        material=args.material,
+        progress=not (args.quiet or args.json),
+    )
+    data = result.to_dict()
+    lines = _lines(result, mix)
+    if args.save is not None:
+        command = "rr4rr " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[1:] else ""
+        path = design.with_spring(result.device).save(args.save, f"made by: {command}" if command else "")
+        data["saved"] = str(path)
+        lines.append(f"wrote {args.save} (rr4rr simulate/energy/view --design {args.save})")
+    emit(args, data, lines, result.units())
+    return 0
+
+
+def _lines(result: Any, mix: Any) -> list[str]:
+    from ...balancing.registry import entry
+
+    ref, unit = result.references, result.unit
+    units = dict(entry(result.device.label).parameters)
+    shares = ", ".join(f"{s:.3g}" for s in mix.shares)
+    tuned = "no tuning exists" if ref["tuned"] != ref["tuned"] else f"{ref['tuned']:.6g} {unit}"
+    lines = [
+        f"optimal {result.device.label} for {len(mix.tasks)} task(s) (shares {shares}), objective "
+        f"{result.objective}, the weighted mean over the tasks:",
+        f"  {result.objective} = {result.value:.6g} {unit}, {result.vs_eb_pct:+.1f} % vs EB "
+        f"(WB {ref['WB']:.6g} {unit}, EB {ref['EB']:.6g} {unit}, "
+        f"{result.device.label} tuned to T_n = T_vert: {tuned})",
+        *(f"  {name:8s} = {value:.6g} {units.get(name, 'm')}" for name, value in result.parameters.items()),
+        f"  active constraints: {', '.join(result.active) or 'none'}",
+        f"  check: best of the grid/other starts {result.grid_best:.6g} {unit} (gap {result.grid_gap:+.2e})",
+    ]
+    coil = result.extra.get("coil")
+    if coil is not None:
+        c = coil["spring"]
+        lines.append(
+            f"  coil spring ({c['material']}): d = {c['d'] * 1e3:.3g} mm, D = {c['D'] * 1e3:.3g} mm, "
+            f"N_a = {c['N_a']:.3g}, L0 = {c['free_length'] * 1e3:.4g} mm, mass {c['mass']:.3g} kg, "
+            + ("feasible" if coil["feasible"] else "infeasible: " + "; ".join(c["reasons"]))
+        )
+    return lines

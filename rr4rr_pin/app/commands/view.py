@@ -1,0 +1,69 @@
+"""``rr4rr view``: the robot, its spring and a task in the meshcat browser viewer, or a static page."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from ..options import add_device, add_files, add_task, design_of, device_kind, number, option_names
+
+NAME = "view"
+HELP = "the robot, its spring and a task in the meshcat browser viewer (127.0.0.1), or a static HTML page"
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """The options of ``view``."""
+    add_files(p)
+    add_task(p)
+    add_device(p, "device drawn")
+    p.add_argument(
+        "--task",
+        default="0",
+        help="which task of a design file: its number (from 0) or its name (default the first)",
+    )
+    p.add_argument("--html", type=Path, help="write a self-contained HTML animation instead of serving")
+    p.add_argument(
+        "--seconds", type=number("--seconds", 0.0, 1e7, True, "s"), help="serve for this long, then stop"
+    )
+    p.add_argument(
+        "--listen-all",
+        action="store_true",
+        help="serve the viewer on every network interface (default: 127.0.0.1 only; a warning is printed)",
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    """Draw the design's robot and spring, and animate one of its tasks."""
+    from ...files import check_inputs
+    from ...robot.model import Robot
+    from ...tasks.trajectories import check_step
+    from ..viz import RobotViewer, write_html
+
+    check_inputs(args.html, "--html", args.params, args.design, args.waypoints)
+    design = design_of(args)
+    params, mix = design.params(), design.mix
+    spec = mix.task(args.task)
+    check_step(spec.moves(params), mix.dt, args.max_samples, option_names("dt", "max_samples", "T_vert"))
+    tr = spec.sample(params, mix.dt, max_samples=args.max_samples)
+    robot = Robot(params)
+    spring = design.device(device_kind(args, design), args.tn)
+    if args.html is not None:  # no server at all: the scene is built in this process
+        write_html(args.html, tr, robot, spring)
+        print(f"wrote {args.html}")
+        return 0
+    host = "0.0.0.0" if args.listen_all else "127.0.0.1"
+    if args.listen_all:
+        print("rr4rr: warning: --listen-all serves the viewer to the whole network", file=sys.stderr)
+    viewer = RobotViewer(robot, spring, web_host=host)
+    try:
+        viewer.animate(tr)
+        print(f"meshcat viewer: {viewer.url} (Ctrl-C to stop)", flush=True)
+        print("  playback: Open Controls > Animations (play, pause, reset, time, timeScale)", flush=True)
+        deadline = None if args.seconds is None else time.monotonic() + args.seconds
+        while deadline is None or time.monotonic() < deadline:
+            time.sleep(0.2)
+    finally:
+        viewer.close()
+    return 0

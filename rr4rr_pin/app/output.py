@@ -1,0 +1,67 @@
+"""What a command prints: its JSON (always with a ``units`` table) or its lines of text."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from ..errors import ParameterError
+from ..units import units_of
+
+
+def emit(
+    args: argparse.Namespace,
+    data: dict[str, Any],
+    lines: Sequence[str],
+    units: Mapping[str, str] | None = None,
+) -> None:
+    """Print ``data`` as JSON (``--json``) or ``lines``; the JSON gets its ``units`` table.
+
+    Args:
+        args: the parsed options (``json``).
+        data: the result, SI units, keys as :mod:`rr4rr_pin.units` names them.
+        lines: the text form, every number with its unit.
+        units: units of keys the command owns (e.g. a design's objective), beside the shared table.
+
+    Raises:
+        ParameterError: a result that is not finite (JSON never holds NaN or Infinity).
+    """
+    out = dict(data)
+    out["units"] = units_of(out, units) | dict(out.get("units", {}))
+    try:
+        text = json.dumps(out, indent=2, allow_nan=False)
+    except ValueError:
+        raise ParameterError("a result is not finite (NaN or inf); check the inputs") from None
+    print(text if getattr(args, "json", False) else "\n".join(lines))
+
+
+def device_dict(device: Any, tuned_to: float | None, payload: float) -> dict[str, Any]:
+    """The device of a run: its label, what it is, its parameters, and how it was tuned."""
+    from ..balancing.registry import entry
+
+    e = entry(device.label)
+    return {
+        "label": device.label,
+        "title": e.title,
+        "parameters": {k: v for k, v in device.to_dict().items() if k != "kind"},
+        "T_n": tuned_to,
+        "tuned_with_payload": payload if tuned_to is not None else None,
+    }
+
+
+def device_line(device: Any, tuned_to: float | None, payload: float, retuned: bool = False) -> str:
+    """The device in words with its parameters and units."""
+    from ..balancing.registry import entry
+
+    e = entry(device.label)
+    units = dict(e.parameters) | {k: "m" for k in ("xS2", "zS2", "xS4", "zS4")}
+    values = ", ".join(
+        f"{k} = {v:.6g} {units.get(k, '')}".rstrip() for k, v in device.to_dict().items() if k != "kind"
+    )
+    text = f"{device.label} ({e.title}" + (f": {values})" if values else ")")
+    if tuned_to is not None:
+        text += f", tuned to T_n = {tuned_to:g} s with the payload m_p = {payload:g} kg"
+        text += " (--payload retunes it)" if retuned else ""
+    return text

@@ -1,0 +1,180 @@
+"""A task mix: weighted pick-and-place tasks, read from a file or built in Python (Sections 6, 8, 10).
+
+A :class:`TaskMix` is a tuple of :class:`~rr4rr_pin.tasks.spec.TaskSpec` and
+the sampling step ``dt`` [s], read from a TOML/YAML file of ``[[task]]``
+tables (a mix file, or the tasks of a design file)::
+
+    dt = 0.001
+
+    [[task]]
+    trajectory = "S"
+    T_vert = 0.55
+    T_stop = 0.165
+    payload = 0.5
+    weight = 7
+
+    [[task]]
+    waypoints = [[0.8, 0.1, 0.3], [0.6, -0.2, 0.3], [0.7, 0.0, 0.3]]
+    T_vert = 0.7
+    payload = [0.0, 1.0]      # one per move
+    weight = 3
+
+The weights are shares once normalized (:attr:`TaskMix.shares`): a mix's
+indexes and objectives are means weighted by them, so the mix above is 70 %
+of the cycles on S. :meth:`TaskMix.dynamics` computes the robot dynamics of
+every task once (:class:`~rr4rr_pin.tasks.dynamics.TaskDynamics`, without
+balancing); a candidate spring then changes only tau3.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..checks import real, shown, table
+from ..errors import ParameterError
+from ..files import read_table
+from ..robot.model import Robot
+from .dynamics import TaskDynamics, task_dynamics
+from .spec import TaskSpec
+
+#: Keys of a mix file: its tasks and the sampling step [s].
+MIX_KEYS = ("task", "dt")
+
+
+def resonant_period(tasks: Sequence[TaskSpec]) -> float:
+    """The natural period a spring is tuned to by default for tasks: their weighted mean ``T_vert`` [s].
+
+    The one owner of the default ``T_n = T_vert`` (resonance, Section 9) of every command
+    and of the designer's "tuned" reference; one task gives its own ``T_vert``.
+    """
+    if not tasks:
+        raise ParameterError("resonant_period needs at least one task")
+    w = np.array([t.weight for t in tasks], dtype=float)
+    return float(w @ np.array([t.T_vert for t in tasks]) / w.sum())
+
+
+@dataclass(frozen=True)
+class TaskMix:
+    """A weighted list of tasks.
+
+    Attributes:
+        tasks: the tasks, at least one.
+        dt: the sampling step of every task [s].
+    """
+
+    tasks: tuple[TaskSpec, ...]
+    dt: float = 1e-3
+    _cache: dict[Any, tuple[TaskDynamics, ...]] = field(default_factory=dict, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        if not self.tasks:
+            raise ParameterError("a task mix needs at least one task")
+        if not isinstance(self.tasks, tuple):
+            raise ParameterError(f"tasks must be a tuple of TaskSpec, got {type(self.tasks).__name__}")
+        for i, t in enumerate(self.tasks):
+            if not isinstance(t, TaskSpec):
+                raise ParameterError(f"task {i} must be a TaskSpec, got {type(t).__name__}")
+        real(self.dt, "dt", 0.0, 1.0, low_open=True, unit="s")
+
+    @classmethod
+    def of(cls, tasks: Iterable[TaskSpec | Mapping[str, Any]], dt: float = 1e-3) -> TaskMix:
+        """A mix from tasks or their tables (as in a mix file)."""
+        specs = tuple(
+            t if isinstance(t, TaskSpec) else TaskSpec.from_dict(t, f"task {i}") for i, t in enumerate(tasks)
+        )
+        return cls(specs, dt)
+
+    @property
+    def weights(self) -> np.ndarray:
+        """The weights of the tasks as given [-], (T,)."""
+        return np.array([t.weight for t in self.tasks])
+
+    def task(self, which: int | str) -> TaskSpec:
+        """A task by its number (from 0; a string of digits too) or its name (:attr:`TaskSpec.label`).
+
+        Raises:
+            ParameterError: no such task (the message lists the numbers and names).
+        """
+        labels = [t.label for t in self.tasks]
+        if isinstance(which, str) and which.isdigit() and which.isascii():
+            which = int(which)
+        if isinstance(which, int) and not isinstance(which, bool) and 0 <= which < len(self.tasks):
+            return self.tasks[which]
+        if isinstance(which, str) and which in labels:
+            return self.tasks[labels.index(which)]
+        raise ParameterError(
+            f"task {shown(which)} is not in the mix: give a number 0..{len(self.tasks) - 1} "
+            f"or a name of {labels}"
+        )
+
+    @property
+    def shares(self) -> np.ndarray:
+        """The weights normalized to a sum of 1 [-], (T,): each task's share of the cycles.
+
+        A mix's objective and indexes are means weighted by these shares, so a 7:3 mix
+        and a 0.7:0.3 mix are the same mix.
+        """
+        w = self.weights
+        return w / w.sum()
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], where: str = "task mix") -> TaskMix:
+        """A mix from the ``task`` list (``[[task]]`` tables) and ``dt`` [s] of a mix or design file.
+
+        Raises:
+            ParameterError: no task, or an invalid one (the message names the task and the key).
+        """
+        values = table(data, where, MIX_KEYS)
+        tasks = values.get("task")
+        if not isinstance(tasks, list) or not tasks:
+            raise ParameterError(
+                f"{where} must hold at least one [[task]] table (a list 'task' in YAML), got {shown(tasks)}"
+            )
+        try:
+            return cls.of(tasks, dt=values.get("dt", 1e-3))
+        except ParameterError as err:
+            raise ParameterError(f"{where}: {err}") from None
+
+    def to_dict(self) -> dict[str, Any]:
+        """The ``task`` list and ``dt`` of a mix file (:meth:`from_dict` gives the same mix back)."""
+        return {"dt": self.dt, "task": [t.to_dict() for t in self.tasks]}
+
+    def dynamics(self, robot: Robot) -> tuple[TaskDynamics, ...]:
+        """The WB dynamics of every task, computed once per robot."""
+        key = robot.params
+        if key not in self._cache:
+            self._cache[key] = tuple(task_dynamics(robot, t, self.dt) for t in self.tasks)
+        return self._cache[key]
+
+
+def load_mix(path: str | Path) -> TaskMix:
+    """Read a task mix from a ``.toml``, ``.yaml`` or ``.yml`` file of ``[[task]]`` tables.
+
+    Top-level keys: ``task`` (the list of tasks) and, optionally, ``dt`` [s].
+
+    Raises:
+        ParameterError: a missing or unreadable file, no task, an unknown key or an invalid value
+            (the message names the task and the key).
+    """
+    path = Path(path)
+    data = read_table(path, "task mix")
+    return TaskMix.from_dict(data if data is not None else {}, str(path))
+
+
+def single(spec: TaskSpec | None = None, **fields: Any) -> TaskMix:
+    """A mix of one task (``single(trajectory="S", T_vert=0.55)``)."""
+    return TaskMix((spec if spec is not None else TaskSpec(**fields),))
+
+
+def as_mix(tasks: TaskMix | TaskSpec | Sequence[TaskSpec]) -> TaskMix:
+    """A mix from a mix, one task or a list of tasks."""
+    if isinstance(tasks, TaskMix):
+        return tasks
+    if isinstance(tasks, TaskSpec):
+        return TaskMix((tasks,))
+    return TaskMix(tuple(tasks))
