@@ -92,7 +92,7 @@ def test_pinocchio_linearization_gives_the_closed_form_period(robot, spring):
 
 def test_free_vibration_refuses_endless_runs():
     for bad in (math.nan, math.inf, 0.0, -1.0, 1e9):
-        with pytest.raises(ParameterError, match="periods must be a number in"):
+        with pytest.raises(ParameterError, match="periods must be a finite number in"):
             free_vibration(P, LS, 0.1, periods=bad, model="nonlinear")
 
 

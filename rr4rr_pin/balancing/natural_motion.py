@@ -39,6 +39,7 @@ from scipy.optimize import brentq
 
 from ..chain.closed_chain import ClosedChain
 from ..chain.loops import LoopDescription
+from ..checks import is_real, real, shown
 from ..errors import ParameterError
 from ..robot.closed_form import constants
 from ..robot.model import Robot
@@ -287,13 +288,13 @@ def free_vibration(
     if model not in FREE_MODELS:
         raise ParameterError(f"model must be one of {FREE_MODELS}, got {model!r}")
     lo, hi = params.theta3_range
-    if not (isinstance(theta3_0, (int, float)) and math.isfinite(theta3_0) and lo <= theta3_0 <= hi):
+    if not (is_real(theta3_0) and lo <= theta3_0 <= hi):
+        shown_deg = f"{math.degrees(theta3_0):.6g} deg" if is_real(theta3_0) else shown(theta3_0)
         raise ParameterError(
-            f"theta3_0 = {math.degrees(theta3_0):.6g} deg is outside the J3 range "
+            f"theta3_0 = {shown_deg} is outside the J3 range "
             f"[{math.degrees(lo):.6g}, {math.degrees(hi):.6g}] deg"
         )
-    if not (isinstance(periods, (int, float)) and math.isfinite(periods) and 0 < periods <= MAX_PERIODS):
-        raise ParameterError(f"periods must be a number in (0, {MAX_PERIODS}], got {periods!r}")
+    real(periods, "periods", 0.0, MAX_PERIODS, low_open=True)
     t_end = periods * natural_period(params, balancing)
     t_eval = np.linspace(0.0, t_end, samples)
     if model == "linear":

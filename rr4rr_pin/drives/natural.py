@@ -35,6 +35,7 @@ from scipy.integrate import solve_ivp
 
 from ..balancing.base import Balancing, gravity_moment
 from ..balancing.natural_motion import LockedFourBar, natural_period, static_equilibrium
+from ..checks import real
 from ..errors import ParameterError
 from ..robot.closed_form import constants
 from ..robot.model import Robot
@@ -111,10 +112,8 @@ def damped_vibration(
 
     """
     lo, hi = params.theta3_range
-    if not (math.isfinite(theta3_0) and lo <= theta3_0 <= hi):
-        raise ParameterError(f"theta3_0 must lie in the J3 range [{lo!r}, {hi!r}] rad, got {theta3_0!r}")
-    if not (math.isfinite(cycles) and 0 < cycles <= 1000):
-        raise ParameterError(f"cycles must be a number in (0, 1000], got {cycles!r}")
+    real(theta3_0, "theta3_0 (in the J3 range)", lo, hi, unit="rad")
+    real(cycles, "cycles", 0.0, 1000.0, low_open=True)
     if model == "nonlinear":
         inertia, moment = constants(params).I_eq, gravity_moment(params)
 
@@ -197,8 +196,7 @@ def sustain_natural_motion(
         samples: samples over the cycle.
 
     """
-    if not (math.isfinite(amplitude) and amplitude > 0):
-        raise ParameterError(f"amplitude must be > 0 rad, got {amplitude!r}")
+    real(amplitude, "amplitude", 0.0, math.pi / 2, low_open=True, unit="rad")
     p = with_drives(params, drivetrain)
     theta_e = static_equilibrium(p, balancing)
     if model == "linear":

@@ -38,7 +38,8 @@ def design_figure(runs: Mapping[str, MixRun], name: str = "the design") -> Figur
                 )
                 values = [100.0 * v / r for v, r in zip(values, ref, strict=True)]
             color = OWN_COLOR if column not in COLORS else COLORS[column]
-            ax.bar(x + (k - (len(columns) - 1) / 2) * width, values, width, color=color, label=column)
+            label = _label(column, run)
+            ax.bar(x + (k - (len(columns) - 1) / 2) * width, values, width, color=color, label=label)
         ax.set_xticks(x, labels, rotation=15, ha="right", fontsize=8)
         ax.set_ylabel(f"{index} [% of WB]" if wb is not None else index)
         ax.grid(alpha=0.3, axis="y")
@@ -46,3 +47,12 @@ def design_figure(runs: Mapping[str, MixRun], name: str = "the design") -> Figur
     axes[1].set_title(f"{name}: peak |tau3|", fontsize=10)
     axes[1].legend(fontsize=8)
     return fig
+
+
+def _label(column: str, run: MixRun) -> str:
+    """``this design (LS)``, ``TS tuned to T_n = T_vert``, or the device's label."""
+    from ..balancing.registry import DEVICES
+
+    if column not in DEVICES:
+        return f"this design ({run.device.label})"
+    return f"{column} tuned to T_n = T_vert" if DEVICES[column].tuned else column

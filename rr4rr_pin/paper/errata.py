@@ -1,7 +1,7 @@
 """Errata of the paper: printed equations and values that the Pinocchio model corrects.
 
 This list is the single source of ``docs/errata.md`` (regenerate it with
-``python -m rr4rr_pin.paper_errata > docs/errata.md``; a test fails when it is
+``python -m rr4rr_pin.paper.errata > docs/errata.md``; a test runs that command and fails when it is
 stale) and of the errata section of ``report.html``. Each entry names the test
 that proves the correction.
 """
@@ -163,7 +163,7 @@ def markdown() -> str:
         "",
         "Pinocchio is the referee: where a printed equation or value disagrees with the Pinocchio model "
         "of the robot, the corrected form below is what `rr4rr_pin` uses. Generated from "
-        "`rr4rr_pin.paper_errata.py` (`python -m rr4rr_pin.paper_errata > docs/errata.md`).",
+        "`rr4rr_pin/paper/errata.py` (`python -m rr4rr_pin.paper.errata > docs/errata.md`).",
         "",
     ]
     for i, e in enumerate(ERRATA, 1):

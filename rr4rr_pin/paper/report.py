@@ -38,7 +38,7 @@ from ..errors import ParameterError
 from ..files import OutputFolder
 from ..maps.sweep import save
 from ..robot.model import Robot
-from ..robot.params import RobotParams
+from ..robot.params import RobotParams, field_units
 from ..workers import process_pool, stop_pool, worker_count
 from .captions import caption, is_validation
 from .html import render
@@ -90,6 +90,11 @@ class Report:
             "parameters": self.params.to_dict(),
             "summary": summary(self.entries),
             "entries": [e.to_dict() | {"section": s.title} for s in self.all_sections for e in s.entries],
+            "units": {
+                "parameters": field_units(),
+                "entries": "each entry's own 'unit' (paper, computed, diff, tolerance); rel_diff: -",
+                "summary": "- (counts of entries)",
+            },
         }
 
     @property

@@ -189,8 +189,8 @@ def tasks_study(robot: Robot) -> StudyResult:
     """Sections 6-8: trajectories S and R (Figs. 7, 13) and the torques of Figs. 8-11."""
     p = robot.params
     out = StudyResult()
-    square = sample(p, square_task(1.0), label="S")
-    radial = sample(p, radial_task(1.0), label="R")
+    square = sample(p, square_task(1.0, params=p), label="S")
+    radial = sample(p, radial_task(1.0, params=p), label="R")
     out.figures["fig07_trajectory_S"] = plots.trajectory_figure(square, "Trajectory S, T_vert = 1 s")
     out.figures["fig13_trajectory_R"] = plots.trajectory_figure(
         radial, "Trajectory R, T_vert = 1 s", ("upper center", "center right")
@@ -213,7 +213,7 @@ def tasks_study(robot: Robot) -> StudyResult:
         )
 
     for name, stop in (("fig09", 0.0), ("fig11", 0.2)):
-        tr = square if stop == 0.0 else sample(p, square_task(1.0, stop), label="S")
+        tr = square if stop == 0.0 else sample(p, square_task(1.0, stop, params=p), label="S")
         eb = simulate(robot, tr, ExactBalancing())
         curves = {"EB": (tr.t, eb.tau[:, 2], COLORS["EB"], "-")}
         for tn, style in zip(FIG12_PERIODS, ("--", "-", "-."), strict=True):
@@ -287,7 +287,9 @@ def payload_study(robot: Robot) -> StudyResult:
     t_mean = 0.5 * (tn0 + SEC10_TN)
     by_phase = [tn0 if m == 0.0 else SEC10_TN for m in SEC10_SCHEDULE]
     for name, t_vert in (("fig20a", t_mean), ("fig20b", by_phase)):
-        tr = sample(robot.params, square_task(t_vert, payload=list(SEC10_SCHEDULE)), label="S")
+        tr = sample(
+            robot.params, square_task(t_vert, payload=list(SEC10_SCHEDULE), params=robot.params), label="S"
+        )
         res = {d.label: simulate(robot, tr, d) for d in (ExactBalancing(), ts, ls)}
         eb = res["EB"].tau3_max
         out.entries += [

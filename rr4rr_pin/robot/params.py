@@ -208,6 +208,20 @@ class RobotParams:
 FIELD_NAMES = tuple(f.name for f in dataclasses.fields(RobotParams))
 
 
+def field_units() -> dict[str, str]:
+    """The unit of every :class:`RobotParams` field (SI; ranges in rad, the armature in kg m^2)."""
+    units = {"length": "m", "mass": "kg", "inertia": "kg m^2", "g": "m/s^2"}
+    out = {}
+    for name in FIELD_NAMES:
+        if name in _RANGES:
+            out[name] = "rad"
+        elif name == "armature":
+            out[name] = "kg m^2 (reflected rotor inertia, J1..J4)"
+        else:
+            out[name] = units[_kind(name)]
+    return out
+
+
 def _kind(name: str) -> str:
     if name == "g":
         return "g"

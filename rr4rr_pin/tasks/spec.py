@@ -227,8 +227,8 @@ def _plain(value: Any) -> Any:
 def load_waypoints(path: str | Path) -> tuple[tuple[float, ...], ...]:
     """The waypoints of a file: a CSV of rows ``x, y, z[, theta]`` [m, rad], or TOML/YAML ``waypoints``.
 
-    A CSV may start with a header line (``x_m,y_m,z_m,theta_rad``); lines starting with ``#``
-    are comments. A TOML or YAML file holds ``waypoints = [[x, y, z], ...]``.
+    A CSV may have a header line (``x_m,y_m,z_m,theta_rad``) before its first row; lines
+    starting with ``#`` are comments. A TOML or YAML file holds ``waypoints = [[x, y, z], ...]``.
 
     Raises:
         ParameterError: a missing, too large or unreadable file, or rows that are not 3 or 4
@@ -242,6 +242,7 @@ def load_waypoints(path: str | Path) -> tuple[tuple[float, ...], ...]:
         return _points(data["waypoints"])
     text_ = read_text(p, "waypoints")
     rows: list[tuple[float, ...]] = []
+    header = False
     for number, line in enumerate(text_.splitlines(), start=1):
         cells = [c.strip() for c in line.split(",")]
         if not line.strip() or line.lstrip().startswith("#"):
@@ -249,8 +250,9 @@ def load_waypoints(path: str | Path) -> tuple[tuple[float, ...], ...]:
         try:
             values = tuple(float(c) for c in cells)
         except ValueError:
-            if not rows and number == 1:
-                continue  # a header line
+            if not rows and not header:
+                header = True  # a header line, before the first row
+                continue
             raise ParameterError(
                 f"{p}: line {number} must be 3 or 4 numbers x, y, z[, theta], got {shown(line)}"
             ) from None
