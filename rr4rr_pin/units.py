@@ -81,6 +81,7 @@ QUANTITIES: dict[str, str] = {
 def unit(key: str) -> str | None:
     """The unit of a key of an output: a metric's, a device parameter's, a drive summary's, or ours."""
     from .balancing.registry import DEVICES
+    from .drives.motor import UNITS as MOTOR_UNITS
     from .drives.summary import summary_units
     from .tasks.metrics import METRICS
 
@@ -90,7 +91,7 @@ def unit(key: str) -> str | None:
         for name, u in e.parameters:
             if name == key:
                 return u
-    return QUANTITIES.get(key) or summary_units().get(key)
+    return QUANTITIES.get(key) or summary_units().get(key) or MOTOR_UNITS.get(key)
 
 
 def _numeric(value: Any) -> bool:

@@ -23,14 +23,19 @@ def test_every_column_is_the_run_of_simulate_mix():
     by_id = {e.id: e for e in result.entries}
     own = simulate_mix(robot, DESIGN.mix, DESIGN.device())
     assert by_id["design.mean.design.ICE"].computed == own.indexes["ICE"]
-    assert by_id["design.task1.EB.tau3_max"].computed == simulate_mix(robot, DESIGN.mix, DESIGN.device("EB")).runs[1].summary.tau3_max
+    assert (
+        by_id["design.task1.EB.tau3_max"].computed
+        == simulate_mix(robot, DESIGN.mix, DESIGN.device("EB")).runs[1].summary.tau3_max
+    )
     assert {e.id.split(".")[2] for e in result.entries} == {"design", "WB", "EB", "TS", "LS"}
     assert all(e.status == "reference" for e in result.entries)  # the paper prints none of them
     assert "design_vs_references" in result.figures
 
 
 def test_reproduce_with_a_design_file_adds_its_section(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(studies, "STUDIES", [("Kinematics and workspace (Sections 2-3)", studies.kinematics_study)])
+    monkeypatch.setattr(
+        studies, "STUDIES", [("Kinematics and workspace (Sections 2-3)", studies.kinematics_study)]
+    )
     path = DESIGN.save(tmp_path / "d.toml")
     assert load_design(path) == DESIGN
     out = tmp_path / "out"

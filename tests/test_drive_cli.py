@@ -114,11 +114,15 @@ def test_select_picks_the_smallest_passing_motor_of_the_example_and_an_own_catal
     passing = [m for m in catalogue.by_size() if check(m).passes]  # an independent loop
     assert chosen == passing[0].name and out["tasks"][0]["axes"][2]["motor"] == chosen
     assert out["tasks"][0]["axes"][2]["passes"] and out["units"]["supply"] == "J"
-    assert main([*argv, "--catalogue", str(tmp_path / "motors.toml"), "--catalogue-only", "--select", "J3"]) == 2
+    assert (
+        main([*argv, "--catalogue", str(tmp_path / "motors.toml"), "--catalogue-only", "--select", "J3"]) == 2
+    )
     assert "no motor of catalogue 'mine' passes" in capsys.readouterr().err  # DD-30 alone is too weak here
 
 
 def test_a_motor_name_in_both_catalogues_is_refused(tmp_path, capsys):
     (tmp_path / "motors.toml").write_text(OWN_MOTORS.replace("DD-30", "DD-40"))
-    assert main(["energy", "--dt", "4e-3", "--catalogue", str(tmp_path / "motors.toml"), "--select", "J3"]) == 2
+    assert (
+        main(["energy", "--dt", "4e-3", "--catalogue", str(tmp_path / "motors.toml"), "--select", "J3"]) == 2
+    )
     assert "motor 'DD-40' is in catalogue" in capsys.readouterr().err

@@ -73,5 +73,7 @@ def test_energy_to_sustain_the_natural_motion():
     linear = sustain_natural_motion(RobotParams(), spring, dt, 0.01, model="linear")
     # small amplitude: the nonlinear motion approaches the linear one, O(A) = 1e-2 relative at most
     assert nonlinear.energy.supply == pytest.approx(linear.energy.supply, rel=1e-2)
-    with pytest.raises(ParameterError, match=r"amplitude must be a finite number in \(0, 1.5708\] rad, got -0.1"):
+    with pytest.raises(
+        ParameterError, match=r"amplitude must be a finite number in \(0, 1.5708\] rad, got -0.1"
+    ):
         sustain_natural_motion(RobotParams(), spring, dt, -0.1)

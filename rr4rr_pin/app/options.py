@@ -93,6 +93,15 @@ def add_files(p: argparse.ArgumentParser, design: bool = True) -> None:
         )
 
 
+def add_payload(p: argparse.ArgumentParser, note: str) -> None:
+    """``--payload``: the robot's ``m_p`` [kg], replacing the robot file's."""
+    p.add_argument(
+        "--payload",
+        type=number("--payload", 0.0, MAX_PAYLOAD, unit="kg"),
+        help=f"payload m_p [kg] (default: m_p of the robot file, else the paper's 0.5 kg); {note}",
+    )
+
+
 def add_task(p: argparse.ArgumentParser) -> None:
     """The options of one task (S, R or waypoints) and of its sampling."""
     from ..tasks.registry import NAMED
@@ -111,12 +120,7 @@ def add_task(p: argparse.ArgumentParser) -> None:
         type=number("--t-stop", 0.0, MAX_STOP, unit="s"),
         help="stop after each move [s] (default 0)",
     )
-    p.add_argument(
-        "--payload",
-        type=number("--payload", 0.0, MAX_PAYLOAD, unit="kg"),
-        help="payload m_p [kg] (default: m_p of the robot file, else the paper's 0.5 kg); "
-        "a spring (TS, LS) is tuned with it, so a new payload retunes the spring",
-    )
+    add_payload(p, "a spring (TS, LS) is tuned with it, so a new payload retunes the spring")
     p.add_argument(
         "--dt",
         type=number("--dt", 1e-6, MAX_DT, unit="s"),

@@ -28,7 +28,7 @@ from ..checks import real, text
 from ..errors import ParameterError
 from .files import build, plain
 
-#: The unit of each number of a motor, for the messages.
+#: The unit of each field of a motor (messages, and the JSON of a motor: :mod:`rr4rr_pin.units`).
 UNITS = {
     "k_t": "N m/A",
     "R": "ohm",

@@ -6,7 +6,7 @@ import argparse
 import math
 from typing import Any
 
-from ..options import MAX_PAYLOAD, MAX_PERIOD, add_files, design_of, number
+from ..options import MAX_PERIOD, add_files, add_payload, design_of, number
 from ..output import emit
 
 NAME = "tune"
@@ -21,12 +21,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--tn", type=number("--tn", 1e-3, MAX_PERIOD, unit="s"), required=True, help="natural period T_n [s]"
     )
-    p.add_argument(
-        "--payload",
-        type=number("--payload", 0.0, MAX_PAYLOAD, unit="kg"),
-        help="payload m_p [kg] the springs are tuned with (default: m_p of the robot file, "
-        "else the paper's 0.5 kg)",
-    )
+    add_payload(p, "the springs are tuned with it")
     p.add_argument(
         "--spring",
         choices=(*(s.lower() for s in SPRINGS), "both"),
