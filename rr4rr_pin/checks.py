@@ -23,9 +23,11 @@ import math
 import numbers
 import reprlib
 from collections.abc import Iterable, Mapping
-from typing import Any
+from typing import Any, TypeVar
 
 from .errors import ParameterError
+
+T = TypeVar("T")
 
 _REPR = reprlib.Repr()
 _REPR.maxlevel, _REPR.maxlist, _REPR.maxtuple, _REPR.maxdict = 2, 6, 6, 6
@@ -172,6 +174,18 @@ def choice(value: Any, name: str, valid: Iterable[str]) -> str:
     if not isinstance(value, str) or value not in names:
         raise ParameterError(f"{name} must be one of {names}, got {shown(value)}")
     return value
+
+
+def lookup(registry: Mapping[str, T], name: Any, what: str) -> T:
+    """The entry ``name`` of a registry (devices, tasks, materials...), else an error listing the names.
+
+    Raises:
+        ParameterError: ``{what} must be one of [...], got ...``.
+    """
+    try:
+        return registry[name]
+    except (KeyError, TypeError):
+        raise ParameterError(f"{what} must be one of {list(registry)}, got {shown(name)}") from None
 
 
 def table(data: Any, where: str, valid: Iterable[str] | None = None) -> dict[str, Any]:

@@ -41,8 +41,6 @@ from __future__ import annotations
 
 import dataclasses
 import datetime
-import math
-import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -54,13 +52,14 @@ from .balancing.linear import Attachment
 from .balancing.registry import entry
 from .balancing.spec import ATTACHMENT_KEYS, SpringSpec
 from .checks import real, shown, table
-from .drives.catalogue import Catalogue, example_catalogue, load_catalogue
+from .drives.catalogue import Catalogue, candidates, load_catalogue
 from .drives.drivetrain import Drivetrain, load_drivetrain, with_drives
 from .errors import ParameterError
-from .files import read_table, tomllib, write_text
+from .files import write_text
 from .robot.params import FIELD_NAMES, RobotParams
 from .robot.spec import RobotSpec
-from .tasks.mix import TaskMix, resonant_period
+from .tables import dump_table, read_table
+from .tasks.mix import MAX_DT, MIN_DT, TaskMix, resonant_period
 from .tasks.spec import TaskSpec
 
 #: The ``format`` a design file declares (optional on reading).
@@ -82,6 +81,8 @@ class DesignFile:
         tasks: the tasks, possibly none (a parameters file).
         dt: the sampling step of the tasks [s].
         drives: the drivetrain, or ``None`` (commands that need one take the example's).
+        catalogue: the user's own motors (``[drives] catalogue``): the drives name them, and a
+            motor selection tries them beside the example's.
         source: the file it was read from (not compared).
     """
 
@@ -90,6 +91,7 @@ class DesignFile:
     tasks: tuple[TaskSpec, ...] = ()
     dt: float = 1e-3
     drives: Drivetrain | None = None
+    catalogue: Catalogue | None = None
     source: str = field(default="", compare=False)
 
     def __post_init__(self) -> None:
@@ -98,10 +100,12 @@ class DesignFile:
                 raise ParameterError(f"{name} must be a {cls.__name__}, got {shown(getattr(self, name))}")
         if self.drives is not None and not isinstance(self.drives, Drivetrain):
             raise ParameterError(f"drives must be a Drivetrain or None, got {shown(self.drives)}")
+        if self.catalogue is not None and not isinstance(self.catalogue, Catalogue):
+            raise ParameterError(f"catalogue must be a Catalogue or None, got {shown(self.catalogue)}")
         if self.tasks:
             TaskMix(tuple(self.tasks), self.dt)  # the tasks' and the step's checks
         else:
-            real(self.dt, "dt", 0.0, 1.0, low_open=True, unit="s")
+            real(self.dt, "dt", MIN_DT, MAX_DT, unit="s")
 
     # ------------------------------------------------------------------ what the commands need
     def params(self) -> RobotParams:
@@ -141,6 +145,10 @@ class DesignFile:
                 )
             return spec, None
         if spec.kind is None or not entry(spec.kind).tuned:
+            if T_n is not None and spec.kind is not None:
+                raise ParameterError(
+                    f"T_n = {T_n:g} s tunes a spring; {spec.kind} ({entry(spec.kind).title}) is not tuned"
+                )
             return spec, None
         period = T_n if T_n is not None else (spec.T_n if spec.T_n is not None else self.resonance)
         if period is None:
@@ -174,8 +182,11 @@ class DesignFile:
         return spec.device(params if params is not None else self.params(), period)
 
     def with_spring(self, device: Balancing | SpringSpec) -> DesignFile:
-        """The design with another spring (a device is written by its parameters)."""
-        spec = device if isinstance(device, SpringSpec) else SpringSpec.of(device)
+        """The design with another spring: a table, or a device written by its parameters.
+
+        A device without an attachment (TS, EB, WB) keeps the file's LS attachment.
+        """
+        spec = device if isinstance(device, SpringSpec) else self.spring.with_device(device)
         return dataclasses.replace(self, spring=spec)
 
     def with_tasks(self, tasks: Iterable[TaskSpec], dt: float | None = None) -> DesignFile:
@@ -202,8 +213,12 @@ class DesignFile:
         if self.tasks:
             out["dt"] = self.dt
             out["task"] = [t.to_dict() for t in self.tasks]
-        if self.drives is not None:
-            out["drives"] = self.drives.to_dict()
+        if self.drives is not None or self.catalogue is not None:
+            out["drives"] = {} if self.drives is None else self.drives.to_dict()
+            if self.catalogue is not None:  # the motors whole: the file needs no other file
+                c = self.catalogue
+                out["drives"]["catalogue"] = {"name": c.name, "illustrative": c.illustrative}
+                out["drives"]["catalogue"]["motor"] = [m.to_dict() for m in c.motors]
         return out
 
     def save(self, path: str | Path, comment: str = "", what: str = "--save") -> Path:
@@ -222,82 +237,41 @@ class DesignFile:
         date = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
         header = [f"rr4rr design file, written by rr4rr_pin {__version__} on {date}"]
         header += [comment] if comment else []
-        header += ["SI units (m, kg, s, N, rad); rr4rr simulate/energy/view --design FILE read it"]
+        header += [
+            "SI units (m, kg, s, N, rad); rr4rr simulate, energy, view, tune, map, reproduce --design FILE"
+        ]
         head = "".join(f"# {line}\n" for line in header)
-        return write_text(target, head + dumps(self.to_dict(), target.suffix), what)
+        return write_text(target, head + dump_table(self.to_dict(), target.suffix), what)
 
 
-def dumps(data: Mapping[str, Any], suffix: str) -> str:
-    """``data`` as TOML (``.toml``) or YAML (``.yaml``, ``.yml``); floats in their shortest exact form."""
-    kind = suffix.lower()
-    data = _finite(data)
-    if kind == ".toml":
-        import tomli_w
+def _drives(data: Any, folder: Path, where: str) -> tuple[Drivetrain | None, Catalogue | None]:
+    """The drivetrain of a ``[drives]`` table (a file, or inline) and its own motor catalogue.
 
-        top = {k: v for k, v in data.items() if not _is_table(v)}
-        parts = [tomli_w.dumps(top)] if top else []
-        for key, value in data.items():
-            if key == "task" and _is_table(value):  # one [[task]] table each, however short
-                parts += [f"[[task]]\n{tomli_w.dumps(task)}" for task in value]
-            elif _is_table(value):
-                parts.append(tomli_w.dumps({key: value}))
-        return _compact("\n".join(parts))
-    if kind in (".yaml", ".yml"):
-        import yaml
-
-        return str(yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100))
-    raise ParameterError(f"a design file must be .toml, .yaml or .yml, got {shown(suffix)}")
-
-
-#: An array of numbers as tomli_w writes it, one item per line.
-_NUMBERS_ARRAY = re.compile(r"\[\n(?:[ ]+[-+0-9.eE]+,\n)+[ ]*\]")
-
-
-def _is_table(value: Any) -> bool:
-    """A table, or a list of tables (TOML writes both after the keys of their parent)."""
-    return isinstance(value, Mapping) or (
-        isinstance(value, list) and bool(value) and all(isinstance(v, Mapping) for v in value)
-    )
-
-
-def _compact(text: str) -> str:
-    """Arrays of numbers on one line (``[0.85, 0.1, 0.3]``), checked to read back the same data."""
-
-    def join(match: re.Match[str]) -> str:
-        items = [line.strip().rstrip(",") for line in match.group(0).splitlines()[1:-1]]
-        return "[" + ", ".join(items) + "]"
-
-    compact = _NUMBERS_ARRAY.sub(join, text)
-    return compact if tomllib.loads(compact) == tomllib.loads(text) else text
-
-
-def _finite(value: Any) -> Any:
-    """``value`` with every float checked finite (TOML and YAML would write inf and nan)."""
-    if isinstance(value, Mapping):
-        return {k: _finite(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_finite(v) for v in value]
-    if isinstance(value, float) and not math.isfinite(value):
-        raise ParameterError(f"a design holds a value that is not finite: {value!r}")
-    return value
-
-
-def _drives(data: Any, folder: Path, where: str) -> Drivetrain:
-    """The drivetrain of a ``[drives]`` table: a file, or inline; motors from the catalogues."""
+    ``catalogue`` is a path to a catalogue file, or a table (``name``, ``illustrative``, and a
+    ``motor`` list) as :meth:`DesignFile.to_dict` writes it; the drives may name its motors and
+    the example catalogue's.
+    """
     values = table(data, where, DRIVES_KEYS)
-    catalogue: Catalogue = example_catalogue()
+    own: Catalogue | None = None
     if "catalogue" in values:
-        catalogue = catalogue.merged(
-            load_catalogue(_path(values.pop("catalogue"), folder, f"{where} catalogue"))
-        )
+        given = values.pop("catalogue")
+        if isinstance(given, Mapping):
+            head = {k: given[k] for k in ("name", "illustrative") if k in given}
+            body = {k: v for k, v in given.items() if k not in head}
+            own = Catalogue.from_dict({"catalogue": head, **body}, f"{where} catalogue")
+        else:
+            own = load_catalogue(_path(given, folder, f"{where} catalogue"))
+    names = candidates(own)
     if "file" in values:
         if set(values) - {"file"}:
             raise ParameterError(
                 f"{where}: give file = ... or an inline drivetrain ([drives.driver], [[drives.axis]]), "
                 "not both"
             )
-        return load_drivetrain(_path(values["file"], folder, f"{where} file"), catalogue)
-    return Drivetrain.from_dict(values, catalogue, where)
+        return load_drivetrain(_path(values["file"], folder, f"{where} file"), names), own
+    if not values:
+        return None, own
+    return Drivetrain.from_dict(values, names, where), own
 
 
 def _path(value: Any, folder: Path, what: str) -> Path:
@@ -363,12 +337,16 @@ def design_from_dict(
         tasks, dt = mix.tasks, mix.dt
     elif "dt" in values:
         try:
-            dt = real(values["dt"], "dt", 0.0, 1.0, low_open=True, unit="s")
+            dt = real(values["dt"], "dt", MIN_DT, MAX_DT, unit="s")
         except ParameterError as err:
             raise ParameterError(f"{where}: {err}") from None
     try:
-        drives = _drives(values["drives"], Path(folder), f"{where}: [drives]") if "drives" in values else None
-        return DesignFile(robot, spring, tasks, dt, drives, where)
+        drives, own = (
+            _drives(values["drives"], Path(folder), f"{where}: [drives]")
+            if "drives" in values
+            else (None, None)
+        )
+        return DesignFile(robot, spring, tasks, dt, drives, own, where)
     except ParameterError as err:
         message = str(err)
         raise ParameterError(message if message.startswith(where) else f"{where}: {message}") from None

@@ -14,20 +14,11 @@ from __future__ import annotations
 import os
 import secrets
 import stat
-import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from .errors import OutputError, ParameterError
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - Python 3.10
-    import tomli as tomllib
-
-#: Largest input file read (parameters, loop descriptions, task mixes, drives) [bytes]: a few kB each.
-MAX_FILE_BYTES = 1_000_000
+from .errors import OutputError
 
 TEMP_PREFIX = ".rr4rr-tmp-"
 
@@ -303,61 +294,3 @@ class OutputFolder:
 def _plain_name(name: str) -> bool:
     special = not name or name.startswith(".") or name == MANIFEST
     return not special and "/" not in name and "\\" not in name
-
-
-def read_text(path: str | Path, what: str) -> str:
-    """The text of an input file (UTF-8), bounded in size; a :class:`ParameterError` naming it.
-
-    Raises:
-        ParameterError: missing, not a regular file, too large or not UTF-8.
-    """
-    p = Path(path)
-    if not p.is_file():
-        raise ParameterError(f"{what} file not found: {p}")
-    size = p.stat().st_size
-    if size > MAX_FILE_BYTES:
-        raise ParameterError(f"{what} file {p} is {size} bytes, above the limit of {MAX_FILE_BYTES}")
-    try:
-        return p.read_text(encoding="utf-8")
-    except UnicodeDecodeError as err:
-        raise ParameterError(f"cannot read {p}: not UTF-8 text ({err.reason})") from None
-
-
-def read_table(path: str | Path, what: str) -> Any:
-    """The data of a ``.toml``, ``.yaml`` or ``.yml`` input file (``None`` for an empty YAML).
-
-    The one reader of the package's input files (parameters, loop descriptions,
-    task mixes, drivetrains): bounded in size and nesting, every failure a
-    :class:`ParameterError` that names the file.
-
-    Args:
-        path: the file.
-        what: what it holds, for messages (``"params"``, ``"task mix"``...).
-
-    Raises:
-        ParameterError: missing, of another type, too large, nested too deeply, or unparsable.
-    """
-    p = Path(path)
-    if not p.is_file():
-        raise ParameterError(f"{what} file not found: {p}")
-    suffix = p.suffix.lower()
-    if suffix not in (".toml", ".yaml", ".yml"):
-        raise ParameterError(f"{what} file must be .toml, .yaml or .yml, got {p.name!r}")
-    size = p.stat().st_size
-    if size > MAX_FILE_BYTES:
-        raise ParameterError(f"{what} file {p} is {size} bytes, above the limit of {MAX_FILE_BYTES}")
-    try:
-        text = p.read_text(encoding="utf-8")
-        if suffix == ".toml":
-            return tomllib.loads(text)
-        import yaml
-
-        return yaml.safe_load(text)
-    except RecursionError:
-        raise ParameterError(f"cannot parse {p}: nested too deeply") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError, ValueError) as err:
-        raise ParameterError(f"cannot parse {p}: {' '.join(str(err).split())}") from None
-    except Exception as err:
-        if type(err).__module__.startswith("yaml"):
-            raise ParameterError(f"cannot parse {p}: {' '.join(str(err).split())}") from None
-        raise

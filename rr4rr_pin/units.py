@@ -64,8 +64,8 @@ QUANTITIES: dict[str, str] = {
     # counts, shares, ratios
     "samples": "-",
     "chunks": "-",
-    "weight": "- (share of the cycles, the weights normalized)",
-    "share": "-",
+    "weight": "- (as given in the mix)",
+    "share": "- (share of the cycles: the weights normalized to a sum of 1)",
     "evaluations": "-",
     "count": "-",
     "T_n_count": "-",
@@ -73,7 +73,7 @@ QUANTITIES: dict[str, str] = {
     "grid_gap": "- (relative)",
     "vs_EB": "- (fraction of EB)",
     "vs_EB_pct": "% of EB",
-    "spring_minus_EB": "percentage points of WB",
+    "spring_minus_EB": "- (fraction of WB: the spring's index minus EB's, over WB's)",
     # energies, losses and a year: rr4rr_pin.drives.summary owns their units
 }
 

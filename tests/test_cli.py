@@ -97,7 +97,7 @@ def test_tune_prints_the_section10_springs():
     assert data["ls"]["k_ls"] == pytest.approx(1081.4, abs=0.05)
     assert data["ls"]["l_und"] == pytest.approx(0.2880, abs=5e-5)
     assert data["ls"]["T_n0"] == pytest.approx(0.9340, abs=5e-5)
-    assert data["ls"]["attachment"]["S4"]["x"] == 0.35 and "L4" in data["ls"]["attachment"]["S4"]["frame"]
+    assert data["ls"]["xS4"] == 0.35 and data["units"]["xS4"] == "m"  # spelled as a [spring] table spells it
     assert data["units"]["k_ls"] == "N/m" and data["ts"]["T_n_check"] == pytest.approx(1.0, abs=1e-9)
     text = rr4rr("tune", "--tn", "1.0", "--spring", "ls")
     assert "k_ls" in text.stdout and "k_ts" not in text.stdout
@@ -124,7 +124,7 @@ def test_simulate_prints_indexes_and_writes_csv(tmp_path):
     assert run.returncode == 0, run.stderr
     data = json.loads(run.stdout)
     (task,) = data["tasks"]
-    assert task["cycle"] == pytest.approx(12 * (1.6 + 0.16), abs=1e-9) and task["weight"] == 1.0
+    assert task["cycle"] == pytest.approx(12 * (1.6 + 0.16), abs=1e-9) and task["share"] == 1.0
     indexes = data["indexes"]
     assert indexes == task["indexes"]  # one task: the mean is the task's
     assert indexes["ICE"] > 0 and indexes["tau3_max"] == pytest.approx(
@@ -240,7 +240,7 @@ def test_params_from_toml_and_yaml(tmp_path):
     ("args", "message"),
     [
         (["tune", "--tn", "0"], "argument --tn: --tn must be a finite number in [0.001, 100] s, got '0'"),
-        (["tune"], "the following arguments are required: --tn"),
+        (["tune"], "give the natural period --tn [s]"),
         (["simulate", "--trajectory", "Q"], "invalid choice: 'Q'"),
         (["simulate", "--t-vert", "abc"], "--t-vert must be a number, got 'abc'"),
         (["tune", "--tn", "1", "--params", "missing.toml"], "params file not found: missing.toml"),

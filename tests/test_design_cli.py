@@ -24,7 +24,10 @@ def _same(cli, api):
 def test_ts_json_equals_the_api(tmp_path, capsys, robot):
     (tmp_path / "mix.toml").write_text(MIX)
     out = _json(capsys, "design", "--tasks", str(tmp_path / "mix.toml"), "--spring", "ts", "--json")
-    assert set(out) >= {"objective", "parameters"} and set(out["parameters"]) == {"k_ts", "theta3n"}
+    assert set(out) >= {"objective", "balancing"} and set(out["balancing"]["parameters"]) == {
+        "k_ts",
+        "theta3n",
+    }
     assert out["units"]["k_ts"] == "N m/rad" and out["units"]["theta3n"] == "rad"
     _same(out, design_spring(load_mix(tmp_path / "mix.toml"), "ts", "ice", robot=robot).to_dict())
 
@@ -36,8 +39,8 @@ def test_ls_json_with_a_bounds_file_equals_the_api(tmp_path, capsys, robot):
     )
     argv = ["design", "--tasks", str(tmp_path / "mix.toml"), "--spring", "ls", "--objective", "ice"]
     out = _json(capsys, *argv, "--bounds", str(tmp_path / "b.toml"), "--json")
-    assert set(out) >= {"objective", "parameters", "coil", "active"}
-    assert set(out["parameters"]) == {"k_ls", "l_und", "xS2", "zS2", "xS4", "zS4"}
+    assert set(out) >= {"objective", "balancing", "coil", "active"}
+    assert set(out["balancing"]["parameters"]) == {"k_ls", "l_und", "xS2", "zS2", "xS4", "zS4"}
     assert out["units"]["d"] == "m" and out["units"]["rate"] == "N/m"  # the coil's own units
     bounds = LSBounds(max_force=400.0, xS4=(0.1, 0.45))
     api = design_spring(load_mix(tmp_path / "mix.toml"), "ls", "ice", robot=robot, bounds=bounds)
@@ -57,7 +60,7 @@ def test_ts_bounds_from_the_file(tmp_path, capsys):
         str(tmp_path / "b.yaml"),
         "--json",
     )
-    assert out["active"] == ["k_ts <= 60"] and 20.0 <= out["parameters"]["k_ts"] <= 60.0
+    assert out["active"] == ["k_ts <= 60"] and 20.0 <= out["balancing"]["parameters"]["k_ts"] <= 60.0
     assert TSBounds(k_ts=(20.0, 60.0)) == TSBounds.from_dict({"k_ts": [20.0, 60.0]})
 
 

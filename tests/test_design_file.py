@@ -8,12 +8,13 @@ import pytest
 from rr4rr_pin import RobotParams
 from rr4rr_pin.balancing import PAPER_ATTACHMENT, Attachment, ExactBalancing, LinearSpring, TorsionalSpring
 from rr4rr_pin.balancing.spec import SpringSpec
-from rr4rr_pin.design_file import DesignFile, design_from_dict, dumps, load_design, load_params
+from rr4rr_pin.design_file import DesignFile, design_from_dict, load_design, load_params
 from rr4rr_pin.drives import example_drivetrain
 from rr4rr_pin.drives.friction import Friction
 from rr4rr_pin.errors import ParameterError
 from rr4rr_pin.robot.links import UniformBar, stretch_links, with_bars
 from rr4rr_pin.robot.spec import RobotSpec
+from rr4rr_pin.tables import dump_table
 from rr4rr_pin.tasks.spec import TaskSpec
 
 ODD = 0.1 + 0.2  # 0.30000000000000004: a float whose shortest form has 17 digits
@@ -97,7 +98,6 @@ def test_every_table_is_optional_and_a_params_file_is_a_design_file(tmp_path):
             "[spring]\nkind = 'EB'\nT_n = 1.0\n",
             "[spring] kind 'EB' (exact balancing) is not tuned: remove T_n",
         ),
-        ("[spring]\nkind = 'TS'\nxS4 = 0.4\n", "kind 'TS' (torsional spring) has no attachment points"),
         ("[spring]\nk_ts = 40.0\n", "without a kind"),
         ("[spring]\nkind = 'XS'\n", "kind must be one of ['WB', 'EB', 'TS', 'LS'], got 'XS'"),
         ("[spring]\nkind = 'LS'\nxS4 = 0.9\n", "S4 must lie on L4, in [0, l3] = [0, 0.5] m"),
@@ -108,7 +108,7 @@ def test_every_table_is_optional_and_a_params_file_is_a_design_file(tmp_path):
             "[drives]\nfile = 'x.toml'\n[drives.driver]\nmode = 'none'\n",
             "give file = ... or an inline drivetrain",
         ),
-        ("dt = 0\n", "dt must be a finite number in (0, 1] s, got 0"),
+        ("dt = 0\n", "dt must be a finite number in [1e-06, 1] s, got 0"),
     ],
 )
 def test_bad_design_files_name_the_table_and_the_key(tmp_path, text, message):
@@ -173,6 +173,28 @@ def test_a_tuned_spring_is_tuned_on_the_robot_it_is_used_on():
         ls.device()
 
 
+def test_a_designed_ts_keeps_where_the_file_puts_an_ls():
+    design = DesignFile(spring=SpringSpec(attachment=Attachment(xS4=0.42)), tasks=(TaskSpec("S", 0.6),))
+    with_ts = design.with_spring(TorsionalSpring(41.7, -0.71))
+    assert with_ts.spring.kind == "TS" and with_ts.spring.attachment == Attachment(xS4=0.42)
+    assert SpringSpec.from_dict(with_ts.spring.to_dict()) == with_ts.spring  # written and read back
+    assert with_ts.device("LS").attachment == Attachment(xS4=0.42)
+    with_ls = design.with_spring(LinearSpring(900.0, 0.3, Attachment(xS4=0.3)))
+    assert with_ls.spring.attachment == Attachment(xS4=0.3)  # an LS brings its own points
+
+
+def test_a_catalogue_of_ones_own_is_kept_for_the_selection(tmp_path):
+    (tmp_path / "motors.toml").write_text(
+        "[catalogue]\nname = 'mine'\n[[motor]]\nname = 'BIG'\nk_t = 1.0\nR = 0.5\nJ_m = 1e-4\n"
+        "tau_cont = 5.0\ntau_peak = 15.0\nspeed_max = 300.0\n"
+    )
+    (tmp_path / "d.toml").write_text("[drives]\ncatalogue = 'motors.toml'\n")
+    design = load_design(tmp_path / "d.toml")
+    assert design.drives is None and [m.name for m in design.catalogue.motors] == ["BIG"]
+    back = load_design(design.save(tmp_path / "again.toml"))  # written whole: no path to follow
+    assert back == design and back.catalogue == design.catalogue
+
+
 def test_drives_inline_from_a_file_and_by_name_from_a_catalogue(tmp_path):
     (tmp_path / "motors.toml").write_text(
         "[catalogue]\nname = 'mine'\n[[motor]]\nname = 'BIG'\nk_t = 1.0\nR = 0.5\nJ_m = 1e-4\n"
@@ -185,7 +207,7 @@ def test_drives_inline_from_a_file_and_by_name_from_a_catalogue(tmp_path):
     design = load_design(tmp_path / "d.toml")
     assert design.drives.drives[0].motor.name == "BIG" and design.drives.drives[1].motor.name == "SV-1.3"
     assert design.params().armature[0] == pytest.approx(50.0**2 * 1e-4, rel=1e-15)  # the rotors in the robot
-    (tmp_path / "drv.toml").write_text(dumps(design.drives.to_dict(), ".toml"))
+    (tmp_path / "drv.toml").write_text(dump_table(design.drives.to_dict(), ".toml"))
     (tmp_path / "f.toml").write_text("[drives]\nfile = 'drv.toml'\n")
     assert load_design(tmp_path / "f.toml").drives == design.drives  # motors written whole: no catalogue
 
@@ -197,7 +219,7 @@ def test_a_design_without_tasks_says_so():
 
 def test_non_finite_values_are_never_written(tmp_path):
     with pytest.raises(ParameterError, match="not finite"):
-        dumps({"dt": math.inf}, ".toml")
+        dump_table({"dt": math.inf}, ".toml")
     with pytest.raises(ParameterError, match=r"must be \.toml, \.yaml or \.yml"):
         a_design().save(tmp_path / "d.json")
     assert not (tmp_path / "d.json").exists()

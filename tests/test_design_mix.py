@@ -42,7 +42,7 @@ def test_yaml_and_toml_give_the_same_mix(tmp_path):
 @pytest.mark.parametrize(
     ("text", "message"),
     [
-        ("[[task]]\nT_vert = -1\n", "T_vert must be a finite number in (0, 1000] s, got -1"),
+        ("[[task]]\nT_vert = -1\n", "T_vert must be a finite number in (0, 100] s, got -1"),
         ("[[task]]\ntrajectory = 'Q'\n", "trajectory must be one of ['S', 'R', 'waypoints'], got 'Q'"),
         ("[[task]]\nT_vrt = 1\n", "task 0: unknown key(s) ['T_vrt']"),
         (

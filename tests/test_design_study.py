@@ -41,6 +41,9 @@ def test_reproduce_with_a_design_file_adds_its_section(tmp_path, capsys, monkeyp
     out = tmp_path / "out"
     assert main(["reproduce", "--design", str(path), "--out", str(out), "--quiet", "--jobs", "1"]) == 0
     results = json.loads((out / "results.json").read_text())
+    counts = results["summary"]
+    said = capsys.readouterr().out  # the summary on the terminal, not only in the report
+    assert f"{counts['compared']} printed values compared, {counts['ok']} within tolerance" in said
     sections = {e["section"] for e in results["entries"]}
     assert "Your design: d.toml" in sections and results["robot"] == "paper"  # the paper's robot: compared
     assert results["units"]["parameters"]["l1"] == "m"

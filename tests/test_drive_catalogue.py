@@ -149,8 +149,9 @@ def test_catalogues_combine_and_refuse_a_name_twice(tmp_path):
     with pytest.raises(ParameterError) as err:
         mine.merged(other)
     assert str(err.value) == message
-    with pytest.raises(ParameterError, match="^motor 'DD-10' is in catalogue 'example"):
-        combine(example, mine, other)
+    with pytest.raises(ParameterError, match="^motor 'big' is in catalogue 'mine' and in catalogue 'other'"):
+        combine(example, mine, other)  # DD-10 twice with the same data is one motor; big differs
+    assert combine(example, example, mine) == combine(example, mine)  # the same catalogue twice: once
     with pytest.raises(ParameterError, match="^combine needs at least one catalogue$"):
         combine()
 

@@ -33,7 +33,8 @@ def test_energy_json_is_the_api(capsys):
     dt = example_drivetrain()
     p = with_drives(RobotParams(), dt)
     task = sample(p, square_task(0.8, 0.16), dt=4e-3)
-    e = drive_task(p, task, LinearSpring.tuned(p, 0.8), dt).cycle.energy
+    # the example drives are not the design's: the spring is tuned on the robot without their rotors
+    e = drive_task(p, task, LinearSpring.tuned(RobotParams(), 0.8), dt).cycle.energy
     (task_out,) = out["tasks"]
     assert out["supply"] == pytest.approx(e.supply, rel=1e-12)  # the same computation
     assert task_out["supply"] == out["supply"] and out["units"]["supply"] == "J"
@@ -58,9 +59,9 @@ def test_energy_with_a_drive_file_and_a_year(tmp_path, capsys):
     assert main([*args, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["driver"] == "dc_bus" and out["tasks"][0]["axes"][2]["motor"] == "DD-40"
-    assert out["year"]["energy"] == pytest.approx(1e6 * out["supply"] / 3.6e6, rel=1e-12)
-    assert out["year"]["co2"] == pytest.approx(0.3 * out["year"]["energy"], rel=1e-12)
-    assert out["units"]["energy"] == "kWh" and out["units"]["co2"] == "kg CO2"
+    assert out["year"]["energy"] == pytest.approx(1e6 * out["supply"], rel=1e-12)  # J, SI
+    assert out["year"]["co2"] == pytest.approx(0.3 * out["year"]["energy"] / 3.6e6, rel=1e-12)
+    assert out["units"]["energy"].startswith("J") and out["units"]["co2"] == "kg CO2"
 
 
 @pytest.mark.parametrize(

@@ -30,10 +30,10 @@ def test_every_input_is_required_and_checked():
     with pytest.raises(ParameterError, match=r"^cycle_time must be a finite number > 0 s, got 0$"):
         cycles_per_year(0, 16, 200)
     with pytest.raises(
-        ParameterError, match=r"^grid_intensity must be a finite number >= 0 kg CO2/kWh, got -0.1$"
+        ParameterError, match=r"^grid_intensity must be a finite number in \[0, 100\] kg CO2/kWh, got -0.1$"
     ):
         LineYear(1e6, 100.0, -0.1)
-    with pytest.raises(ParameterError, match=r"^robots must be an integer >= 1, got 2.5$"):
+    with pytest.raises(ParameterError, match=r"^robots must be an integer in \[1, 1000000\], got 2.5$"):
         LineYear(1e6, 100.0, 0.3, robots=2.5)  # type: ignore[arg-type]
 
 
@@ -41,7 +41,7 @@ def test_year_summary_numbers_and_units():
     year = LineYear(cycles_per_year(2.4, 16.0, 250.0), energy_per_cycle=120.0, grid_intensity=0.3, robots=10)
     s = year_summary(year)
     assert s == {
-        "energy": year.energy_kwh,
+        "energy": year.energy_kwh * 3.6e6,  # J, SI
         "co2": year.co2_kg,
         "robots": 10,
         "cycles_per_year": year.cycles_per_year,
@@ -49,7 +49,7 @@ def test_year_summary_numbers_and_units():
     }
     units = summary_units()
     assert {k: units[k] for k in s} == {
-        "energy": "kWh",
+        "energy": "J (per year; 1 kWh = 3.6e6 J)",
         "co2": "kg CO2",
         "robots": "-",
         "cycles_per_year": "- (cycles of one robot per year)",

@@ -142,6 +142,6 @@ def test_studies_that_cannot_be_pickled_run_in_this_process(tmp_path):
 def test_a_bad_jobs_value_is_refused(tmp_path, jobs):
     from rr4rr_pin import ParameterError
 
-    with pytest.raises(ParameterError, match="jobs must be an integer >= 1 or None"):
+    with pytest.raises(ParameterError, match="jobs must be an integer >= 1"):
         reproduce(tmp_path / "out", progress=False, studies=STUDIES, jobs=jobs)
     assert not (tmp_path / "out" / "results.json").exists()

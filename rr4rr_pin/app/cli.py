@@ -87,6 +87,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     words = list(sys.argv[1:] if argv is None else argv)
     args = build_parser(words).parse_args(words)
+    args.argv = words  # the command as given (a design file records what made it)
     previous = None
     if threading_main():
         previous = signal.signal(signal.SIGTERM, _raise_terminated)

@@ -23,15 +23,9 @@ if TYPE_CHECKING:
 
 EXIT_USER_ERROR = 2
 
-#: Bounds of the command-line options, in SI units: generous for any robot, small enough for any arithmetic.
-MAX_PERIOD = 100.0  # --t-vert, --tn, --min, --max [s]
-MAX_STOP = 1000.0  # --t-stop [s]
-MAX_PAYLOAD = 1000.0  # --payload [kg]
-MAX_DT = 1.0  # --dt [s]; the step must also resolve every move
-MAX_LENGTH = 100.0  # --centre, --size [m]
-#: The default step of a task [s] and the most samples of one task.
+#: The default step of a task [s]. The options' bounds are their quantities' own, read from their owners
+#: (``tasks.spec``, ``tasks.mix``, ``balancing.spec``) when a command's parser is built.
 DEFAULT_DT = 1e-3
-DEFAULT_MAX_SAMPLES = 1_000_000
 
 _NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|[+-]?(inf|infinity|nan)", re.IGNORECASE)
 #: The options that describe a task (a design file's [[task]] tables replace them).
@@ -47,7 +41,7 @@ class Parser(argparse.ArgumentParser):
 
 
 def number(
-    option: str, low: float = -MAX_LENGTH, high: float = MAX_LENGTH, low_open: bool = False, unit: str = ""
+    option: str, low: float, high: float, low_open: bool = False, unit: str = ""
 ) -> Callable[[str], float]:
     """An argparse type: a finite number in ``[low, high]`` (``(low, high]`` with ``low_open``)."""
 
@@ -95,6 +89,8 @@ def add_files(p: argparse.ArgumentParser, design: bool = True) -> None:
 
 def add_payload(p: argparse.ArgumentParser, note: str) -> None:
     """``--payload``: the robot's ``m_p`` [kg], replacing the robot file's."""
+    from ..tasks.spec import MAX_PAYLOAD
+
     p.add_argument(
         "--payload",
         type=number("--payload", 0.0, MAX_PAYLOAD, unit="kg"),
@@ -104,7 +100,10 @@ def add_payload(p: argparse.ArgumentParser, note: str) -> None:
 
 def add_task(p: argparse.ArgumentParser) -> None:
     """The options of one task (S, R or waypoints) and of its sampling."""
+    from ..tasks.mix import MAX_DT, MIN_DT
     from ..tasks.registry import NAMED
+    from ..tasks.spec import MAX_PERIOD, MAX_STOP
+    from ..tasks.trajectories import MAX_LENGTH, MAX_SAMPLES
 
     p.add_argument("--trajectory", choices=NAMED, help="square S or radial R (default S)")
     p.add_argument(
@@ -123,14 +122,14 @@ def add_task(p: argparse.ArgumentParser) -> None:
     add_payload(p, "a spring (TS, LS) is tuned with it, so a new payload retunes the spring")
     p.add_argument(
         "--dt",
-        type=number("--dt", 1e-6, MAX_DT, unit="s"),
+        type=number("--dt", MIN_DT, MAX_DT, unit="s"),
         help=f"time step [s] (default: the design file's, else {DEFAULT_DT:g}; at least 20 steps per move)",
     )
     p.add_argument(
         "--max-samples",
         type=count("--max-samples", 10**9),
-        default=DEFAULT_MAX_SAMPLES,
-        help=f"refuse a task of more samples (default {DEFAULT_MAX_SAMPLES}; about 1.5 kB each)",
+        default=MAX_SAMPLES,
+        help=f"refuse a task of more samples (default {MAX_SAMPLES}; about 1.5 kB each)",
     )
     p.add_argument(
         "--centre",
@@ -149,11 +148,17 @@ def add_task(p: argparse.ArgumentParser) -> None:
 def add_device(p: argparse.ArgumentParser, what: str = "balancing device") -> None:
     """``--balancing`` (a device of the registry) and ``--tn`` (its natural period)."""
     from ..balancing.registry import LABELS
+    from ..balancing.spec import MAX_PERIOD, MIN_PERIOD
 
-    p.add_argument("--balancing", choices=LABELS, help=f"{what} (default: the design file's spring, else LS)")
+    p.add_argument(
+        "--balancing",
+        type=str.upper,
+        choices=LABELS,
+        help=f"{what} (default: the design file's spring, else LS)",
+    )
     p.add_argument(
         "--tn",
-        type=number("--tn", 1e-3, MAX_PERIOD, unit="s"),
+        type=number("--tn", MIN_PERIOD, MAX_PERIOD, unit="s"),
         help="natural period T_n a TS or LS is tuned to [s] (default: T_vert, the tasks' weighted mean)",
     )
 
@@ -191,8 +196,8 @@ def design_of(args: argparse.Namespace, task: bool = True) -> DesignFile:
     given = _given(args, TASK_OPTIONS)
     if design.tasks and given:
         raise _error(
-            f"{' '.join(given)} describe a task, and the design file {args.design} has its own [[task]] "
-            "tables: give one or the other"
+            f"{' '.join(given)} {'describes' if len(given) == 1 else 'describe'} a task, and the design file "
+            f"{args.design} has its own [[task]] tables: give one or the other"
         )
     dt = args.dt if args.dt is not None else design.dt
     if design.tasks:
@@ -206,7 +211,6 @@ def design_of(args: argparse.Namespace, task: bool = True) -> DesignFile:
             args.t_vert if args.t_vert is not None else 1.0,
             args.t_stop or 0.0,
             waypoints=load_waypoints(args.waypoints),
-            name=args.waypoints.name,
         )
     else:
         spec = TaskSpec(
@@ -215,7 +219,6 @@ def design_of(args: argparse.Namespace, task: bool = True) -> DesignFile:
             args.t_stop or 0.0,
             centre=None if args.centre is None else tuple(args.centre),
             size=args.size,
-            name=args.trajectory or "S",
         )
     return design.with_tasks([spec], dt)
 

@@ -54,12 +54,10 @@ def device_dict(device: Any, tuned_to: float | None, payload: float) -> dict[str
 def device_line(device: Any, tuned_to: float | None, payload: float, retuned: bool = False) -> str:
     """The device in words with its parameters and units."""
     from ..balancing.registry import entry
+    from ..units import unit
 
     e = entry(device.label)
-    units = dict(e.parameters) | {k: "m" for k in ("xS2", "zS2", "xS4", "zS4")}
-    values = ", ".join(
-        f"{k} = {v:.6g} {units.get(k, '')}".rstrip() for k, v in device.to_dict().items() if k != "kind"
-    )
+    values = ", ".join(f"{k} = {v:.6g} {unit(k)}" for k, v in device.to_dict().items() if k != "kind")
     text = f"{device.label} ({e.title}" + (f": {values})" if values else ")")
     if tuned_to is not None:
         text += f", tuned to T_n = {tuned_to:g} s with the payload m_p = {payload:g} kg"

@@ -110,7 +110,8 @@ class Attachment:
         if not 0.0 <= self.xS4 <= params.l3:
             raise ParameterError(
                 f"attachment xS4 = {self.xS4:.6g} m does not fit the robot: S4 must lie on L4, "
-                f"in [0, l3] = [0, {params.l3:.6g}] m (re-anchor it, e.g. Attachment.scaled)"
+                f"in [0, l3] = [0, {params.l3:.6g}] m "
+                "(move it: xS4 in the [spring] table, or Attachment.scaled)"
             )
         if params.l0 - params.l2 + self.zS2 < 0.0:
             raise ParameterError(

@@ -13,7 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from ..checks import shown
+from ..checks import lookup
 from ..errors import ParameterError
 from ..robot.params import RobotParams
 from .base import Balancing
@@ -100,10 +100,7 @@ SPRINGS = tuple(label for label, e in DEVICES.items() if e.tuned)
 
 def entry(label: str) -> DeviceEntry:
     """The registry entry of ``label``; a :class:`ParameterError` listing the valid labels."""
-    try:
-        return DEVICES[label]
-    except (KeyError, TypeError):
-        raise ParameterError(f"balancing must be one of {list(DEVICES)}, got {shown(label)}") from None
+    return lookup(DEVICES, label, "balancing")
 
 
 def make_device(label: str, params: RobotParams, T_n: float | None = None, **options: Any) -> Balancing:

@@ -40,8 +40,8 @@ from .registry import DEVICES, entry
 
 #: The coordinates of an attachment, as a ``[spring]`` table writes them [m].
 ATTACHMENT_KEYS = tuple(f.name for f in dataclasses.fields(Attachment))
-#: The largest natural period a ``[spring]`` table may ask for [s].
-MAX_PERIOD = 100.0
+#: The range of the natural period a spring may be tuned to [s] (a ``[spring]`` table, ``--tn``).
+MIN_PERIOD, MAX_PERIOD = 1e-3, 100.0
 
 
 @dataclass(frozen=True)
@@ -54,7 +54,8 @@ class SpringSpec:
         values: the device's own parameters by name (``(("k_ts", 41.7), ("theta3n", -0.71))``), SI.
         T_n: the natural period the device is tuned to [s] on the robot it is used on, instead of
             ``values``; ``None`` with no values: tuned to the command's period (``T_n = T_vert``).
-        attachment: where an LS is attached (Fig. 4).
+        attachment: where an LS is attached (Fig. 4), whatever the kind: a file with a TS still
+            says where an LS would go (``--balancing LS``).
 
     Raises:
         ParameterError: an unknown kind, parameters of another device, some but not all of a
@@ -70,7 +71,7 @@ class SpringSpec:
         if not isinstance(self.attachment, Attachment):
             raise ParameterError(f"attachment must be an Attachment, got {shown(self.attachment)}")
         if self.T_n is not None:
-            real(self.T_n, "T_n", 0.0, MAX_PERIOD, low_open=True, unit="s")
+            real(self.T_n, "T_n", MIN_PERIOD, MAX_PERIOD, unit="s")
         if self.kind is None:
             if self.values or self.T_n is not None:
                 raise ParameterError(
@@ -95,8 +96,6 @@ class SpringSpec:
             raise ParameterError(f"[spring] kind {self.kind!r} needs all of {names}; missing {missing}")
         if not e.tuned and self.T_n is not None:
             raise ParameterError(f"[spring] kind {self.kind!r} ({e.title}) is not tuned: remove T_n")
-        if self.attachment != PAPER_ATTACHMENT and not e.attached:
-            raise ParameterError(f"[spring] kind {self.kind!r} ({e.title}) has no attachment points")
         if given:
             self.device(RobotParams())  # the device's own checks, once, here
 
@@ -105,34 +104,39 @@ class SpringSpec:
         """Whether the device is given by its own parameters (not tuned on the robot it is used on)."""
         return bool(self.values)
 
-    def device(self, params: RobotParams, T_n: float | None = None, kind: str | None = None) -> Balancing:
-        """The device on the robot ``params``.
+    def device(self, params: RobotParams, T_n: float | None = None) -> Balancing:
+        """The device of the table on the robot ``params``.
 
         Args:
             params: the robot (a tuned device is tuned on it, with its payload and rotors).
             T_n: the period [s] of a tuned device whose table has none (a command's default,
                 ``T_n = T_vert``); the table's own ``T_n`` wins.
-            kind: a device to use instead of the table's (``--balancing``): it keeps the
-                attachment, and is tuned (to ``T_n``) unless it is the table's own kind.
 
         Raises:
-            ParameterError: no kind anywhere, a tuned device without a period, or a tuning that
-                does not exist.
+            ParameterError: no kind, a tuned device without a period, or a tuning that does not exist.
         """
-        label = kind if kind is not None else self.kind
-        if label is None:
+        if self.kind is None:
             raise ParameterError(f"no balancing device: give one (kind = one of {list(DEVICES)})")
-        e = entry(label)
+        e = entry(self.kind)
         options = {"attachment": self.attachment} if e.attached else {}
-        if label == self.kind and self.values:
+        if self.values:
             return e.cls(**dict(self.values), **options)  # type: ignore[call-arg]
-        period = self.T_n if label == self.kind and self.T_n is not None else T_n
+        period = self.T_n if self.T_n is not None else T_n
         return e.make(params, period if e.tuned else None, **options)
 
     def replaced(self, kind: str) -> SpringSpec:
-        """The table with another device (``--balancing``): the attachment kept, tuned again."""
+        """The table with another device (``--balancing``), tuned afresh; the attachment kept."""
         choice(kind, "balancing", DEVICES)
-        return SpringSpec(kind, (), None, self.attachment if entry(kind).attached else PAPER_ATTACHMENT)
+        return SpringSpec(kind, (), None, self.attachment)
+
+    def with_device(self, device: Balancing) -> SpringSpec:
+        """The table of ``device`` (:meth:`of`), keeping this table's attachment if ``device`` has none.
+
+        A designed TS written over a file's ``[spring]`` keeps where the file puts an LS, for
+        ``--balancing LS`` later.
+        """
+        spec = SpringSpec.of(device)
+        return spec if entry(device.label).attached else dataclasses.replace(spec, attachment=self.attachment)
 
     @classmethod
     def of(cls, device: Balancing) -> SpringSpec:

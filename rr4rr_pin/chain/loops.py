@@ -41,7 +41,7 @@ import numpy as np
 
 from ..checks import shown, table, vector
 from ..errors import ParameterError
-from ..files import read_table
+from ..tables import read_table
 
 if TYPE_CHECKING:
     import pinocchio as pin

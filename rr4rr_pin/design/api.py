@@ -19,10 +19,11 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
+from ..balancing.linear import PAPER_ATTACHMENT, Attachment
 from ..checks import table
 from ..errors import ParameterError
-from ..files import read_table
 from ..robot.model import Robot
+from ..tables import read_table
 from .linear import optimize_ls
 from .materials import Material
 from .mix import TaskMix, TaskSpec
@@ -41,7 +42,7 @@ SPRINGS = tuple(label.lower() for label in DESIGNERS)
 def load_bounds(path: str | Path) -> tuple[TSBounds, LSBounds]:
     """The ``[ts]`` and ``[ls]`` bounds of a file (the defaults for a table left out).
 
-    Read by the package's one reader (:func:`rr4rr_pin.files.read_table`: size limit, YAML
+    Read by the package's one reader (:func:`rr4rr_pin.tables.read_table`: size limit, YAML
     errors, depth); both tables are checked, whichever spring is designed.
 
     Raises:
@@ -64,6 +65,7 @@ def design_spring(
     bounds: TSBounds | LSBounds | None = None,
     material: str | Material | None = "music_wire",
     progress: bool = False,
+    attachment: Attachment = PAPER_ATTACHMENT,
 ) -> SpringDesign:
     """The optimal spring of kind ``spring`` for a task mix.
 
@@ -76,6 +78,7 @@ def design_spring(
         material: for an LS design, the wire of the extension spring sized for it
             (in ``extra["coil"]``); ``None`` skips the sizing.
         progress: show a progress bar on the LS search.
+        attachment: where the "tuned" reference LS is attached (a design file's ``[spring]``).
 
     Raises:
         ParameterError: an unknown spring kind, or bounds of the other kind.
@@ -90,7 +93,7 @@ def design_spring(
         return optimize_ts(tasks, goal, robot=robot, bounds=bounds)
     if bounds is not None and not isinstance(bounds, LSBounds):
         raise ParameterError(f"an LS design takes LSBounds, got {type(bounds).__name__}")
-    design = optimize_ls(tasks, goal, robot=robot, bounds=bounds, progress=progress)
+    design = optimize_ls(tasks, goal, robot=robot, bounds=bounds, progress=progress, attachment=attachment)
     if material is None:
         return design
     sizing = order_spring(design, tasks, robot, material)

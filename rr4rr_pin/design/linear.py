@@ -43,7 +43,7 @@ import numpy as np
 from scipy.optimize import minimize
 from scipy.stats import qmc
 
-from ..balancing.linear import PAPER_ATTACHMENT, LinearSpring
+from ..balancing.linear import PAPER_ATTACHMENT, Attachment, LinearSpring
 from ..errors import ParameterError
 from ..robot.model import Robot
 from ..robot.params import RobotParams
@@ -191,6 +191,7 @@ def optimize_ls(
     starts: int = STARTS,
     refined: int = REFINED,
     progress: bool = False,
+    attachment: Attachment = PAPER_ATTACHMENT,
 ) -> SpringDesign:
     """The coil spring and attachment minimizing ``goal`` over a task mix (module docstring).
 
@@ -202,6 +203,8 @@ def optimize_ls(
         starts: Sobol starts of the outer search.
         refined: starts refined jointly on the true objective.
         progress: show a progress bar (tqdm).
+        attachment: where the "tuned" reference LS is attached (a design file's ``[spring]``
+            points; the optimum has its own, within ``bounds``).
 
     Raises:
         ParameterError: no start satisfies the packaging constraints.
@@ -299,9 +302,8 @@ def optimize_ls(
     value, x = results[0]
     others = [v for v, _ in results[1:]] + [v for v, _, _ in outer[refined:]]
     grid_best = min(others) if others else value
-    return _design(
-        evaluator, dynamics, x, outer[0][0], grid_best, bounds, params, count, start_time, robot.params
-    )
+    found = (x, outer[0][0], grid_best)
+    return _design(evaluator, dynamics, *found, bounds, params, count, start_time, robot.params, attachment)
 
 
 def _paper() -> np.ndarray:
@@ -382,13 +384,14 @@ def _design(
     count: int,
     start_time: float,
     robot_params: RobotParams,
+    reference: Attachment,
 ) -> SpringDesign:
     a, k_ls, l_und = x[:4], float(x[4]), float(x[5])
     device = LinearSpring(k_ls, l_und, attachment_of(a))
     device.check_fits(params)
     moments = [device.torque(d.params, d.base.theta3)[:, None] for d in dynamics]
     value = float(evaluator(moments)[0])
-    tuned = tuned_spring("LS", robot_params, dynamics)
+    tuned = tuned_spring("LS", robot_params, dynamics, attachment=reference)
     slack = all_constraints(a, k_ls, l_und, bounds, params)
     active = tuple(n for n, v in slack.items() if v <= ACTIVE_TOL * _scale(n, bounds))
     d_min, d_max = length_range(a, params.theta3_range)

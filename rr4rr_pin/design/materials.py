@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..checks import lookup
 from ..errors import ParameterError
 
 #: Preferred wire diameters [m] (Shigley Table A-17, preferred sizes in mm, 0.2 mm to 12 mm).
@@ -166,7 +167,4 @@ def material(key: str | Material) -> Material:
     """The material ``key`` of :data:`MATERIALS`; a :class:`ParameterError` listing the valid keys."""
     if isinstance(key, Material):
         return key
-    try:
-        return MATERIALS[key]
-    except (KeyError, TypeError):
-        raise ParameterError(f"material must be one of {list(MATERIALS)}, got {key!r}") from None
+    return lookup(MATERIALS, key, "material")

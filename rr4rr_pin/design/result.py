@@ -63,16 +63,24 @@ class SpringDesign:
         return 100.0 * self.vs_eb
 
     def to_dict(self) -> dict[str, Any]:
-        """A JSON-ready summary: ``objective`` (its value), ``parameters`` by name (SI, rad), the rest.
+        """A JSON-ready summary: ``balancing`` (the spring, as every command prints a device), the rest.
+
+        ``balancing`` holds its label, title and ``parameters`` by name (SI, rad), as
+        ``simulate`` and ``energy`` print a device; ``objective`` is its value.
 
         Keys with numbers have their units in :meth:`units` (the objective's, the coil's) and
         :mod:`rr4rr_pin.units`; ``vs_EB`` is a fraction of EB.
         """
+        from ..balancing.registry import entry
+
         return {
-            "spring": self.device.label,
+            "balancing": {
+                "label": self.device.label,
+                "title": entry(self.device.label).title,
+                "parameters": dict(self.parameters),
+            },
             "objective": self.value,
             "objective_name": self.objective,
-            "parameters": dict(self.parameters),
             "references": dict(self.references),
             "metrics": dict(self.metrics),
             "vs_EB": self.vs_eb,

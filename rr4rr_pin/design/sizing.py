@@ -156,7 +156,11 @@ class CoilSpring:
     @property
     def reasons(self) -> list[str]:
         """The failing checks with their ratios."""
-        return [f"{n}: {r:.3g} x the allowed" for n, r in self.ratios.items() if r > 1.0]
+        return [
+            f"{n}: {r:.4g} x the allowed (over by {100 * (r - 1):.2g} %)"
+            for n, r in self.ratios.items()
+            if r > 1.0
+        ]
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready dict, SI units."""

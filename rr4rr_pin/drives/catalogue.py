@@ -137,25 +137,35 @@ def combine(*catalogues: Catalogue, name: str | None = None) -> Catalogue:
         catalogues: the catalogues, at least one.
         name: the name of the result (default: the names joined by ``" + "``).
 
+    A motor met twice with the same data (the same catalogue given twice) is taken once.
+
     Raises:
-        ParameterError: no catalogue, or a motor name in two of them (named, with both catalogues).
+        ParameterError: no catalogue, or one name for two different motors (named, with both
+            catalogues).
     """
     if not catalogues:
         raise ParameterError("combine needs at least one catalogue")
-    owner: dict[str, str] = {}
+    owner: dict[str, tuple[str, Motor]] = {}
+    motors: list[Motor] = []
+    names: list[str] = []
     for cat in catalogues:
         if not isinstance(cat, Catalogue):
             raise ParameterError(f"combine takes Catalogue objects, got {shown(cat)}")
+        if cat.name not in names:
+            names.append(cat.name)
         for motor in cat.motors:
             if motor.name in owner:
+                if owner[motor.name][1] == motor:
+                    continue
                 raise ParameterError(
-                    f"motor {motor.name!r} is in catalogue {owner[motor.name]!r} and in catalogue "
+                    f"motor {motor.name!r} is in catalogue {owner[motor.name][0]!r} and in catalogue "
                     f"{cat.name!r}: rename it, or use only one catalogue"
                 )
-            owner[motor.name] = cat.name
+            owner[motor.name] = (cat.name, motor)
+            motors.append(motor)
     return Catalogue(
-        name if name is not None else " + ".join(c.name for c in catalogues),
-        tuple(m for c in catalogues for m in c.motors),
+        name if name is not None else " + ".join(names),
+        tuple(motors),
         any(c.illustrative for c in catalogues),
     )
 
@@ -224,3 +234,19 @@ def select_motor(
             return motor, sizing
         tried.append(f"{motor.name}: {', '.join(sizing.failed)}")
     raise ParameterError(f"no motor of catalogue {catalogue.name!r} passes: " + "; ".join(tried))
+
+
+def candidates(*own: Catalogue | None, example: bool = True) -> Catalogue:
+    """The motors a selection tries: the example catalogue's (unless ``example=False``) and one's own.
+
+    Args:
+        own: the user's catalogues (``None`` for one not given), added to the example's.
+        example: whether the example motors are candidates too.
+
+    Raises:
+        ParameterError: no catalogue at all, or one name for two different motors.
+    """
+    parts = ([example_catalogue()] if example else []) + [c for c in own if c is not None]
+    if not parts:
+        raise ParameterError("no motor catalogue: give one (--catalogue FILE), or keep the example's")
+    return parts[0] if len(parts) == 1 else combine(*parts)

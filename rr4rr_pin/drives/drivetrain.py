@@ -27,6 +27,8 @@ from .driver import Driver
 from .files import read_file
 
 EXAMPLE_DRIVETRAIN = "example_drivetrain.toml"
+#: The joints of the drivetrain, in order (a drive each).
+JOINTS = ("J1", "J2", "J3", "J4")
 #: The keys of a drivetrain's table (a drivetrain file).
 KEYS = ("driver", "axis")
 

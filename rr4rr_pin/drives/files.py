@@ -23,7 +23,7 @@ Motor fields), ``gear_ratio``, ``gear_efficiency``, ``input_inertia``,
 Every class of the drives reads its table with ``from_dict`` and writes it
 with ``to_dict`` (plain floats, strings and nested tables, ``None`` left out),
 so that writing then reading gives an equal object, bit for bit. The file
-itself is read by the package's one reader, :func:`rr4rr_pin.files.read_table`.
+itself is read by the package's one reader, :func:`rr4rr_pin.tables.read_table`.
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ from typing import Any, TypeVar
 
 from ..checks import table
 from ..errors import ParameterError
-from ..files import read_table
+from ..tables import read_table
 
 T = TypeVar("T")
 

@@ -69,7 +69,7 @@ class DriveMixRun:
     def to_dict(self) -> dict[str, Any]:
         """``tasks`` (each with its :func:`.summary.cycle_summary`), the mean ``supply``, ``passes``."""
         tasks = [
-            {"name": r.spec.label, "trajectory": r.spec.trajectory, "weight": r.share}
+            {"name": r.spec.label, "trajectory": r.spec.trajectory, "weight": r.spec.weight, "share": r.share}
             | {"T_vert": r.spec.T_vert, "T_stop": r.spec.T_stop}
             | cycle_summary(r.cycle, r.sizing, self.drivetrain)
             for r in self.runs

@@ -79,6 +79,26 @@ class MotorChoice:
         yield self.motor
         yield self.sizing[0] if len(self.sizing) == 1 else self.sizing
 
+    def to_dict(self) -> dict[str, Any]:
+        """The choice as plain data: ``motor`` (its fields), ``supply`` [J per cycle], ``tried``.
+
+        ``tried`` lists every candidate: ``motor`` (its name), ``passes``, ``failed`` (the checks
+        it fails on each task) and ``supply`` [J per cycle, ``None`` where it fails).
+        """
+        return {
+            "motor": self.motor.to_dict(),
+            "supply": self.energy,
+            "tried": [
+                {
+                    "motor": t.name,
+                    "passes": t.passes,
+                    "failed": [list(f) for f in t.failed],
+                    "supply": t.energy,
+                }
+                for t in self.tried
+            ],
+        }
+
 
 def _axis_run(
     params: RobotParams, trajectory: Trajectory, device: DeviceFactory, drivetrain: Drivetrain, axis: int

@@ -22,6 +22,9 @@ from .energy import DriveCycle
 from .sizing import AxisSizing
 from .year import LineYear
 
+#: Joules in a kilowatt-hour [J/kWh].
+JOULES_PER_KWH = 3.6e6
+
 #: The unit of every key that holds a number (:func:`summary_units`).
 UNITS = {
     "cycle": "s",
@@ -40,7 +43,7 @@ UNITS = {
     "speed_max": "rad/s",
     "outside": "- (operating points outside the envelope)",
     "margins": "- (fraction of the rating)",
-    "energy": "kWh",
+    "energy": "J (per year; 1 kWh = 3.6e6 J)",
     "co2": "kg CO2",
     "robots": "-",
     "cycles_per_year": "- (cycles of one robot per year)",
@@ -121,11 +124,11 @@ def year_summary(year: LineYear) -> dict[str, Any]:
     """A line's year as plain data (units: :func:`summary_units`).
 
     Returns:
-        ``energy`` [kWh per year], ``co2`` [kg CO2 per year], ``robots`` [-],
+        ``energy`` [J per year, SI], ``co2`` [kg CO2 per year], ``robots`` [-],
         ``cycles_per_year`` [-, of one robot] and ``grid_intensity`` [kg CO2/kWh].
     """
     return {
-        "energy": year.energy_kwh,
+        "energy": year.energy_kwh * JOULES_PER_KWH,
         "co2": year.co2_kg,
         "robots": year.robots,
         "cycles_per_year": float(year.cycles_per_year),

@@ -21,6 +21,12 @@ from ..checks import integer, real
 J_PER_KWH = 3.6e6
 
 
+#: Bounds of a line's year: a cycle a microsecond for a year, a grid far dirtier than coal, robots.
+MAX_CYCLES = 1e12
+MAX_INTENSITY = 100.0
+MAX_ROBOTS = 10**6
+
+
 @dataclass(frozen=True)
 class LineYear:
     """The energy and CO2 of a line of robots over a year.
@@ -41,10 +47,10 @@ class LineYear:
     robots: int = 1
 
     def __post_init__(self) -> None:
-        real(self.cycles_per_year, "cycles_per_year", 0.0, unit="cycles/year")
+        real(self.cycles_per_year, "cycles_per_year", 0.0, MAX_CYCLES, unit="cycles/year")
         real(self.energy_per_cycle, "energy_per_cycle", 0.0, unit="J")
-        real(self.grid_intensity, "grid_intensity", 0.0, unit="kg CO2/kWh")
-        integer(self.robots, "robots", 1)
+        real(self.grid_intensity, "grid_intensity", 0.0, MAX_INTENSITY, unit="kg CO2/kWh")
+        integer(self.robots, "robots", 1, MAX_ROBOTS)
 
     @property
     def energy_kwh(self) -> float:

@@ -270,19 +270,30 @@ def sweep(
     return _assemble(results, axes, ok, why, p, dt, method, __version__)
 
 
-def check_scenarios(trajectories: Sequence[str], stop_ratios: Sequence[float]) -> None:
+def check_scenarios(
+    trajectories: Sequence[str], stop_ratios: Sequence[float], names: Mapping[str, str] | None = None
+) -> None:
     """Refuse unknown or repeated trajectories and stop ratios that are not finite, >= 0 and distinct.
 
+    Args:
+        trajectories: kinds of the task registry's :data:`~rr4rr_pin.tasks.registry.NAMED`.
+        stop_ratios: stops as fractions of ``T_vert`` [-].
+        names: what to call the two arguments in a message (the command line's options).
+
     Raises:
-        ParameterError: naming the value.
+        ParameterError: naming the argument and the value.
     """
-    check_named(trajectories)
+    n = {k: dict(names or {}).get(k, k) for k in ("trajectories", "stop_ratios")}
+    try:
+        check_named(trajectories)
+    except ParameterError as err:
+        raise ParameterError(f"{n['trajectories']}: {err}") from None
     if isinstance(stop_ratios, str) or not len(stop_ratios):
-        raise ParameterError("stop_ratios must hold at least one ratio")
+        raise ParameterError(f"{n['stop_ratios']} must hold at least one ratio")
     for sr in stop_ratios:
-        real(sr, "a stop ratio", 0.0, MAX_STOP_RATIO)
+        real(sr, f"{n['stop_ratios']}: a stop ratio", 0.0, MAX_STOP_RATIO)
     if len(set(stop_ratios)) != len(stop_ratios):
-        raise ParameterError(f"stop ratios must be distinct, got {list(stop_ratios)}")
+        raise ParameterError(f"{n['stop_ratios']}: stop ratios must be distinct, got {list(stop_ratios)}")
 
 
 def check_map_step(
@@ -492,8 +503,12 @@ def resonance_rows(ds: xr.Dataset, T_vert: float) -> list[tuple[str, float, str,
 
 
 def resonance_dict(ds: xr.Dataset, T_vert: float) -> dict[str, Any]:
-    """:func:`resonance_rows` nested by trajectory, stop ratio (as text), spring and index, for JSON."""
+    """:func:`resonance_rows` as fractions of WB [-], nested by trajectory, stop ratio (text), spring, index.
+
+    The JSON form: a fraction as a fraction (-0.374, not -37.4 percentage points).
+    """
     nested: dict[str, Any] = {}
     for tr, sr, sp, ix, value in resonance_rows(ds, T_vert):
-        nested.setdefault(tr, {}).setdefault(f"{sr:g}", {}).setdefault(sp, {})[ix] = value
+        fraction = None if value is None else value / 100.0
+        nested.setdefault(tr, {}).setdefault(f"{sr:g}", {}).setdefault(sp, {})[ix] = fraction
     return nested

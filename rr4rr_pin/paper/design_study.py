@@ -17,6 +17,7 @@ from ..balancing.registry import DEVICES, entry
 from ..design_file import DesignFile
 from ..errors import ParameterError
 from ..robot.model import Robot
+from ..tasks.metrics import METRICS
 from ..tasks.runs import MixRun, simulate_mix
 from .design_plots import design_figure
 from .results import Entry, StudyResult
@@ -58,8 +59,8 @@ class DesignStudy:
         for column, run in runs.items():
             title = _title(column, run)
             for i, task in enumerate(run.runs):
-                for index, value in (("ICE", task.summary.ice), ("tau3_max", task.summary.tau3_max)):
-                    unit = "N^2 m^2 s" if index == "ICE" else "N m"
+                for index, value in task.summary.indexes.items():
+                    unit = METRICS[index].unit
                     out.entries.append(
                         Entry(
                             f"design.task{i}.{column}.{index}",
@@ -69,7 +70,7 @@ class DesignStudy:
                         )
                     )
             for index, value in run.indexes.items():
-                unit = "N^2 m^2 s" if index == "ICE" else "N m"
+                unit = METRICS[index].unit
                 out.entries.append(
                     Entry(
                         f"design.mean.{column}.{index}",

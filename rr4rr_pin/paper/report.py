@@ -34,7 +34,7 @@ from threadpoolctl import threadpool_limits
 from tqdm.auto import tqdm
 
 from .. import __version__
-from ..errors import ParameterError
+from ..checks import integer
 from ..files import OutputFolder
 from ..maps.sweep import save
 from ..robot.model import Robot
@@ -237,8 +237,8 @@ def run_rendered(
     they run here one after another: the same computation, the same bytes
     (``tests/test_report.py``). Results come back in the order of ``studies``.
     """
-    if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1):
-        raise ParameterError(f"jobs must be an integer >= 1 or None, got {jobs!r}")
+    if jobs is not None:
+        integer(jobs, "jobs", 1)
     robot = robot if robot is not None else Robot()
     jobs = min(jobs or worker_count(), len(studies))
     hide = None if progress is None else not progress

@@ -37,7 +37,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from ..checks import real
+from ..checks import lookup, real
 from ..errors import ParameterError
 from .params import LIMITS, RobotParams
 
@@ -174,7 +174,4 @@ BAR_MATERIALS: dict[str, BarMaterial] = {
 
 def bar_material(name: str) -> BarMaterial:
     """The material ``name`` of :data:`BAR_MATERIALS`; a :class:`ParameterError` listing them."""
-    try:
-        return BAR_MATERIALS[name]
-    except (KeyError, TypeError):
-        raise ParameterError(f"bar material must be one of {list(BAR_MATERIALS)}, got {name!r}") from None
+    return lookup(BAR_MATERIALS, name, "bar material")

@@ -99,10 +99,11 @@ class RobotSpec:
             return None
         values = table(dict(self.bars), "[robot.bars]", BAR_KEYS)
         material = values.pop("material", None)
-        if (material is None) == ("density" not in values):
+        if material is not None and "density" in values:
+            raise ParameterError("[robot.bars] gives a density and a material: give one")
+        if material is None and "density" not in values:
             raise ParameterError(
-                f"[robot.bars] needs a density [kg/m^3] or a material (one of {list(BAR_MATERIALS)}), "
-                "not both"
+                f"[robot.bars] needs a density [kg/m^3] or a material (one of {list(BAR_MATERIALS)})"
             )
         if material is not None:
             values["density"] = bar_material(material).density
@@ -157,8 +158,8 @@ class RobotSpec:
         values = table(data, where, ("base", "stretch", "bars", *FIELDS))
         try:
             base = values.pop("base", "paper")
-            stretch = table(values.pop("stretch", {}), f"{where}.stretch", tuple(_STRETCH_SETS))
-            bars = table(values.pop("bars", {}), f"{where}.bars", BAR_KEYS)
+            stretch = table(values.pop("stretch", {}), "[robot.stretch]", tuple(_STRETCH_SETS))
+            bars = table(values.pop("bars", {}), "[robot.bars]", BAR_KEYS)
             fields = tuple((n, tuple(v) if isinstance(v, list) else v) for n, v in values.items())
             return cls(base, fields, tuple(stretch.items()), tuple(bars.items()))
         except ParameterError as err:

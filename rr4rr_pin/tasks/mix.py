@@ -36,14 +36,18 @@ from typing import Any
 import numpy as np
 
 from ..checks import real, shown, table
-from ..errors import ParameterError
-from ..files import read_table
+from ..errors import ParameterError, UnreachableError
 from ..robot.model import Robot
+from ..robot.params import RobotParams
+from ..tables import read_table
 from .dynamics import TaskDynamics, task_dynamics
 from .spec import TaskSpec
+from .trajectories import MAX_SAMPLES, check_reachable, check_step
 
 #: Keys of a mix file: its tasks and the sampling step [s].
 MIX_KEYS = ("task", "dt")
+#: The range of the sampling step [s] (each move must also get MIN_STEPS_PER_MOVE steps).
+MIN_DT, MAX_DT = 1e-6, 1.0
 
 
 def resonant_period(tasks: Sequence[TaskSpec]) -> float:
@@ -79,7 +83,13 @@ class TaskMix:
         for i, t in enumerate(self.tasks):
             if not isinstance(t, TaskSpec):
                 raise ParameterError(f"task {i} must be a TaskSpec, got {type(t).__name__}")
-        real(self.dt, "dt", 0.0, 1.0, low_open=True, unit="s")
+        real(self.dt, "dt", MIN_DT, MAX_DT, unit="s")
+        names = [t.name for t in self.tasks if t.name]
+        twice = sorted({n for n in names if names.count(n) > 1})
+        if twice:
+            raise ParameterError(
+                f"task names must be distinct (a task is chosen by its name), repeated: {twice}"
+            )
 
     @classmethod
     def of(cls, tasks: Iterable[TaskSpec | Mapping[str, Any]], dt: float = 1e-3) -> TaskMix:
@@ -93,6 +103,27 @@ class TaskMix:
     def weights(self) -> np.ndarray:
         """The weights of the tasks as given [-], (T,)."""
         return np.array([t.weight for t in self.tasks])
+
+    def check(
+        self, params: RobotParams, max_samples: int = MAX_SAMPLES, names: Mapping[str, str] | None = None
+    ) -> None:
+        """Every task's step, size and reach on the robot ``params``, before anything is computed.
+
+        Args:
+            params: the robot.
+            max_samples: the most samples of one task.
+            names: how to call ``dt``, ``max_samples``, ``T_vert`` in messages (the options).
+
+        Raises:
+            ParameterError, UnreachableError: the message names the task (its number and label).
+        """
+        for i, spec in enumerate(self.tasks):
+            moves = spec.moves(params)
+            try:
+                check_step(moves, self.dt, max_samples, names)
+                check_reachable(params, moves)
+            except (ParameterError, UnreachableError) as err:
+                raise type(err)(f"task {i} ({spec.label}): {err}") from None
 
     def task(self, which: int | str) -> TaskSpec:
         """A task by its number (from 0; a string of digits too) or its name (:attr:`TaskSpec.label`).

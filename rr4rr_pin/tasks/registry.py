@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from ..checks import shown
+from ..checks import lookup, shown
 from ..errors import ParameterError
 from ..robot.params import RobotParams
 from .trajectories import RADIAL_DIRECTIONS, Move, radial_task, square_task, waypoint_task
@@ -103,10 +103,7 @@ NAMED = tuple(name for name, kind in TASKS.items() if kind.named)
 
 def task_kind(name: str) -> TaskKind:
     """The registry entry of ``name``; a :class:`ParameterError` listing the valid names."""
-    try:
-        return TASKS[name]
-    except (KeyError, TypeError):
-        raise ParameterError(f"trajectory must be one of {list(TASKS)}, got {shown(name)}") from None
+    return lookup(TASKS, name, "trajectory")
 
 
 def check_named(names: Sequence[str], what: str = "trajectories") -> tuple[str, ...]:

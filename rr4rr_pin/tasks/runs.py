@@ -15,16 +15,18 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from ..balancing.base import Balancing
+from ..files import write_atomic
 from ..robot.model import Robot
 from .mix import TaskMix
 from .simulate import Method, TaskResult
 from .spec import TaskSpec
 from .stream import TaskSummary, simulate_stream
 from .trajectories import MAX_SAMPLES
-from .writers import summary_dict
+from .writers import TaskCsvWriter, summary_dict
 
 #: The indexes of a run, as :class:`~rr4rr_pin.tasks.stream.TaskSummary` holds them.
 INDEXES = ("ICE", "tau3_max")
@@ -52,7 +54,12 @@ class TaskRun:
     def to_dict(self) -> dict[str, Any]:
         """The task and its indexes, JSON-ready in SI units (their ``units``: :mod:`rr4rr_pin.units`)."""
         s = self.spec
-        out: dict[str, Any] = {"name": s.label, "trajectory": s.trajectory, "weight": self.share}
+        out: dict[str, Any] = {
+            "name": s.label,
+            "trajectory": s.trajectory,
+            "weight": s.weight,
+            "share": self.share,
+        }
         out |= {"T_vert": s.T_vert, "T_stop": s.T_stop, "rise": s.rise}
         out["payload"] = self.payload[0] if len(set(self.payload)) == 1 else list(self.payload)
         if self.geometry is not None:
@@ -80,8 +87,7 @@ class MixRun:
 
     def mean(self, index: str) -> float:
         """The weighted mean of ``"ICE"`` [N^2 m^2 s] or ``"tau3_max"`` [N m] over the tasks."""
-        attr = {"ICE": "ice", "tau3_max": "tau3_max"}[index]
-        return float(sum(r.share * getattr(r.summary, attr) for r in self.runs))
+        return float(sum(r.share * r.summary.indexes[index] for r in self.runs))
 
     @property
     def indexes(self) -> dict[str, float]:
@@ -129,3 +135,35 @@ def simulate_mix(
         payload = tuple(robot.params.m_p if m.payload is None else m.payload for m in moves)
         runs.append(TaskRun(spec, float(share), summary, payload, spec.geometry(robot.params)))
     return MixRun(tuple(runs), device, method, mix.dt)
+
+
+def simulate_mix_csv(
+    path: str | Path,
+    robot: Robot,
+    mix: TaskMix,
+    device: Balancing,
+    method: Method = "pinocchio",
+    max_samples: int = MAX_SAMPLES,
+    what: str = "CSV",
+) -> MixRun:
+    """:func:`simulate_mix`, writing every task's time series to the CSV ``path`` as it goes [path].
+
+    One file, a ``task`` column numbering the tasks (:class:`~rr4rr_pin.tasks.writers.TaskCsvWriter`),
+    written chunk by chunk (bounded memory) and atomically: the file appears whole, or not at all.
+    """
+    found: list[MixRun] = []
+
+    def write(tmp: Path) -> None:
+        with open(tmp, "w", encoding="utf-8") as handle:
+            writer = TaskCsvWriter(handle)
+
+            def on_chunk(task: int, start: float, result: TaskResult) -> None:
+                if task != writer.task:
+                    writer.start_task(task)
+                writer.chunk(start, result)
+
+            found.append(simulate_mix(robot, mix, device, method, max_samples, on_chunk))
+            writer.close()
+
+    write_atomic(path, write, what)
+    return found[0]

@@ -34,13 +34,14 @@ from typing import Any
 
 from ..checks import real, shown, table, text, vector
 from ..errors import ParameterError
-from ..files import read_table, read_text
 from ..robot.params import RobotParams
+from ..tables import read_table, read_text
 from .registry import TASKS, task_kind
 from .trajectories import MAX_LENGTH, RISE, Move, Trajectory, sample, task_frame
 
-#: The largest period of a task's move or stop [s].
-MAX_PERIOD = 1000.0
+#: The largest duration of a task's move, T_vert [s], and of a stop after it, T_stop [s].
+MAX_PERIOD = 100.0
+MAX_STOP = 1000.0
 #: The largest payload [kg].
 MAX_PAYLOAD = 1000.0
 #: The largest weight of a task in a mix [-].
@@ -89,7 +90,7 @@ class TaskSpec:
     def __post_init__(self) -> None:
         kind = task_kind(self.trajectory)
         real(self.T_vert, "T_vert", 0.0, MAX_PERIOD, low_open=True, unit="s")
-        real(self.T_stop, "T_stop", 0.0, MAX_PERIOD, unit="s")
+        real(self.T_stop, "T_stop", 0.0, MAX_STOP, unit="s")
         real(self.weight, "weight", 0.0, MAX_WEIGHT, low_open=True)
         real(self.rise, "rise", 0.0, MAX_LENGTH, unit="m")
         if not isinstance(self.name, str) or len(self.name) > 200:
@@ -164,7 +165,7 @@ class TaskSpec:
         """The centre C and size d [m] of S or R on the robot ``params`` (``None`` for waypoints)."""
         if not TASKS[self.trajectory].named:
             return None
-        return task_frame(params, self.centre, self.size)
+        return task_frame(params, self.centre, self.size, self.rise)
 
     def moves(self, params: RobotParams | None = None) -> list[Move]:
         """The moves of the task for the robot ``params`` (default: the paper's), by its kind."""

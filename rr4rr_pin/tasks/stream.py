@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..balancing.base import Balancing
+from ..checks import integer
 from ..errors import ParameterError
 from ..robot.model import Robot
 from .simulate import Method, TaskResult, simulate
@@ -50,6 +51,11 @@ class TaskSummary:
     samples: int
     duration: float
     chunks: int
+
+    @property
+    def indexes(self) -> dict[str, float]:
+        """``{"ICE": ..., "tau3_max": ...}`` by their metrics' names (:data:`rr4rr_pin.tasks.METRICS`)."""
+        return {"ICE": self.ice, "tau3_max": self.tau3_max}
 
 
 def chunks(moves: Sequence[Move], dt: float, chunk_samples: int = CHUNK_SAMPLES) -> Iterator[list[Move]]:
@@ -96,8 +102,7 @@ def simulate_stream(
     """
     if not moves:
         raise ParameterError("a task needs at least one move")
-    if isinstance(chunk_samples, bool) or not isinstance(chunk_samples, int) or chunk_samples < 1:
-        raise ParameterError(f"chunk_samples must be an integer >= 1, got {chunk_samples!r}")
+    integer(chunk_samples, "chunk_samples", 1)
     check_step(moves, dt, max_samples)
     ice, tau3_max, start, samples, count = 0.0, 0.0, 0.0, 0, 0
     tau_peak, power_peak = np.zeros(4), np.zeros(4)

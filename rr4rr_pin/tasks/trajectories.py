@@ -35,7 +35,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..checks import real, shown, vector
+from ..checks import integer, real, vector
 from ..errors import JointLimitError, ParameterError, UnreachableError
 from ..robot.kinematics import check_elbow, ik, jacobian_derivative, solve_jacobian
 from ..robot.params import RobotParams
@@ -60,6 +60,7 @@ def task_frame(
     params: RobotParams | None = None,
     centre: Sequence[float] | None = None,
     size: float | None = None,
+    rise: float = RISE,
 ) -> tuple[tuple[float, float, float], float]:
     """The centre C and half side d of tasks S and R for a robot: ``(C, d)`` [m].
 
@@ -68,20 +69,24 @@ def task_frame(
     By default, the paper's C lies at :data:`CENTRE` for a reach ``l1 + l3``
     of 1 m, its vertices a half rise below the mid-stroke height ``l0 - l5``
     (so the path swings about it). For another robot, ``x_C`` and ``d`` scale
-    with ``l1 + l3`` and ``z_C`` follows the mid-stroke height; the paper's
-    robot gets exactly :data:`CENTRE` and :data:`SQUARE_HALF_SIDE`.
+    with ``l1 + l3`` and ``z_C`` follows the mid-stroke height and the rise,
+    ``z_C = (l0 - l5) - h_t / 2``; the paper's robot with the paper's rise gets
+    exactly :data:`CENTRE` and :data:`SQUARE_HALF_SIDE`.
 
     Args:
         params: the robot (default: the paper's).
         centre: ``(x_C, y_C, z_C)`` [m] to use instead of the scaled one.
         size: the half side ``d`` of S, the radius of R [m], instead of the scaled one.
+        rise: the vertical rise ``h_t`` of the moves [m]: the vertices lie half of it below the
+            mid-stroke height.
     """
     p = params if params is not None else RobotParams()
     paper = RobotParams()
     scale = (p.l1 + p.l3) / (paper.l1 + paper.l3)
     shift = (p.l0 - p.l5) - (paper.l0 - paper.l5)
+    lift = 0.0 if rise == RISE else 0.5 * (RISE - real(rise, "rise", 0.0, MAX_LENGTH, unit="m"))
     x, y, z = CENTRE
-    c = (x * scale, y * scale, z + shift)
+    c = (x * scale, y * scale, z + shift + lift)
     if centre is not None:
         c = vector(tuple(centre), "centre", 3, -MAX_LENGTH, MAX_LENGTH, unit="m")  # type: ignore[assignment]
     d = (
@@ -221,7 +226,7 @@ def square_task(
             :data:`CENTRE` and :data:`SQUARE_HALF_SIDE`); :class:`~rr4rr_pin.tasks.spec.TaskSpec`
             passes it, so ``"S"`` is one square per robot everywhere.
     """
-    (xc, yc, zc), d = task_frame(params, centre, d)
+    (xc, yc, zc), d = task_frame(params, centre, d, rise)
     corners = [(xc + d, yc + d), (xc - d, yc + d), (xc - d, yc - d), (xc + d, yc - d)]
     points = [(x, y, zc, 0.0) for x, y in corners]
     return waypoint_task([*points, points[0]], T_vert, T_stop, payload, rise)
@@ -252,11 +257,10 @@ def radial_task(
         directions: number of directions B_i, >= 1.
         params: the robot the star is placed for (default: the paper's).
     """
-    if isinstance(directions, bool) or not isinstance(directions, numbers.Integral) or directions < 1:
-        raise ParameterError(f"directions must be an integer >= 1, got {shown(directions)}")
+    integer(directions, "directions", 1)
     T_vert, T_stop = real(T_vert, "T_vert"), real(T_stop, "T_stop")
     masses = _payloads(payload, 2 * directions)
-    (xc, yc, zc), d = task_frame(params, centre, d)
+    (xc, yc, zc), d = task_frame(params, centre, d, rise)
     c = (xc, yc, zc, 0.0)
     moves = []
     for i in range(directions):

@@ -92,7 +92,7 @@ def write_task_csv(path: str | Path, result: TaskResult, what: str = "CSV") -> P
     return write_atomic(path, write, what)
 
 
-def _rounded(values: np.ndarray, scale: float) -> list[float]:
+def rounded(values: np.ndarray, scale: float) -> list[float]:
     """Values below 1e-12 of ``scale`` are rounding noise (e.g. tau4 with no rotation): 0."""
     return [0.0 if abs(v) < 1e-12 * scale else float(v) for v in values]
 
@@ -106,9 +106,9 @@ def summary_dict(summary: TaskSummary) -> dict[str, Any]:
     return {
         "cycle": summary.duration,
         "samples": summary.samples,
-        "indexes": {"ICE": summary.ice, "tau3_max": summary.tau3_max},
+        "indexes": summary.indexes,
         "peaks": {
-            "tau": {f"tau{j + 1}": v for j, v in enumerate(_rounded(peaks, float(peaks.max())))},
-            "power": {f"P{j + 1}": v for j, v in enumerate(_rounded(power, float(power.max())))},
+            "tau": {f"tau{j + 1}": v for j, v in enumerate(rounded(peaks, float(peaks.max())))},
+            "power": {f"P{j + 1}": v for j, v in enumerate(rounded(power, float(power.max())))},
         },
     }

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import math
 import shlex
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -25,9 +25,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--tasks", type=Path, help="task mix, a TOML or YAML file of [[task]] (or --design FILE)")
     p.add_argument(
         "--spring",
+        type=str.lower,
         choices=[k.lower() for k in DESIGNERS],
         default="ts",
-        help="torsional or linear (default ts)",
+        help="torsional or linear (default ts; either case)",
     )
     p.add_argument(
         "--objective",
@@ -76,12 +77,13 @@ def run(args: argparse.Namespace) -> int:
         bounds=bounds,
         material=args.material,
         progress=not (args.quiet or args.json),
+        attachment=design.spring.attachment,
     )
     data = result.to_dict()
     lines = _lines(result, mix)
     if args.save is not None:
-        command = "rr4rr " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[1:] else ""
-        path = design.with_spring(result.device).save(args.save, f"made by: {command}" if command else "")
+        command = "rr4rr " + " ".join(shlex.quote(a) for a in getattr(args, "argv", []))
+        path = design.with_spring(result.device).save(args.save, f"made by: {command}")
         data["saved"] = str(path)
         lines.append(f"wrote {args.save} (rr4rr simulate/energy/view --design {args.save})")
     emit(args, data, lines, result.units())
@@ -89,21 +91,23 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _lines(result: Any, mix: Any) -> list[str]:
-    from ...balancing.registry import entry
+    from ...tasks.mix import resonant_period
+    from ...units import unit as unit_of
 
     ref, unit = result.references, result.unit
-    units = dict(entry(result.device.label).parameters)
     shares = ", ".join(f"{s:.3g}" for s in mix.shares)
-    tuned = "no tuning exists" if ref["tuned"] != ref["tuned"] else f"{ref['tuned']:.6g} {unit}"
+    period = f"T_n = {resonant_period(mix.tasks):.4g} s (resonance, the tasks' mean T_vert)"
+    tuned = "no tuning exists" if math.isnan(ref["tuned"]) else f"{ref['tuned']:.6g} {unit}"
     lines = [
         f"optimal {result.device.label} for {len(mix.tasks)} task(s) (shares {shares}), objective "
         f"{result.objective}, the weighted mean over the tasks:",
         f"  {result.objective} = {result.value:.6g} {unit}, {result.vs_eb_pct:+.1f} % vs EB "
         f"(WB {ref['WB']:.6g} {unit}, EB {ref['EB']:.6g} {unit}, "
-        f"{result.device.label} tuned to T_n = T_vert: {tuned})",
-        *(f"  {name:8s} = {value:.6g} {units.get(name, 'm')}" for name, value in result.parameters.items()),
+        f"{result.device.label} tuned to {period}: {tuned})",
+        *(f"  {name:8s} = {value:.6g} {unit_of(name)}" for name, value in result.parameters.items()),
         f"  active constraints: {', '.join(result.active) or 'none'}",
-        f"  check: best of the grid/other starts {result.grid_best:.6g} {unit} (gap {result.grid_gap:+.2e})",
+        f"  check: best of the grid/other starts {result.grid_best:.6g} {unit} "
+        f"(relative gap {result.grid_gap:+.2e}: >= 0, nothing better found)",
     ]
     coil = result.extra.get("coil")
     if coil is not None:

@@ -6,7 +6,7 @@ import argparse
 import time
 from pathlib import Path
 
-from ..options import MAX_DT, MAX_PERIOD, add_files, count, design_of, number
+from ..options import add_files, count, design_of, number
 from ..output import emit
 
 NAME = "map"
@@ -16,7 +16,8 @@ HELP = "a (T_n, T_vert) design map of ICE and tau3,max, to NetCDF"
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """The options of ``map``."""
     from ...maps.cell import METHODS, TRAJECTORIES
-    from ...maps.sweep import MAX_CELLS, MAX_STOP_RATIO
+    from ...maps.sweep import MAX_CELLS, MAX_PERIOD, MAX_STOP_RATIO
+    from ...tasks.mix import MAX_DT, MIN_DT
 
     add_files(p)
     p.add_argument(
@@ -51,7 +52,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="stops as fractions of T_vert (default 0 0.2)",
     )
     p.add_argument(
-        "--dt", type=number("--dt", 1e-6, MAX_DT, unit="s"), default=1e-3, help="time step [s] (default 1e-3)"
+        "--dt",
+        type=number("--dt", MIN_DT, MAX_DT, unit="s"),
+        default=1e-3,
+        help="time step [s] (default 1e-3)",
     )
     p.add_argument(
         "--max-cells",
@@ -86,11 +90,9 @@ def run(args: argparse.Namespace) -> int:
     from ..options import option_names
 
     check_inputs(args.out, "--out", args.params, args.design)
-    try:
-        check_scenarios(args.trajectory, args.stop_ratio)
-    except ParameterError as err:
-        option = "--trajectory" if "trajector" in str(err) else "--stop-ratio"
-        raise ParameterError(f"{option}: {err}") from None
+    check_scenarios(
+        args.trajectory, args.stop_ratio, {"trajectories": "--trajectory", "stop_ratios": "--stop-ratio"}
+    )
     scenarios = len(args.trajectory) * len(args.stop_ratio)
     names = option_names("step", "max_cells") | {"low": "--min", "high": "--max"}
     grid = map_grid(args.step, args.min, args.max, scenarios, args.max_cells, names)

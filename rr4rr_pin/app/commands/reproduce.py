@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
 from ..options import add_files, count, design_of
@@ -55,5 +56,10 @@ def run(args: argparse.Namespace) -> int:
         studies=studies,
         jobs=args.jobs,
     )
-    print(f"wrote {report}")
+    counts = json.loads((report.parent / "results.json").read_text())["summary"]
+    print(
+        f"wrote {report}: {counts['compared']} printed values compared, {counts['ok']} within tolerance, "
+        f"{counts['explained']} explained, {counts['unexplained']} unexplained"
+        + (f"; {counts['reference']} for reference only" if counts["reference"] else "")
+    )
     return 0

@@ -32,45 +32,21 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Simulate every task of the design with its robot and device."""
-    from ...files import check_inputs, write_atomic
+    from ...files import check_inputs
     from ...robot.model import Robot
-    from ...tasks.runs import simulate_mix
-    from ...tasks.trajectories import check_reachable, check_step
-    from ...tasks.writers import TaskCsvWriter
+    from ...tasks.runs import simulate_mix, simulate_mix_csv
 
     check_inputs(args.csv, "--csv", args.params, args.design, args.waypoints)
     design = design_of(args)
     params, mix = design.params(), design.mix
-    for spec in mix.tasks:  # the options' sizes are checked before the device is tuned
-        moves = spec.moves(params)
-        check_step(moves, mix.dt, args.max_samples, option_names("dt", "max_samples", "T_vert"))
-        check_reachable(params, moves)
+    mix.check(params, args.max_samples, option_names("dt", "max_samples", "T_vert"))  # before tuning
     kind = device_kind(args, design)
     device, tuned = design.device(kind, args.tn), design.tuned_to(kind, args.tn)
     robot = Robot(params)
-
-    def simulate(on_chunk: Any = None) -> Any:
-        return simulate_mix(robot, mix, device, args.method, args.max_samples, on_chunk)
-
-    found: list[Any] = []
     if args.csv is None:
-        found.append(simulate())
+        result = simulate_mix(robot, mix, device, args.method, args.max_samples)
     else:
-
-        def write(path: Path) -> None:
-            with open(path, "w", encoding="utf-8") as handle:
-                writer = TaskCsvWriter(handle)
-
-                def on_chunk(task: int, start: float, result: Any) -> None:
-                    if task != writer.task:
-                        writer.start_task(task)
-                    writer.chunk(start, result)
-
-                found.append(simulate(on_chunk))
-                writer.close()
-
-        write_atomic(args.csv, write, "--csv")
-    result = found[0]
+        result = simulate_mix_csv(args.csv, robot, mix, device, args.method, args.max_samples, "--csv")
     data = result.to_dict() | {"balancing": device_dict(device, tuned, params.m_p)}
     if args.csv is not None:
         data["csv"] = str(args.csv)

@@ -38,14 +38,15 @@ def run(args: argparse.Namespace) -> int:
     """Draw the design's robot and spring, and animate one of its tasks."""
     from ...files import check_inputs
     from ...robot.model import Robot
-    from ...tasks.trajectories import check_step
+    from ...tasks.mix import TaskMix
     from ..viz import RobotViewer, write_html
 
     check_inputs(args.html, "--html", args.params, args.design, args.waypoints)
     design = design_of(args)
     params, mix = design.params(), design.mix
     spec = mix.task(args.task)
-    check_step(spec.moves(params), mix.dt, args.max_samples, option_names("dt", "max_samples", "T_vert"))
+    one = TaskMix((spec,), mix.dt)
+    one.check(params, args.max_samples, option_names("dt", "max_samples", "T_vert"))
     tr = spec.sample(params, mix.dt, max_samples=args.max_samples)
     robot = Robot(params)
     spring = design.device(device_kind(args, design), args.tn)
