@@ -54,6 +54,14 @@ def _cycles(
     return out
 
 
+#: What a drive metric is and is not: it reads the links' torques of a task (as a map does), not the whole
+#: drive model of ``rr4rr energy`` (the rotors' inertia in the robot, a spring tuned with it).
+MAP_NOTE = (
+    " through the example drives (illustrative), from the links' torques without the rotors' inertia; "
+    "rr4rr energy runs the whole drive model"
+)
+
+
 def copper_metric(drivetrain: Drivetrain, name: str = "E_cu") -> Metric:
     """The copper loss of the four motors per cycle [J], for K candidate crank torques."""
     _check_exact(drivetrain)
@@ -61,7 +69,7 @@ def copper_metric(drivetrain: Drivetrain, name: str = "E_cu") -> Metric:
     def evaluate(t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, tau3: np.ndarray) -> np.ndarray:
         return np.array([c.energy.copper.sum() for c in _cycles(drivetrain, t, tau, theta_d, tau3)])
 
-    return Metric(name, "J", "copper loss of the motors per cycle", evaluate)
+    return Metric(name, "J", f"copper loss of the motors per cycle{MAP_NOTE}", evaluate)
 
 
 def supply_metric(drivetrain: Drivetrain, name: str = "E_bus") -> Metric:
@@ -72,7 +80,7 @@ def supply_metric(drivetrain: Drivetrain, name: str = "E_bus") -> Metric:
         return np.array([c.energy.supply for c in _cycles(drivetrain, t, tau, theta_d, tau3)])
 
     mode = drivetrain.driver.mode
-    return Metric(name, "J", f"supply energy per cycle (driver {mode!r})", evaluate)
+    return Metric(name, "J", f"supply energy per cycle (driver {mode!r}){MAP_NOTE}", evaluate)
 
 
 def register_drive_metrics(drivetrain: Drivetrain, suffix: str = "") -> tuple[Metric, Metric]:

@@ -98,9 +98,12 @@ def _lines(result: Any, mix: Any) -> list[str]:
     shares = ", ".join(f"{s:.3g}" for s in mix.shares)
     period = f"T_n = {resonant_period(mix.tasks):.4g} s (resonance, the tasks' mean T_vert)"
     tuned = "no tuning exists" if math.isnan(ref["tuned"]) else f"{ref['tuned']:.6g} {unit}"
+    from ...tasks.metrics import METRICS
+
+    what = "; ".join(f"{n}: {METRICS[n].title}" for n in result.metrics if n in METRICS)
     lines = [
         f"optimal {result.device.label} for {len(mix.tasks)} task(s) (shares {shares}), objective "
-        f"{result.objective}, the weighted mean over the tasks:",
+        f"{result.objective}, the weighted mean over the tasks ({what}):",
         f"  {result.objective} = {result.value:.6g} {unit}, {result.vs_eb_pct:+.1f} % vs EB "
         f"(WB {ref['WB']:.6g} {unit}, EB {ref['EB']:.6g} {unit}, "
         f"{result.device.label} tuned to {period}: {tuned})",
