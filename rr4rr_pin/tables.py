@@ -51,16 +51,21 @@ def read_text(path: str | Path, what: str) -> str:
 def read_table(path: str | Path, what: str) -> Any:
     """The data of a ``.toml``, ``.yaml`` or ``.yml`` input file (``None`` for an empty YAML).
 
-    The one reader of the package's input files (parameters, loop descriptions,
-    task mixes, drivetrains): bounded in size and nesting, every failure a
-    :class:`ParameterError` that names the file.
+    The one reader of the package's input files (parameters, design files, loop
+    descriptions, task mixes, drivetrains, catalogues, bounds): bounded in size and
+    nesting, every failure a :class:`ParameterError` that names the file. YAML is
+    read as YAML 1.2 (``012`` is twelve, ``1:30`` a string, booleans only ``true`` and
+    ``false``), a key given twice is refused as TOML refuses it, and anchors and aliases
+    (``&a``, ``*a``) are refused before anything is built (a few hundred bytes of aliases
+    can stand for gigabytes).
 
     Args:
         path: the file.
         what: what it holds, for messages (``"params"``, ``"task mix"``...).
 
     Raises:
-        ParameterError: missing, of another type, too large, nested too deeply, or unparsable.
+        ParameterError: missing, a folder, of another type, too large, nested too deeply, with
+            a key twice or an alias, or unparsable.
     """
     p = Path(path)
     if p.is_dir():
@@ -70,24 +75,41 @@ def read_table(path: str | Path, what: str) -> Any:
     suffix = p.suffix.lower()
     if suffix not in (".toml", ".yaml", ".yml"):
         raise ParameterError(f"{what} file must be .toml, .yaml or .yml, got {p.name!r}")
-    size = p.stat().st_size
-    if size > MAX_FILE_BYTES:
-        raise ParameterError(f"{what} file {p} is {size} bytes, above the limit of {MAX_FILE_BYTES}")
+    text = read_text(p, what)
     try:
-        text = p.read_text(encoding="utf-8")
         if suffix == ".toml":
             return tomllib.loads(text)
-        import yaml
-
-        return yaml.safe_load(text)
+        return _load_yaml(text, p)
     except RecursionError:
         raise ParameterError(f"cannot parse {p}: nested too deeply") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError, ValueError) as err:
-        raise ParameterError(f"cannot parse {p}: {' '.join(str(err).split())}") from None
+    except (tomllib.TOMLDecodeError, ValueError) as err:
+        raise ParameterError(f"cannot parse {p}: {' '.join(str(err).split())[:300]}") from None
     except Exception as err:
-        if type(err).__module__.startswith("yaml"):
-            raise ParameterError(f"cannot parse {p}: {' '.join(str(err).split())}") from None
+        if type(err).__module__.startswith("ruamel"):
+            raise ParameterError(f"cannot parse {p}: {' '.join(str(err).split())[:300]}") from None
         raise
+
+
+def _yaml() -> Any:
+    from ruamel.yaml import YAML
+
+    yaml = YAML(typ="safe", pure=True)  # YAML 1.2, duplicate keys an error
+    yaml.allow_duplicate_keys = False
+    return yaml
+
+
+def _load_yaml(text: str, path: Path) -> Any:
+    """YAML 1.2 data of ``text``, after a pass over its events that refuses anchors and aliases."""
+    from ruamel.yaml.events import AliasEvent, NodeEvent
+
+    yaml = _yaml()
+    for event in yaml.parse(text):
+        if isinstance(event, AliasEvent) or (isinstance(event, NodeEvent) and event.anchor is not None):
+            raise ParameterError(
+                f"cannot read {path}: YAML anchors and aliases (&name, *name) are not supported; "
+                "write each value out"
+            )
+    return yaml.load(text)
 
 
 def dump_table(data: Mapping[str, Any], suffix: str) -> str:
@@ -114,9 +136,15 @@ def dump_table(data: Mapping[str, Any], suffix: str) -> str:
                 parts.append(tomli_w.dumps({key: value}))
         return _compact("\n".join(parts))
     if kind in (".yaml", ".yml"):
-        import yaml
+        import io
 
-        return str(yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100))
+        yaml = _yaml()
+        yaml.default_flow_style = None
+        yaml.width = 100
+        yaml.sort_base_mapping_type_on_output = False
+        stream = io.StringIO()
+        yaml.dump(data, stream)
+        return stream.getvalue()
     raise ParameterError(f"a file of tables must be .toml, .yaml or .yml, got {suffix!r}")
 
 

@@ -26,7 +26,6 @@ of a task's geometry. It is the ``[[task]]`` table of mix and design files::
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from pathlib import Path
@@ -37,7 +36,7 @@ from ..errors import ParameterError
 from ..robot.params import RobotParams
 from ..tables import read_table, read_text
 from .registry import TASKS, task_kind
-from .trajectories import MAX_LENGTH, RISE, Move, Trajectory, sample, task_frame
+from .trajectories import MAX_ANGLE, MAX_LENGTH, RISE, Move, Trajectory, sample, task_frame
 
 #: The largest duration of a task's move, T_vert [s], and of a stop after it, T_stop [s].
 MAX_PERIOD = 100.0
@@ -46,8 +45,6 @@ MAX_STOP = 1000.0
 MAX_PAYLOAD = 1000.0
 #: The largest weight of a task in a mix [-].
 MAX_WEIGHT = 1e9
-#: The largest |theta| of a waypoint [rad]: two turns (an angle in degrees is an error).
-MAX_ANGLE = 2 * math.pi
 #: The order of a ``[[task]]`` table's keys as :meth:`TaskSpec.to_dict` writes them.
 _ORDER: tuple[str, ...] = ("name", "trajectory", "waypoints", "T_vert", "T_stop", "payload", "rise")
 _ORDER += ("centre", "size", "weight")

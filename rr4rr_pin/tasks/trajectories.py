@@ -35,7 +35,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..checks import integer, real, vector
+from ..checks import integer, real, shown, vector
 from ..errors import JointLimitError, ParameterError, UnreachableError
 from ..robot.kinematics import check_elbow, ik, jacobian_derivative, solve_jacobian
 from ..robot.params import RobotParams
@@ -54,6 +54,8 @@ MIN_STEPS_PER_MOVE = 20
 MAX_SAMPLES = 1_000_000
 #: Largest coordinate of a task point, size or rise [m]: far beyond any robot's reach.
 MAX_LENGTH = 100.0
+#: The largest |theta| of a task point [rad]: two turns either way (90, an angle in degrees, is refused).
+MAX_ANGLE = 4 * math.pi
 
 
 def task_frame(
@@ -119,6 +121,15 @@ class Move:
     payload: float | None = None
 
     def __post_init__(self) -> None:
+        for end in ("start", "end"):
+            point = getattr(self, end)
+            if not isinstance(point, tuple) or len(point) != 4:
+                raise ParameterError(
+                    f"{end} must be a tuple (x, y, z, theta) [m, m, m, rad], got {shown(point)}"
+                )
+            for axis, value in zip("xyz", point[:3], strict=False):
+                real(value, f"{end} {axis}", -MAX_LENGTH, MAX_LENGTH, unit="m")
+            real(point[3], f"{end} theta (radians, not degrees)", -MAX_ANGLE, MAX_ANGLE, unit="rad")
         real(self.T, "T", 0.0, low_open=True, unit="s")
         real(self.rise, "rise", 0.0, unit="m")
         real(self.stop, "stop", 0.0, unit="s")
