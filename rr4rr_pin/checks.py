@@ -19,13 +19,15 @@ names the parameter, the value and what was expected (with the unit).
 
 from __future__ import annotations
 
+import functools
+import inspect
 import math
 import numbers
 import reprlib
-from collections.abc import Iterable, Mapping
-from typing import Any, TypeVar
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any, TypeVar, cast
 
-from .errors import ParameterError
+from .errors import ArgumentError, ParameterError, ShapeError
 
 T = TypeVar("T")
 
@@ -212,3 +214,102 @@ def table(data: Any, where: str, valid: Iterable[str] | None = None) -> dict[str
         if unknown:
             raise ParameterError(f"{where}: unknown key(s) {unknown}; valid keys: {allowed}")
     return out
+
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def _names(kinds: type | tuple[type, ...]) -> str:
+    """``a Robot``, ``an Attachment``, ``a Robot or a RobotParams``."""
+    classes = kinds if isinstance(kinds, tuple) else (kinds,)
+    return " or ".join(f"{'an' if c.__name__[0] in 'AEIOU' else 'a'} {c.__name__}" for c in classes)
+
+
+def instance(value: Any, kinds: type | tuple[type, ...], name: str, where: str = "") -> Any:
+    """``value`` if it is an instance of ``kinds``; else an :class:`ArgumentError` naming both.
+
+    Raises:
+        ArgumentError: ``{where}: {name} must be a {kinds}, got {value}``.
+    """
+    if not isinstance(value, kinds):
+        head = f"{where}: " if where else ""
+        raise ArgumentError(f"{head}{name} must be {_names(kinds)}, got {shown(value)}")
+    return value
+
+
+def expects(**kinds: type | tuple[type, ...]) -> Callable[[F], F]:
+    """Check the classes of a function's arguments by name, at the API's edge.
+
+    ``@expects(robot=Robot, balancing=Balancing)``: a call with another class for one of them
+    raises :class:`~rr4rr_pin.errors.ArgumentError` naming the function, the argument and the class
+    it must be (never the ``AttributeError`` deep inside that a wrong object would give). An
+    argument whose default is ``None`` may be ``None``.
+    """
+
+    def decorate(func: F) -> F:
+        signature = inspect.signature(func)
+        order = list(signature.parameters)
+        optional = {n for n, p in signature.parameters.items() if p.default is None}
+        where = func.__qualname__.removesuffix(".__init__")
+
+        @functools.wraps(func)
+        def checked(*args: Any, **kw: Any) -> Any:
+            for name, cls in kinds.items():
+                if name in kw:
+                    value = kw[name]
+                else:
+                    index = order.index(name)
+                    if index >= len(args):
+                        continue  # its default
+                    value = args[index]
+                if value is None and name in optional:
+                    continue
+                instance(value, cls, name, where)
+            return func(*args, **kw)
+
+        return cast(F, checked)
+
+    return decorate
+
+
+def array(value: Any, name: str, unit: str = "", finite: bool = True) -> Any:
+    """``value`` as a float numpy array, its numbers finite (``finite``); else a :class:`ShapeError`.
+
+    Raises:
+        ShapeError: not numbers (``None``, strings, ragged lists), or a NaN or an infinity.
+    """
+    import numpy as np
+
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ShapeError(f"{name} must be an array of numbers [{unit or '-'}], got {shown(value)}") from None
+    if finite and not np.all(np.isfinite(arr)):
+        raise ShapeError(f"{name} must be finite [{unit or '-'}], got {shown(value)}")
+    return arr
+
+
+def path(value: Any, name: str) -> Any:
+    """``value`` as a :class:`pathlib.Path` (a ``str`` or a path-like); else an :class:`ArgumentError`."""
+    import os
+    from pathlib import Path
+
+    if isinstance(value, str) and value or isinstance(value, os.PathLike):
+        return Path(value)
+    raise ArgumentError(f"{name} must be a file path (a str or a Path), got {shown(value)}")
+
+
+def finite_result(value: Any, what: str) -> Any:
+    """``value`` (an array) if every number in it is finite; else a :class:`ParameterError`.
+
+    A computation that overflows (velocities of 1e200 rad/s, a stiffness of 1e300) never returns
+    inf or NaN to the caller.
+
+    Raises:
+        ParameterError: ``{what} is not finite (overflow): the inputs are out of any physical range``.
+    """
+    import numpy as np
+
+    if not np.all(np.isfinite(value)):
+        raise ParameterError(f"{what} is not finite (overflow): the inputs are out of any physical range")
+    return value

@@ -51,6 +51,7 @@ from .balancing.base import Balancing
 from .balancing.linear import Attachment
 from .balancing.registry import entry
 from .balancing.spec import ATTACHMENT_KEYS, SpringSpec
+from .checks import path as file_path
 from .checks import real, shown, table
 from .drives.catalogue import Catalogue, candidates, load_catalogue
 from .drives.drivetrain import Drivetrain, load_drivetrain, with_drives
@@ -221,13 +222,15 @@ class DesignFile:
                 out["drives"]["catalogue"]["motor"] = [m.to_dict() for m in c.motors]
         return out
 
-    def save(self, path: str | Path, comment: str = "", what: str = "--save") -> Path:
+    def save(self, path: str | Path, comment: str = "", what: str = "--save", *, atomic: bool = True) -> Path:
         """Write the design to ``path`` (``.toml``, ``.yaml`` or ``.yml``), atomically [path].
 
         Args:
             path: the file to write (absent or a regular file).
             comment: a line for the header (e.g. the command that made it).
             what: how to name the file in an error.
+            atomic: ``False`` writes ``path`` in place: a temporary of :func:`rr4rr_pin.files.staged`
+                that the caller commits (the CLI, once it has printed).
 
         Raises:
             ParameterError: another suffix.
@@ -241,7 +244,11 @@ class DesignFile:
             "SI units (m, kg, s, N, rad); rr4rr simulate, energy, view, tune, map, reproduce --design FILE"
         ]
         head = "".join(f"# {line}\n" for line in header)
-        return write_text(target, head + dump_table(self.to_dict(), target.suffix), what)
+        text = head + dump_table(self.to_dict(), target.suffix)
+        if not atomic:
+            target.write_text(text, encoding="utf-8")
+            return target
+        return write_text(target, text, what)
 
 
 def _drives(data: Any, folder: Path, where: str) -> tuple[Drivetrain | None, Catalogue | None]:
@@ -367,7 +374,7 @@ def load_design(path: str | Path, tables: Sequence[str] = TABLES, what: str = "d
     Raises:
         ParameterError: a missing, unreadable or invalid file (the message names it).
     """
-    p = Path(path)
+    p = file_path(path, f"{what} file")
     return design_from_dict(read_table(p, what), p.parent, str(p), tables)
 
 

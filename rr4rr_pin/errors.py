@@ -29,5 +29,9 @@ class ShapeError(Rr4rrError, ValueError):
     """An array argument does not have the expected shape."""
 
 
+class ArgumentError(Rr4rrError, TypeError):
+    """An argument of the API is not of the class it must be (a ``RobotParams`` where a ``Robot`` goes)."""
+
+
 class OutputError(Rr4rrError, OSError):
     """An output path cannot be written without replacing something the package did not write."""

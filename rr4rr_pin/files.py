@@ -7,17 +7,28 @@ absent or a regular file: a device (``/dev/null``, ``/dev/full``), a folder, a
 symlink or a pipe is refused before anything is computed (:func:`check_target`).
 A new file gets the permissions of the umask (as ``open()`` gives), an
 overwritten file keeps its own.
+
+A command writes its file through :func:`staged`: the temporary replaces the
+target only once the command has printed its result, so a run that exits with
+an error (a full or closed stdout included) leaves no new output. A folder of
+outputs (:class:`OutputFolder`) lists each file the package wrote there with
+its SHA-256 and size, and replaces or removes a listed file only while it
+still has that content.
 """
 
 from __future__ import annotations
 
+import hashlib
 import os
+import re
 import secrets
 import stat
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+from .checks import path as file_path
 from .errors import OutputError
 
 TEMP_PREFIX = ".rr4rr-tmp-"
@@ -50,7 +61,7 @@ def check_target(path: str | Path, what: str = "output") -> Path:
         OutputError: the target exists and is not a regular file (or is a
             symlink), or its folder is missing or not writable.
     """
-    given = Path(path)
+    given = file_path(path, what)
     if given.name in ("", ".", ".."):
         raise OutputError(f"{what} {str(path)!r} must name a file, not a folder")
     folder = given.absolute().parent.resolve()
@@ -126,8 +137,47 @@ def temp_path(folder: Path, name: str) -> Path:
         return candidate
 
 
+@contextmanager
+def staged(path: str | Path, what: str = "output") -> Iterator[Path]:
+    """A temporary file beside ``path`` that replaces it, in one rename, when the block succeeds.
+
+    The block writes the temporary (created empty, hidden). When the block ends
+    without an exception, the temporary gets the target's permissions
+    (:func:`new_file_mode`) and replaces the target; when it raises (an error,
+    Ctrl-C, a full stdout), the temporary is removed and the target is left as
+    it was. A command prints and flushes its result inside the block, so its
+    file appears only if that succeeded::
+
+        with staged(args.out, "--out") as tmp:
+            save(ds, tmp)
+            emit(args, data, lines)  # prints and flushes: a full stdout raises here
+
+    Args:
+        path: the target [path], absent or a regular file.
+        what: how to name the target in an error (e.g. ``"--csv"``).
+
+    Yields:
+        The temporary [path], in the target's folder.
+
+    Raises:
+        OutputError: the target may not be replaced (see :func:`check_target`), checked on
+            entry and again right before the rename.
+    """
+    target = check_target(path, what)
+    mode = new_file_mode(target)
+    tmp = temp_path(target.parent, target.name)
+    try:
+        yield tmp
+        os.chmod(tmp, mode)
+        check_target(target, what)  # still a regular file (or absent) right before the rename
+        os.replace(tmp, target)
+    finally:
+        if os.path.lexists(tmp):
+            os.remove(tmp)
+
+
 def write_atomic(path: str | Path, write: Callable[[Path], Any], what: str = "output") -> Path:
-    """Write ``path`` through ``write(temporary_path)`` and one rename; return the absolute path.
+    """Write ``path`` through ``write(temporary_path)`` and one rename (:func:`staged`); return its path.
 
     Args:
         path: the target [path], absent or a regular file.
@@ -138,16 +188,8 @@ def write_atomic(path: str | Path, write: Callable[[Path], Any], what: str = "ou
         OutputError: the target may not be replaced (see :func:`check_target`).
     """
     target = check_target(path, what)
-    mode = new_file_mode(target)
-    tmp = temp_path(target.parent, target.name)
-    try:
+    with staged(target, what) as tmp:
         write(tmp)
-        os.chmod(tmp, mode)
-        check_target(target, what)  # still a regular file (or absent) right before the rename
-        os.replace(tmp, target)
-    finally:
-        if os.path.lexists(tmp):
-            os.remove(tmp)
     return target
 
 
@@ -161,18 +203,68 @@ def make_folder(path: Path) -> None:
     path.mkdir(parents=True, exist_ok=True)
 
 
-#: The marker of a folder the package wrote: the names of the files it owns there.
+#: The marker of a folder the package wrote: the files it owns there, each with its SHA-256 and size.
 MANIFEST = ".rr4rr-manifest.json"
+#: The manifest's format: 2 records a hash per file; the first (a list of names) cannot be checked.
+MANIFEST_FORMAT = 2
+
+#: What the manifest records of a file: ``{"sha256": hex digest, "size": bytes}``.
+Record = dict[str, Any]
+
+
+def file_record(path: str | Path) -> Record:
+    """The manifest's record of a regular file: its SHA-256 (hex) and its size [bytes].
+
+    Raises:
+        OSError: ``path`` cannot be read, or is not a regular file (a symlink is not followed).
+    """
+    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0))
+    with open(fd, "rb") as handle:
+        if not stat.S_ISREG(os.fstat(handle.fileno()).st_mode):
+            raise OSError(f"{str(path)!r} is not a regular file")
+        digest = hashlib.sha256()
+        size = 0
+        for chunk in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(chunk)
+            size += len(chunk)
+    return {"sha256": digest.hexdigest(), "size": size}
+
+
+def _matches(path: Path, record: Record) -> bool:
+    """Whether ``path`` is a regular file with the recorded content (size first, then the hash)."""
+    try:
+        st = os.lstat(path)
+        if not stat.S_ISREG(st.st_mode) or st.st_size != record["size"]:
+            return False
+        return file_record(path) == record
+    except OSError:
+        return False
+
+
+def _valid_record(record: Any) -> bool:
+    if not isinstance(record, dict) or set(record) != {"sha256", "size"}:
+        return False
+    digest, size = record["sha256"], record["size"]
+    hexadecimal = isinstance(digest, str) and re.fullmatch("[0-9a-f]{64}", digest) is not None
+    return hexadecimal and type(size) is int and size >= 0
 
 
 class OutputFolder:
     """A folder of outputs that holds only what the package wrote, listed in its manifest.
 
     Made before any computation, it refuses a path that is a file, a folder
-    that is not writable, and a non-empty folder without the manifest (a
-    folder the package did not write). :meth:`commit` then moves the new
-    files in, replacing only files the manifest lists, and removes the
-    package's stale files; everything else in the folder is left alone.
+    that is not writable, a non-empty folder without the manifest (a folder
+    the package did not write), and a manifest that lists a file whose content
+    is not the one recorded there: a file the user changed since, or a
+    manifest copied from another folder or forged. :meth:`commit` then moves
+    the new files in, replacing only listed files that still have their
+    recorded content, and removes the package's stale files (only those that
+    still have it); everything else in the folder is left alone.
+
+    The manifest (:data:`MANIFEST`) holds ``{"written_by": "rr4rr_pin",
+    "version": ..., "format": 2, "files": {name: {"sha256": ..., "size": ...}}}``.
+    The first format (a list of names, no hashes) cannot be checked: a folder
+    where any of its files is still present is refused.
 
     Args:
         path: the folder [path]; created by :meth:`staging` if missing.
@@ -185,7 +277,7 @@ class OutputFolder:
     def __init__(self, path: str | Path, what: str = "output folder"):
         self.what = what
         self.path = Path(path).absolute()
-        self.owned: set[str] = set()
+        self.owned: dict[str, Record] = {}
         self._created = False
         if os.path.lexists(self.path):
             if not self.path.is_dir():
@@ -210,25 +302,59 @@ class OutputFolder:
         if not os.access(writable, os.W_OK | os.X_OK):
             raise OutputError(f"{what} {str(path)!r}: {str(writable)!r} is not writable")
 
-    def _read_manifest(self) -> set[str]:
+    @property
+    def _where(self) -> str:
+        return f"{self.what} {str(self.path)!r}"
+
+    def _read_manifest(self) -> dict[str, Record]:
+        """The files of the manifest that are present, each checked against its record."""
         import json
 
+        manifest = self.path / MANIFEST
+        mode = os.lstat(manifest).st_mode
+        if not stat.S_ISREG(mode):
+            raise OutputError(f"{self._where}: {MANIFEST} is {_describe(mode)}, not a file rr4rr wrote")
         try:
-            data = json.loads((self.path / MANIFEST).read_text(encoding="utf-8"))
+            data = json.loads(manifest.read_text(encoding="utf-8"))
         except (OSError, ValueError) as err:
-            raise OutputError(f"{self.what} {str(self.path)!r}: unreadable {MANIFEST}: {err}") from None
-        files = data.get("files") if isinstance(data, dict) else None
-        if (
-            not isinstance(data, dict)
-            or data.get("written_by") != "rr4rr_pin"
-            or not isinstance(files, list)
-            or not all(isinstance(f, str) and _plain_name(f) for f in files)
-        ):
-            raise OutputError(f"{self.what} {str(self.path)!r}: {MANIFEST} was not written by rr4rr_pin")
-        return set(files)
+            raise OutputError(f"{self._where}: unreadable {MANIFEST}: {err}") from None
+        if isinstance(data, dict) and data.get("written_by") == "rr4rr_pin":
+            files = data.get("files")
+            if isinstance(files, dict) and data.get("format") == MANIFEST_FORMAT:
+                if all(_plain_name(f) and _valid_record(r) for f, r in files.items()):
+                    present = {f: r for f, r in sorted(files.items()) if os.path.lexists(self.path / f)}
+                    changed = [f for f, r in present.items() if not _matches(self.path / f, r)]
+                    if changed:
+                        raise OutputError(self._changed(changed))
+                    return present
+            elif isinstance(files, list) and all(isinstance(f, str) and _plain_name(f) for f in files):
+                listed = sorted(f for f in files if os.path.lexists(self.path / f))
+                if not listed:
+                    return {}  # nothing left to protect: the next commit writes the new format
+                them = "it" if len(listed) == 1 else "them"
+                raise OutputError(
+                    f"{self._where}: {MANIFEST} was written by an earlier rr4rr_pin and lists names only, "
+                    f"no content hashes: {', '.join(listed)} cannot be checked, so rr4rr neither replaces "
+                    f"nor removes {them}; move {them} away or give another {self.what}"
+                )
+        raise OutputError(f"{self._where}: {MANIFEST} was not written by rr4rr_pin")
+
+    def _changed(self, names: list[str]) -> str:
+        were, them = ("was", "it") if len(names) == 1 else ("were", "them")
+        return (
+            f"{self._where}: {', '.join(names)} {were} changed since rr4rr wrote {them} (not the content "
+            f"recorded in {MANIFEST}); rr4rr neither replaces nor removes {them}: move {them} away or "
+            f"give another {self.what}"
+        )
 
     def check_names(self, names: list[str]) -> None:
-        """Refuse names that would replace a file the package does not own (or anything not a file)."""
+        """Refuse names that would replace a file the package does not own, or no longer has as it wrote it.
+
+        Raises:
+            OutputError: a name that is not a plain file name; a present file that is not a regular
+                file, is not in the manifest, or does not have the content recorded there.
+        """
+        changed = []
         for name in names:
             if not _plain_name(name):
                 raise OutputError(f"{self.what}: {name!r} is not a plain file name")
@@ -237,13 +363,15 @@ class OutputFolder:
                 continue
             mode = os.lstat(target).st_mode
             if not stat.S_ISREG(mode):
-                where = f"{self.what} {str(self.path)!r}"
-                raise OutputError(f"{where}: {name} is {_describe(mode)}; not replaced")
+                raise OutputError(f"{self._where}: {name} is {_describe(mode)}; not replaced")
             if name not in self.owned:
                 raise OutputError(
-                    f"{self.what} {str(self.path)!r}: {name} was not written by rr4rr (not in {MANIFEST}); "
-                    "not replaced"
+                    f"{self._where}: {name} was not written by rr4rr (not in {MANIFEST}); not replaced"
                 )
+            if not _matches(target, self.owned[name]):
+                changed.append(name)
+        if changed:
+            raise OutputError(self._changed(changed))
 
     def staging(self) -> Path:
         """Create the folder if needed and a hidden staging folder inside it (removed by :meth:`discard`)."""
@@ -258,27 +386,40 @@ class OutputFolder:
             return tmp
 
     def commit(self, staged: Path, names: list[str]) -> None:
-        """Move ``names`` from ``staged`` into the folder, update the manifest, drop stale owned files."""
+        """Move ``names`` from ``staged`` into the folder, record their hashes, drop stale owned files.
+
+        Every file to replace is checked again first (:meth:`check_names`), so nothing is
+        moved if one was changed during the run; a stale file is removed only while it
+        still has its recorded content (else it is left, and no longer listed).
+        """
         import json
 
+        from . import __version__
+
         self.check_names(names)
+        written = {name: file_record(staged / name) for name in names}
 
-        def manifest(files: set[str]) -> str:
-            from . import __version__
-
-            body = {"written_by": "rr4rr_pin", "version": __version__, "files": sorted(files)}
+        def manifest(files: dict[str, Record]) -> str:
+            body = {
+                "written_by": "rr4rr_pin",
+                "version": __version__,
+                "format": MANIFEST_FORMAT,
+                "files": dict(sorted(files.items())),
+            }
             return json.dumps(body, indent=2) + "\n"
 
-        write_text(self.path / MANIFEST, manifest(self.owned | set(names)), self.what)
+        # while moving, the manifest lists both runs' files: a commit cut short makes the next run
+        # refuse a file it did not move yet (its old content), never lose one
+        write_text(self.path / MANIFEST, manifest(self.owned | written), self.what)
         for name in names:
             target = self.path / name
             os.chmod(staged / name, new_file_mode(target))
             os.replace(staged / name, target)
-        for stale in sorted(self.owned - set(names)):
+        for stale, record in sorted(self.owned.items()):
             target = self.path / stale
-            if os.path.lexists(target) and stat.S_ISREG(os.lstat(target).st_mode):
+            if stale not in written and _matches(target, record):
                 os.remove(target)
-        self.owned = set(names)
+        self.owned = written
         write_text(self.path / MANIFEST, manifest(self.owned), self.what)
 
     def discard(self, staged: Path) -> None:

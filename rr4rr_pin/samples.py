@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .checks import shown
 from .errors import ShapeError
 
 
@@ -15,7 +16,12 @@ def as_samples(value: ArrayLike, name: str, width: int = 4) -> tuple[np.ndarray,
         ShapeError: if the shape is neither (width,) nor (N, width), or a value is not finite.
 
     """
-    arr = np.asarray(value, dtype=float)
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ShapeError(
+            f"{name} must be numbers of shape ({width},) or (N, {width}), got {shown(value)}"
+        ) from None
     single = arr.ndim == 1
     if single:
         arr = arr[None, :]

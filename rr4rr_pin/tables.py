@@ -17,6 +17,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from .checks import path as file_path
 from .errors import ParameterError
 
 if sys.version_info >= (3, 11):
@@ -34,7 +35,7 @@ def read_text(path: str | Path, what: str) -> str:
     Raises:
         ParameterError: missing, not a regular file, too large or not UTF-8.
     """
-    p = Path(path)
+    p = file_path(path, f"{what} file")
     if p.is_dir():
         raise ParameterError(f"{what} file {p} is a folder, not a file")
     if not p.is_file():
@@ -67,7 +68,7 @@ def read_table(path: str | Path, what: str) -> Any:
         ParameterError: missing, a folder, of another type, too large, nested too deeply, with
             a key twice or an alias, or unparsable.
     """
-    p = Path(path)
+    p = file_path(path, f"{what} file")
     if p.is_dir():
         raise ParameterError(f"{what} file {p} is a folder, not a file")
     if not p.is_file():
@@ -130,7 +131,7 @@ def dump_table(data: Mapping[str, Any], suffix: str) -> str:
         top = {k: v for k, v in data.items() if not _is_table(v)}
         parts = [tomli_w.dumps(top)] if top else []
         for key, value in data.items():
-            if key == "task" and _is_table(value):  # one [[task]] table each, however short
+            if key == "task" and isinstance(value, list) and _is_table(value):  # one [[task]] table each
                 parts += [f"[[task]]\n{tomli_w.dumps(task)}" for task in value]
             elif _is_table(value):
                 parts.append(tomli_w.dumps({key: value}))

@@ -289,3 +289,19 @@ def test_reproduce_refuses_a_spring_table_it_would_ignore(tmp_path):
     run = rr4rr("reproduce", "--params", str(params), "--out", str(tmp_path / "out"))
     assert run.returncode == 2 and "a [spring] table is used by tune, simulate, energy and map" in run.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_out_of_memory_names_the_commands_limits(monkeypatch, capsys):
+    """A MemoryError is a user error naming the options that bound the command's work."""
+    from rr4rr_pin.app import cli
+    from rr4rr_pin.app.commands import design
+
+    def exhausted(args):
+        raise MemoryError
+
+    monkeypatch.setattr(design, "run", exhausted)
+    assert cli.main(["design"]) == 2
+    assert (
+        capsys.readouterr().err.strip()
+        == "rr4rr: error: out of memory; ask for less (--max-samples, --max-tasks)"
+    )

@@ -74,3 +74,24 @@ def test_user_errors_are_one_line(tmp_path, capsys):
     (tmp_path / "b.toml").write_text("[xx]\n")
     assert main(["design", "--tasks", str(tmp_path / "mix.toml"), "--bounds", str(tmp_path / "b.toml")]) == 2
     assert "b.toml: unknown key(s) ['xx']; valid keys: ['ts', 'ls']" in capsys.readouterr().err
+
+
+def test_a_box_that_excludes_the_better_springs_is_reported(tmp_path, capsys):
+    """The optimum of a narrow box is worse than WB, EB and the tuned TS: each is noted, with the binding bounds."""
+    (tmp_path / "mix.toml").write_text(MIX)
+    (tmp_path / "b.toml").write_text("[ts]\ntheta3n = [2.0, 2.5]\n")
+    argv = ["design", "--tasks", str(tmp_path / "mix.toml"), "--bounds", str(tmp_path / "b.toml"), "--quiet"]
+    out = _json(capsys, *argv, "--json")
+    refs, value = out["references"], out["objective"]
+    assert all(refs[name] < value for name in ("WB", "EB", "tuned")) and "theta3n >= 2" in out["active"]
+    assert [note.split(":")[0] for note in out["notes"]] == [
+        "worse than WB (no spring)",
+        "worse than EB (exact balancing)",
+        "worse than the TS tuned to resonance",
+    ]
+    assert all("the box binds it (" in note for note in out["notes"])
+    assert main(argv) == 0
+    text = capsys.readouterr().out
+    assert text.count("  note: worse than") == 3
+    default = _json(capsys, "design", "--tasks", str(tmp_path / "mix.toml"), "--quiet", "--json")
+    assert default["notes"] == []  # the default box holds a spring better than every reference

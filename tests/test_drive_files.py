@@ -33,25 +33,31 @@ KNOWN = example_catalogue().names
 
 
 def unusual() -> Drivetrain:
-    """Every optional field set, to floats whose decimal forms are long or extreme (all valid)."""
+    """Every optional field set, to floats whose decimal forms are long or at the ends of their ranges."""
     odd = Motor(
         k_t=0.1 + 0.2,
         R=1 / 3,
         J_m=1e-300,
         tau_cont=2 / 3,
         tau_peak=math.pi,
-        speed_max=1.7976931348623157e308,
+        speed_max=math.nextafter(1e5, 0.0),
         voltage=math.nextafter(48.0, 49.0),
         name="odd µ-motor",
     )
     plain = Motor(
-        k_t=1.0, R=0.0, J_m=-0.0, tau_cont=5e-324, tau_peak=5e-324, speed_max=7.0, name="no voltage"
+        k_t=1.0,
+        R=0.0,
+        J_m=-0.0,
+        tau_cont=1e-4,
+        tau_peak=math.nextafter(1e-4, 1.0),
+        speed_max=7.0,
+        name="no voltage",
     )
     friction = Friction(
-        coulomb=5e-324, viscous=1 / 7, stribeck=0.1 * 3, stribeck_speed=2.2250738585072014e-308
+        coulomb=5e-324, viscous=1 / 7, stribeck=0.1 * 3, stribeck_speed=math.nextafter(1e-6, 1.0)
     )
     first = Drive(odd, math.sqrt(2), 0.1 + 0.7, friction, input_inertia=1e-300, backdrive_efficiency=1 / 3)
-    second = Drive(plain, gear_ratio=1e300, gear_efficiency=math.nextafter(1.0, 0.0), input_inertia=-0.0)
+    second = Drive(plain, gear_ratio=1e5, gear_efficiency=math.nextafter(1.0, 0.0), input_inertia=-0.0)
     third = Drive(odd, backdrive_efficiency=0.0)
     return Drivetrain((first, second, third, Drive(plain)), Driver("dc_bus", 0.1 + 0.2))
 
@@ -211,10 +217,13 @@ DRIVE_KEYS = "['motor', 'gear_ratio', 'gear_efficiency', 'friction', 'input_iner
         (_set(["axis", 0, "friction"], 3), "axis J1: friction must be a table, got int"),
         (
             _set(["axis", 0, "friction"], {"coulomb": -1}),
-            "axis J1: friction: coulomb must be a finite number >= 0 N m, got -1",
+            "axis J1: friction: coulomb must be a finite number in [0, 100000] N m, got -1",
         ),
         (_set(["axis", 0, "gear"], 50.0), f"axis J1: unknown key(s) ['gear']; valid keys: {DRIVE_KEYS}"),
-        (_set(["axis", 1, "gear_ratio"], "50"), "axis J2: gear_ratio must be a finite number > 0, got '50'"),
+        (
+            _set(["axis", 1, "gear_ratio"], "50"),
+            "axis J2: gear_ratio must be a finite number in [0.001, 100000], got '50'",
+        ),
         (_set(["driver"], "x"), "driver must be a table, got str"),
         (
             _set(["driver", "mode"], "grid"),
@@ -274,7 +283,7 @@ CATALOGUE = {
             _set(["motor", 1, "name"], "big"),
             "catalogue 'mine': motor names must be unique, repeated: ['big']",
         ),
-        (_set(["motor", 0, "R"], -1.0), "[[motor]] 1: R must be a finite number >= 0 ohm, got -1.0"),
+        (_set(["motor", 0, "R"], -1.0), "[[motor]] 1: R must be a finite number in [0, 10000] ohm, got -1.0"),
         (_set(["catalogue"], "x"), "[catalogue] must be a table, got str"),
         (
             _set(["catalogue", "name"], ["x"]),

@@ -22,12 +22,15 @@ def drivetrain(n: float = 1.0, j3: float = 0.05) -> Drivetrain:
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        ({"k_t": 0.0}, "k_t must be a finite number > 0 N m/A, got 0.0"),
-        ({"R": -1.0}, "R must be a finite number >= 0 ohm, got -1.0"),
-        ({"J_m": True}, "J_m must be a finite number >= 0 kg m^2, got True"),
+        ({"k_t": 0.0}, "k_t must be a finite number in [0.0001, 1000] N m/A, got 0.0"),
+        ({"R": -1.0}, "R must be a finite number in [0, 10000] ohm, got -1.0"),
+        ({"J_m": True}, "J_m must be a finite number in [0, 100] kg m^2, got True"),
         ({"tau_peak": 0.5}, "tau_peak must be >= tau_cont = 1.0 N m, got 0.5 (m)"),
-        ({"speed_max": math.nan}, "speed_max must be a finite number > 0 rad/s, got nan"),
-        ({"voltage": 10**400}, "voltage must be a finite number > 0 V, got an integer of 401 digits"),
+        ({"speed_max": math.nan}, "speed_max must be a finite number in [0.01, 100000] rad/s, got nan"),
+        (
+            {"voltage": 10**400},
+            "voltage must be a finite number in [1, 100000] V, got an integer of 401 digits",
+        ),
         ({"name": ""}, "name must be a non-empty string of at most 200 characters, got ''"),
     ],
 )
@@ -40,16 +43,22 @@ def test_motor_validation(kwargs, message):
 
 def test_drive_and_driver_validation():
     with pytest.raises(
-        ParameterError, match=r"^gear_efficiency must be a finite number in \(0, 1\], got 1.2$"
+        ParameterError, match=r"^gear_efficiency must be a finite number in \[0.01, 1\], got 1.2$"
     ):
         Drive(MOTOR, gear_efficiency=1.2)
-    with pytest.raises(ParameterError, match=r"^input_inertia must be a finite number >= 0 kg m\^2, got -1$"):
+    with pytest.raises(
+        ParameterError, match=r"^input_inertia must be a finite number in \[0, 100\] kg m\^2, got -1$"
+    ):
         Drive(MOTOR, input_inertia=-1)
     with pytest.raises(ParameterError, match=r"^motor must be a Motor, got 'm'$"):
         Drive("m")  # type: ignore[arg-type]
-    with pytest.raises(ParameterError, match=r"^stribeck_speed must be a finite number > 0 rad/s, got 0$"):
+    with pytest.raises(
+        ParameterError, match=r"^stribeck_speed must be a finite number in \[1e-06, 10000\] rad/s, got 0$"
+    ):
         Friction(stribeck_speed=0)
-    with pytest.raises(ParameterError, match=r"^coulomb must be a finite number >= 0 N m, got '1'$"):
+    with pytest.raises(
+        ParameterError, match=r"^coulomb must be a finite number in \[0, 100000\] N m, got '1'$"
+    ):
         Friction(coulomb="1")  # type: ignore[arg-type]
     with pytest.raises(
         ParameterError, match=r"^driver mode must be one of \['none', 'per_axis', 'dc_bus'\], got 'grid'$"

@@ -1,5 +1,6 @@
 """Safe writing: only regular files replaced, umask permissions, an output folder that holds only our files."""
 
+import hashlib
 import json
 import os
 import stat
@@ -12,7 +13,16 @@ import matplotlib.pyplot as plt
 import pytest
 
 from rr4rr_pin.errors import OutputError
-from rr4rr_pin.files import MANIFEST, TEMP_PREFIX, OutputFolder, check_target, write_atomic, write_text
+from rr4rr_pin.files import (
+    MANIFEST,
+    TEMP_PREFIX,
+    OutputFolder,
+    check_target,
+    file_record,
+    staged,
+    write_atomic,
+    write_text,
+)
 from rr4rr_pin.paper.report import reproduce
 from rr4rr_pin.paper.results import Entry, StudyResult
 
@@ -112,8 +122,11 @@ def test_reproduce_replaces_only_what_it_wrote(tmp_path, umask_022, robot):
     out = tmp_path / "results"
     reproduce(out, progress=False, robot=robot, studies=_study(["fig_a", "fig_b"]))
     manifest = json.loads((out / MANIFEST).read_text())
-    assert manifest["written_by"] == "rr4rr_pin"
+    assert manifest["written_by"] == "rr4rr_pin" and manifest["format"] == 2
     assert sorted(manifest["files"]) == ["fig_a.png", "fig_b.png", "report.html", "results.json"]
+    for name, record in manifest["files"].items():  # an independent hash of what is on disk
+        raw = (out / name).read_bytes()
+        assert record == {"sha256": hashlib.sha256(raw).hexdigest(), "size": len(raw)}
     assert mode(out) == 0o755 and mode(out / "report.html") == 0o644  # umask, not mkdtemp's 0700
     (out / "notes.txt").write_text("mine")  # the user's file beside our outputs
     os.chmod(out / "fig_a.png", 0o664)
@@ -157,3 +170,125 @@ def test_a_failed_run_removes_the_folder_it_created(tmp_path, robot):
     with pytest.raises(ValueError, match="not JSON compliant"):
         reproduce(out, progress=False, robot=robot, studies=[("broken", broken)])
     assert not out.exists()
+
+
+def test_staged_replaces_the_target_only_when_the_block_succeeds(tmp_path, umask_022):
+    target = tmp_path / "out.csv"
+    target.write_text("previous")
+    os.chmod(target, 0o640)
+    with pytest.raises(RuntimeError, match="printing failed"), staged(target, "--csv") as tmp:
+        assert tmp.parent == tmp_path and tmp.name.startswith(TEMP_PREFIX) and tmp.read_text() == ""
+        tmp.write_text("new")
+        raise RuntimeError("printing failed")
+    assert target.read_text() == "previous" and sorted(os.listdir(tmp_path)) == ["out.csv"]
+    with pytest.raises(KeyboardInterrupt), staged(tmp_path / "fresh.csv") as tmp:
+        tmp.write_text("half")
+        raise KeyboardInterrupt
+    assert sorted(os.listdir(tmp_path)) == ["out.csv"]
+    with staged(target, "--csv") as tmp:
+        tmp.write_text("new")
+        assert target.read_text() == "previous"  # nothing replaced before the block ends
+    assert target.read_text() == "new" and mode(target) == 0o640  # the overwritten file keeps its mode
+    with staged(tmp_path / "fresh.csv") as tmp:
+        tmp.write_text("x")
+    assert mode(tmp_path / "fresh.csv") == 0o644 and sorted(os.listdir(tmp_path)) == ["fresh.csv", "out.csv"]
+    with (
+        pytest.raises(OutputError, match="--csv '/dev/full' is a character device"),
+        staged("/dev/full", "--csv"),
+    ):
+        pass
+
+
+def test_staged_refuses_a_target_that_became_a_folder_during_the_block(tmp_path):
+    target = tmp_path / "out.csv"
+    with pytest.raises(OutputError, match="is a folder; only a regular file is replaced"):
+        with staged(target, "--csv") as tmp:
+            tmp.write_text("new")
+            target.mkdir()
+    assert target.is_dir() and sorted(os.listdir(tmp_path)) == ["out.csv"]
+
+
+def _written(folder, files):
+    """A folder as a run of this version leaves it: the files and a manifest with their hashes."""
+    folder.mkdir(exist_ok=True)
+    for name, text in files.items():
+        (folder / name).write_text(text)
+    records = {name: file_record(folder / name) for name in files}
+    body = {"written_by": "rr4rr_pin", "version": "0", "format": 2, "files": records}
+    (folder / MANIFEST).write_text(json.dumps(body))
+    return folder
+
+
+def test_the_manifest_records_are_checked(tmp_path):
+    good = {"sha256": "0" * 64, "size": 1}
+    for records in (
+        {"a.png": {"sha256": "0" * 63, "size": 1}},  # not a SHA-256
+        {"a.png": {"sha256": "0" * 64, "size": -1}},
+        {"a.png": {"sha256": "0" * 64, "size": True}},
+        {"a.png": {"sha256": "0" * 64}},
+        {"../victim": good},
+        {MANIFEST: good},
+    ):
+        body = {"written_by": "rr4rr_pin", "format": 2, "files": records}
+        (tmp_path / MANIFEST).write_text(json.dumps(body))
+        with pytest.raises(OutputError, match=f"{MANIFEST} was not written by rr4rr_pin"):
+            OutputFolder(tmp_path)
+    (tmp_path / MANIFEST).write_text(json.dumps({"written_by": "rr4rr_pin", "format": 3, "files": {}}))
+    with pytest.raises(OutputError, match="was not written by rr4rr_pin"):
+        OutputFolder(tmp_path)
+    (tmp_path / MANIFEST).write_text(
+        json.dumps({"written_by": "rr4rr_pin", "format": 2, "files": {"a.png": good}})
+    )
+    assert OutputFolder(tmp_path).owned == {}  # a listed file that is absent: nothing to protect
+
+
+def test_an_old_manifest_of_names_only_cannot_be_checked(tmp_path):
+    (tmp_path / MANIFEST).write_text(
+        json.dumps({"written_by": "rr4rr_pin", "files": ["results.json", "a.png"]})
+    )
+    (tmp_path / "results.json").write_text("the user's results")
+    with pytest.raises(OutputError) as caught:
+        OutputFolder(tmp_path, "--out")
+    assert str(caught.value) == (
+        f"--out {str(tmp_path)!r}: {MANIFEST} was written by an earlier rr4rr_pin and lists names only, "
+        "no content hashes: results.json cannot be checked, so rr4rr neither replaces nor removes it; "
+        "move it away or give another --out"
+    )
+    (tmp_path / "results.json").rename(tmp_path.parent / f"{tmp_path.name}-moved.json")
+    folder = OutputFolder(
+        tmp_path, "--out"
+    )  # nothing listed is left: accepted, and rewritten in the new format
+    assert folder.owned == {}
+    tmp = folder.staging()
+    (tmp / "results.json").write_text("{}")
+    folder.commit(tmp, ["results.json"])
+    folder.discard(tmp)
+    assert json.loads((tmp_path / MANIFEST).read_text())["files"] == {
+        "results.json": file_record(tmp_path / "results.json")
+    }
+
+
+def test_a_file_changed_during_the_run_is_neither_replaced_nor_removed(tmp_path):
+    out = _written(tmp_path / "out", {"results.json": "ours", "old.png": "ours too"})
+    folder = OutputFolder(out, "--out")
+    assert sorted(folder.owned) == ["old.png", "results.json"]
+    (out / "results.json").write_text("edited while the studies ran")
+    tmp = folder.staging()
+    (tmp / "results.json").write_text("new")
+    with pytest.raises(OutputError, match="results.json was changed since rr4rr wrote it"):
+        folder.commit(tmp, ["results.json"])
+    folder.discard(tmp)
+    assert (out / "results.json").read_text() == "edited while the studies ran"
+    assert (out / "old.png").read_text() == "ours too"  # nothing moved, nothing removed
+
+    out = _written(tmp_path / "again", {"results.json": "ours", "old.png": "ours too"})
+    folder = OutputFolder(out, "--out")
+    (out / "old.png").write_text("the user drew on it")  # stale, but no longer what rr4rr wrote
+    tmp = folder.staging()
+    (tmp / "results.json").write_text("new")
+    folder.commit(tmp, ["results.json"])
+    folder.discard(tmp)
+    assert (out / "results.json").read_text() == "new" and (
+        out / "old.png"
+    ).read_text() == "the user drew on it"
+    assert sorted(json.loads((out / MANIFEST).read_text())["files"]) == ["results.json"]  # no longer listed

@@ -34,6 +34,24 @@ PARAMS_FILES = {
     "broken.yaml": "robot:\n  l1: [1,\n  l3: 2\n",
     "nan.toml": "[robot]\ng = nan\n",
     "text.yaml": "robot:\n  l1: long\n",
+    # issue 22: every cause, one file each (A huge integers, B huge values, C bounds, D structures, F a bomb, H YAML)
+    "ok.toml": "[robot]\nm_p = 1.0\n",
+    "mix.toml": "dt = 0.004\n[[task]]\ntrajectory = 'S'\nT_vert = 0.6\n",
+    "hugemix.toml": f"[[task]]\ntrajectory = 'S'\nT_vert = {HUGE_INT}\n",
+    "hugewaypoint.toml": f"[[task]]\nwaypoints = [[0.8, 0.1, {HUGE_INT}], [0.6, 0, 0.3]]\n",
+    "farspring.toml": "[spring]\nkind = 'LS'\nxS2 = -1e300\n",
+    "tabs.yaml": "ts:\n\tk_ts: [1, 2]\n",
+    "pytag.yaml": "ts: !!python/object/apply:os.system ['echo hi']\n",
+    "oneks.toml": "[ts]\nk_ts = [1.0]\n",
+    "threeks.toml": "[ts]\nk_ts = [1.0, 2.0, 3.0]\n",
+    "textks.toml": "[ts]\nk_ts = ['1', '2']\n",
+    "waypoints5.toml": "[[task]]\nwaypoints = 5\n",
+    "flatwaypoints.toml": "[[task]]\nwaypoints = [0.8, 0.1, 0.3]\n",
+    "degrees.toml": "[[task]]\nwaypoints = [[0.8, 0.1, 0.3, 90], [0.6, 0, 0.3, 0]]\n",
+    "bomb.yaml": "robot:\n  m_p: &a [1, 1, 1, 1, 1, 1, 1, 1, 1]\n  m1: [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n",
+    "twice.yaml": "robot:\n  m_p: 1.0\n  m_p: 2.0\n",
+    "catalogue5.toml": "catalogue = 5\n",
+    "motorlist.toml": "[[axis]]\nmotor = ['a']\n[[axis]]\n[[axis]]\n[[axis]]\n",
 }
 # (argv, text the one-line message must contain)
 CASES = [
@@ -83,8 +101,27 @@ CASES = [
     (["view", "--seconds", "nan"], "--seconds"),
     (["view", "--t-vert", "nan"], "--t-vert"),
     (["frobnicate"], "frobnicate"),
-    *[(["simulate", "--params", name], name) for name in PARAMS_FILES],
+    *[(["simulate", "--params", name], name) for name in PARAMS_FILES if name != "ok.toml"],
     (["simulate", "--params", "missing.toml"], "missing.toml"),
+    (["design", "--tasks", "hugemix.toml"], "T_vert"),
+    (["simulate", "--design", "hugewaypoint.toml"], "waypoint 0 z"),
+    (["simulate", "--design", "farspring.toml"], "xS2"),
+    *[
+        (["design", "--tasks", "mix.toml", "--bounds", b], b)
+        for b in ("tabs.yaml", "pytag.yaml", "oneks.toml", "threeks.toml", "textks.toml")
+    ],
+    (["simulate", "--design", "waypoints5.toml"], "waypoints must be a list of points"),
+    (["simulate", "--design", "flatwaypoints.toml"], "waypoints must be a list of points"),
+    (["simulate", "--design", "degrees.toml"], "radians, not degrees"),
+    (["simulate", "--design", "bomb.yaml"], "anchors and aliases"),
+    (["simulate", "--design", "twice.yaml"], "duplicate key"),
+    (["energy", "--catalogue", "catalogue5.toml"], "catalogue5.toml"),
+    (["energy", "--drive", "motorlist.toml"], "motorlist.toml"),
+    (["simulate", "--tn", "\u0661"], "--tn"),  # an Arabic-Indic one is not the number 1
+    (["simulate", "--params", "ok.toml", "--csv", "ok.toml"], "is an input of this command"),
+    (["map", "--params", "ok.toml", "--out", "ok.toml"], "is an input of this command"),
+    (["view", "--params", "ok.toml", "--html", "ok.toml"], "is an input of this command"),
+    (["design", "--tasks", "mix.toml", "--save", "mix.toml"], "is an input of this command"),
     (["simulate", "--params", "params.json"], "params.json"),
 ]
 FIELD_NAMES = {
@@ -138,6 +175,8 @@ SUBPROCESS_CASES = [
     (["simulate", "--payload", "1e308", "--json"], "--payload"),
     (["simulate", "--dt", "10"], "--dt"),
     (["map", "--step", "1e-6"], "--step"),
+    (["simulate", "--design", "bomb.yaml"], "anchors and aliases"),
+    (["design", "--tasks", "mix.toml", "--bounds", "pytag.yaml"], "pytag.yaml"),
     (["reproduce", "--out", "occupied"], "--out"),
 ]
 

@@ -35,3 +35,19 @@ def test_ice_converges_with_the_time_step(robot, make, stop):
         coarse = simulate(robot, sample(p, make(1.0, stop), dt=1e-3), spring, "closed_form").ice
         fine = simulate(robot, sample(p, make(1.0, stop), dt=5e-4), spring, "closed_form").ice
         assert abs(coarse / fine - 1) < 1e-3
+
+
+def test_ice_refuses_torques_that_are_not_numbers_and_columns_carry_their_nan():
+    """ICE of a task needs finite torques; a NaN candidate column (a design map's) stays NaN, alone."""
+    from rr4rr_pin.errors import ShapeError
+
+    t = np.linspace(0.0, 1.0, 11)
+    tau = np.ones((11, 4))
+    thd = np.ones((11, 4))
+    tau[3, 1] = np.nan
+    with pytest.raises(ShapeError, match="tau must be finite"):
+        ice(t, tau, thd)
+    with pytest.raises(ShapeError, match="t must be finite"):
+        ice_integral(np.where(t > 0.5, np.inf, t), np.ones((11, 4)), thd)
+    columns = ice_integral(t, tau, thd)
+    assert np.isnan(columns[1]) and np.allclose(columns[[0, 2, 3]], 1.0, rtol=0, atol=1e-15)

@@ -14,9 +14,9 @@ def run(*args):
 
 
 def test_ruff_lint_and_format():
-    lint = run("ruff", "check", "rr4rr_pin", "tests", "benchmarks")
+    lint = run("ruff", "check", "rr4rr_pin", "rr4rr_cli.py", "tests", "benchmarks")
     assert lint.returncode == 0, lint.stdout
-    fmt = run("ruff", "format", "--check", "rr4rr_pin", "tests", "benchmarks")
+    fmt = run("ruff", "format", "--check", "rr4rr_pin", "rr4rr_cli.py", "tests", "benchmarks")
     assert fmt.returncode == 0, fmt.stdout
 
 

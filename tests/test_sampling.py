@@ -1,4 +1,7 @@
-"""The fused sampling kernel (numpy and numba) equals the reference path of ``sample``, errors included."""
+"""The fused sampling kernel (numpy and numba) equals the reference path of ``sample``, errors included.
+
+A window of a task's segments (a chunk of a long move) samples the same floats as the whole task.
+"""
 
 import math
 
@@ -9,7 +12,15 @@ from rr4rr_pin import RobotParams, UnreachableError
 from rr4rr_pin.errors import ShapeError
 from rr4rr_pin.robot.kinematics import NearSingularWarning
 from rr4rr_pin.tasks import trajectories
-from rr4rr_pin.tasks.trajectories import radial_task, sample, square_task, waypoint_task
+from rr4rr_pin.tasks.trajectories import (
+    Window,
+    radial_task,
+    sample,
+    sample_windows,
+    segments,
+    square_task,
+    waypoint_task,
+)
 
 P = RobotParams()
 PATHS = [False, True]  # use_numba
@@ -135,3 +146,52 @@ def test_a_path_into_the_singularity_warns_and_fails_as_before(use_numba):
         messages.append(str(info.value))
     assert messages[0] == messages[1]
     assert messages[0].startswith("theta_d must be finite")
+
+
+@pytest.mark.parametrize(
+    "duration, steps",
+    [(1.0, 500), (0.7, 350), (0.01, 1), (0.35, 175), (1234.5678, 1234568), (3e-300, 40), (1e-322, 40)],
+)  # the last: a step that underflows to 0, where numpy divides first
+def test_a_window_of_a_grid_is_linspace_bit_for_bit(duration, steps):
+    """A window's times are ``np.linspace(0, D, steps + 1)[lo:hi]``, computed without the rest."""
+    grid = np.linspace(0.0, duration, steps + 1)
+    whole = Window(0, True, duration, steps, 0, steps + 1)
+    assert np.array_equal(whole.times(), grid)
+    for size in (2, 3, 97, steps + 1):
+        windows = whole.split(size)
+        assert windows[0].lo == 0 and windows[-1].hi == steps + 1
+        assert all(w.hi - w.lo <= max(size, 2) for w in windows)
+        assert all(a.hi - 1 == b.lo for a, b in zip(windows, windows[1:], strict=False))  # shared samples
+        for w in windows[:3] + windows[-3:]:
+            assert np.array_equal(w.times(), grid[w.lo : w.hi]), (size, w)
+
+
+WINDOWED = {
+    "S, stops and payloads per move": TASKS["S, stops and payloads per move"],
+    "waypoints 1": TASKS["waypoints 1"],
+}
+
+
+@pytest.mark.parametrize("fused, use_numba", [(False, None), (True, False), (True, True)])
+@pytest.mark.parametrize("task", list(WINDOWED))
+def test_windows_sample_the_samples_of_the_whole_task(task, fused, use_numba):
+    """Each window (alone, or a whole segment after a cut one) holds the task's samples at its indices.
+
+    The same computation on the same floats, sample by sample: bit for bit, the phase the task's move and
+    the time counted from the first window's segment.
+    """
+    moves = WINDOWED[task]()
+    whole = sample(P, moves, dt=2e-3, elbow=-1, fused=fused, use_numba=use_numba)
+    parts = list(segments(moves, 2e-3))
+    first = np.cumsum([0] + [w.hi for w in parts])  # each segment's first row in the whole task
+    for i, segment in enumerate(parts):
+        for group in ([w] for w in segment.split(97)):
+            if i + 1 < len(parts) and group[0].closes:
+                group = group + [parts[i + 1]]  # a whole segment after a window of one
+            got = sample_windows(P, moves, group, -1, fused=fused, use_numba=use_numba)
+            rows = np.concatenate([np.arange(w.lo, w.hi) + first[i + j] for j, w in enumerate(group)])
+            for name in ("x", "xd", "xdd", "theta", "theta_d", "theta_dd", "payload", "phase", "moving"):
+                assert np.array_equal(getattr(got, name), getattr(whole, name)[rows]), (name, group)
+            local = whole.t[rows] - (whole.t[first[i]] if i else 0.0)  # counted from the segment's start
+            assert np.allclose(got.t, local, rtol=0.0, atol=1e-12)
+            assert np.array_equal(got.t[: group[0].hi - group[0].lo], group[0].times())

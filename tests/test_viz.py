@@ -17,6 +17,7 @@ from rr4rr_pin import LinearSpring, sample, square_task
 from rr4rr_pin.app.viz import (
     FILL,
     FOV_DEG,
+    MAX_FRAMES,
     OPEN_CONTROLS_JS,
     RobotViewer,
     _segment_transform,
@@ -58,6 +59,25 @@ def test_static_html_opens_the_playback_controls_and_prints_nothing(robot, tmp_p
     write_html(tmp_path / "a.html", sample(robot.params, square_task(1.0), dt=1e-2), robot)
     assert OPEN_CONTROLS_JS in (tmp_path / "a.html").read_text()
     assert capsys.readouterr().out == ""  # no server URL for a page that needs no server
+
+
+def recorded_frames(animation):
+    """The frames of every track of a meshcat animation (one set: every node is set on every frame)."""
+    return {tuple(t.frames) for clip in animation.clips.values() for t in clip.tracks.values()}
+
+
+def test_the_animation_has_a_frame_budget_independent_of_the_task_duration(robot):
+    """A short task plays at 30 fps; one 100 times longer in MAX_FRAMES frames, still at real speed."""
+    viewer = RobotViewer(robot, LinearSpring.tuned(robot.params, 1.0), serve=False)
+    short = sample(robot.params, square_task(1.0), dt=1e-2)  # 4 s
+    animation = viewer.animate(short, play=False)
+    assert recorded_frames(animation) == {tuple(range(121))}  # 4 s at 30 fps, both ends
+    assert animation.default_framerate == 30.0
+    long = sample(robot.params, square_task(100.0), dt=1.0)  # 400 s: 12001 frames at 30 fps
+    animation = viewer.animate(long, play=False)
+    assert recorded_frames(animation) == {tuple(range(MAX_FRAMES))}
+    # fewer frames per second of task, the last at the end of the task: real speed
+    assert (MAX_FRAMES - 1) / animation.default_framerate == pytest.approx(long.duration, rel=1e-12)
 
 
 def test_camera_frames_the_points():

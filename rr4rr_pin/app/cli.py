@@ -10,8 +10,12 @@ library, print); only the command that runs is imported. A user error (bad
 parameter, unreachable task, missing file) prints one line ``rr4rr: error:
 ...`` on stderr and exits with status 2, without a traceback, before anything
 is computed or written where that can be known. Ctrl-C exits 130 and SIGTERM
-143 (pool workers ended, temporary files removed, the viewer's server
-stopped, earlier outputs intact); a closed pipe (``| head``) ends quietly.
+143 with one line, ``rr4rr: interrupted`` or ``rr4rr: terminated`` (pool
+workers ended, temporary files removed, the viewer's server stopped, earlier
+outputs intact), at any moment: while the command's module is imported, while
+it runs, inside a compiled kernel; the console script's entry, ``rr4rr_cli``
+(outside the package), covers the imports before :func:`main`. A closed pipe
+(``| head``) ends quietly.
 """
 
 from __future__ import annotations
@@ -23,18 +27,16 @@ import signal
 import sys
 from collections.abc import Sequence
 from types import ModuleType
-from typing import Any, NoReturn
 
+from ..errors import Rr4rrError
 from .commands import COMMANDS
 from .options import EXIT_USER_ERROR, Parser
+from .output import drop_stdout
+from .signals import EXIT_SIGINT, EXIT_SIGTERM, Signals, Terminated, interruption
 
-EXIT_SIGINT = 128 + signal.SIGINT
-EXIT_SIGTERM = 128 + signal.SIGTERM
+__all__ = ["EXIT_SIGINT", "EXIT_SIGPIPE", "EXIT_SIGTERM", "build_parser", "command", "interruption", "main"]
+
 EXIT_SIGPIPE = 128 + signal.SIGPIPE
-
-
-class _Terminated(BaseException):
-    """SIGTERM, raised in the main thread so that ``finally`` blocks clean up."""
 
 
 def command(name: str) -> ModuleType:
@@ -67,48 +69,51 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     return parser
 
 
-def _raise_terminated(signum: int, frame: Any) -> NoReturn:
-    raise _Terminated
-
-
-def _quiet_stdout() -> None:
-    """After a closed pipe: point stdout at /dev/null so the interpreter's final flush is silent."""
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        os.close(devnull)
-    except (OSError, ValueError, AttributeError):  # pragma: no cover - stdout without a descriptor
-        pass
-
-
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``rr4rr`` console script; returns the exit status."""
-    from ..errors import Rr4rrError
+    """Entry point of the ``rr4rr`` command (``argv`` ``None``: ``sys.argv``); returns the exit status.
 
-    words = list(sys.argv[1:] if argv is None else argv)
-    args = build_parser(words).parse_args(words)
-    args.argv = words  # the command as given (a design file records what made it)
-    previous = None
-    if threading_main():
-        previous = signal.signal(signal.SIGTERM, _raise_terminated)
+    The signal handlers are set first: a Ctrl-C or a SIGTERM while the command's module
+    is imported (numpy, Pinocchio, ...), while the options are parsed or while the
+    command runs, compiled kernels included, ends it with one line and 130 or 143
+    (:func:`~rr4rr_pin.app.signals.interruption`). The handlers in place before are put back at the end; the
+    console script's (``rr4rr_cli``) cover the imports before this function runs.
+
+    Args:
+        argv: the words after ``rr4rr``; ``None`` is the command line of this process,
+            which an interrupt then ends at once (:func:`_interrupted`).
+    """
+    handlers = Signals()
+    args = None
     try:
+        words = list(sys.argv[1:] if argv is None else argv)
+        args = build_parser(words).parse_args(words)
+        args.argv = words  # the command as given (a design file records what made it)
         return int(args.run(args))
+    except (KeyboardInterrupt, Terminated, SystemError, ImportError) as err:  # signals.WRAPPERS
+        interrupt = interruption(err)
+        if interrupt is None:
+            raise
+        if argv is None:
+            handlers.leave()
+        return _interrupted(*interrupt, argv is None)
     except (Rr4rrError, ValueError, OSError) as err:
         if isinstance(err, BrokenPipeError):
-            _quiet_stdout()
+            drop_stdout()
             return EXIT_SIGPIPE
         print(f"rr4rr: error: {' '.join(str(err).split())}", file=sys.stderr)
         return EXIT_USER_ERROR
     except MemoryError:
-        print("rr4rr: error: out of memory; ask for less (--max-samples, --max-cells)", file=sys.stderr)
+        print(f"rr4rr: error: out of memory; ask for less{_limits(args)}", file=sys.stderr)
         return EXIT_USER_ERROR
-    except KeyboardInterrupt:
-        return _interrupted("interrupted", EXIT_SIGINT, argv is None)
-    except _Terminated:
-        return _interrupted("terminated", EXIT_SIGTERM, argv is None)
     finally:
-        if previous is not None:
-            signal.signal(signal.SIGTERM, previous)
+        handlers.restore()
+
+
+def _limits(args: argparse.Namespace | None) -> str:
+    """The options that bound the command's work (``--max-...``), as ``" (--max-a, --max-b)"``; or ``""``."""
+    given = vars(args) if args is not None else {}
+    names = sorted("--" + key.replace("_", "-") for key in given if key.startswith("max_"))
+    return f" ({', '.join(names)})" if names else ""
 
 
 def _interrupted(what: str, status: int, leave_now: bool) -> int:
@@ -129,13 +134,6 @@ def _interrupted(what: str, status: int, leave_now: bool) -> int:
         except (OSError, ValueError):  # pragma: no cover - a closed stream
             pass
     os._exit(status)
-
-
-def threading_main() -> bool:
-    """Whether this is the main thread (only it may set signal handlers)."""
-    import threading
-
-    return threading.current_thread() is threading.main_thread()
 
 
 if __name__ == "__main__":

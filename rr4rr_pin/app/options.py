@@ -27,7 +27,8 @@ EXIT_USER_ERROR = 2
 #: (``tasks.spec``, ``tasks.mix``, ``balancing.spec``) when a command's parser is built.
 DEFAULT_DT = 1e-3
 
-_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|[+-]?(inf|infinity|nan)", re.IGNORECASE)
+#: A number as an option writes it: ASCII digits only (an Arabic-Indic one is not 1), inf and nan named.
+_NUMBER = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?|[+-]?(inf|infinity|nan)", re.I)
 #: The options that describe a task (a design file's [[task]] tables replace them).
 TASK_OPTIONS = ("trajectory", "t_vert", "t_stop", "centre", "size", "waypoints")
 
@@ -61,7 +62,7 @@ def count(option: str, high: int) -> Callable[[str], int]:
     """An argparse type: an integer in [1, high]."""
 
     def parse(text: str) -> int:
-        if not re.fullmatch(r"\+?\d{1,30}", text.strip()):
+        if not re.fullmatch(r"\+?[0-9]{1,30}", text.strip()):
             raise argparse.ArgumentTypeError(f"{option} must be an integer in [1, {high}], got {shown(text)}")
         value = int(text)
         if not 1 <= value <= high:
@@ -69,6 +70,20 @@ def count(option: str, high: int) -> Callable[[str], int]:
         return value
 
     return parse
+
+
+def add_limit(p: argparse.ArgumentParser, option: str, default: int, high: int, what: str) -> None:
+    """An option bounding a command's work: ``option`` an integer in [1, ``high``], ``default`` if not given.
+
+    Args:
+        p: the command's parser.
+        option: the option, ``"--max-..."`` (its value is ``args.max_...``, which
+            :func:`~rr4rr_pin.app.cli.main` names when memory runs out).
+        default: the value when the option is not given.
+        high: the largest value accepted.
+        what: the help's text before the default, e.g. ``"refuse a map of more cells"``.
+    """
+    p.add_argument(option, type=count(option, high), default=default, help=f"{what} (default {default})")
 
 
 def add_files(p: argparse.ArgumentParser, design: bool = True) -> None:
@@ -125,12 +140,7 @@ def add_task(p: argparse.ArgumentParser) -> None:
         type=number("--dt", MIN_DT, MAX_DT, unit="s"),
         help=f"time step [s] (default: the design file's, else {DEFAULT_DT:g}; at least 20 steps per move)",
     )
-    p.add_argument(
-        "--max-samples",
-        type=count("--max-samples", 10**9),
-        default=MAX_SAMPLES,
-        help=f"refuse a task of more samples (default {MAX_SAMPLES}; about 1.5 kB each)",
-    )
+    add_limit(p, "--max-samples", MAX_SAMPLES, 10**9, "refuse a task of more samples, about 1.5 kB each")
     p.add_argument(
         "--centre",
         nargs=3,

@@ -31,6 +31,7 @@ from numpy.typing import ArrayLike
 
 from ..balancing import Balancing, LinearSpring
 from ..chain.forces import PointToPointSpring
+from ..checks import expects
 from ..files import write_text
 from ..robot.model import Robot
 from ..tasks.trajectories import Trajectory
@@ -67,6 +68,10 @@ OPEN_CONTROLS_JS = (
     "window.addEventListener('load', () => { viewer.gui.open(); viewer.gui.__folders['Scene'].close(); "
     "viewer.animator.folder.open(); });"
 )
+#: Most frames of an animation: 30 s of task at 30 fps (the paper's tasks S and R play at full rate). A frame
+#: costs about 3 ms to record and 1 kB of page, so any task's page builds in about 3 s and weighs about 1 MB
+#: of animation; a longer task is recorded at a lower frame rate (:meth:`RobotViewer.animate`).
+MAX_FRAMES = 900
 
 
 class _Reply:
@@ -223,16 +228,24 @@ class RobotViewer:
     def animate(
         self, trajectory: Trajectory, fps: float = 30.0, play: bool = True
     ) -> meshcat.animation.Animation:
-        """Record the task as a meshcat animation at real speed (``fps`` frames per second).
+        """Record the task as a meshcat animation at real speed (``fps`` frames per second, at most).
 
-        The camera frames the robot over the whole task. Meshcat's controls
-        (Open Controls > Animations: play, pause, reset, time, speed) play it back.
+        The animation has at most :data:`MAX_FRAMES` frames, whatever the task's
+        duration: a task longer than ``(MAX_FRAMES - 1) / fps`` seconds is recorded
+        at the lower rate ``(MAX_FRAMES - 1) / duration`` frames per second. It
+        still plays at real speed (meshcat interpolates between frames), with
+        less detail per second of task, and the time to build the animation (and
+        its page) stays bounded. The camera frames the robot over the whole task.
+        Meshcat's controls (Open Controls > Animations: play, pause, reset, time,
+        speed) play it back.
         """
         self.draw_path(trajectory.x)
         every = max(len(trajectory.t) // 12, 1)
         self.frame(np.vstack((self._robot_points(trajectory.theta[::every]), trajectory.x[:, :3])))
-        anim = meshcat.animation.Animation(default_framerate=fps)
-        times = np.arange(0.0, trajectory.duration + 1e-12, 1.0 / fps)
+        duration = trajectory.duration
+        rate = min(fps, (MAX_FRAMES - 1) / duration) if duration > 0.0 else fps
+        anim = meshcat.animation.Animation(default_framerate=rate)
+        times = np.arange(0.0, duration + 1e-12, 1.0 / rate)[:MAX_FRAMES]
         rows = np.minimum(np.searchsorted(trajectory.t, times), len(trajectory.t) - 1)
         model, data = self.robot.model, self.viz.data
         for frame_index, row in enumerate(rows):
@@ -309,15 +322,20 @@ def _segment_transform(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return out
 
 
+@expects(trajectory=Trajectory, robot=Robot, spring=Balancing)
 def write_html(
     path: str | Path,
     trajectory: Trajectory | None = None,
     robot: Robot | None = None,
     spring: Balancing | None = None,
+    *,
+    atomic: bool = True,
 ) -> Path:
     """Write a static HTML page of the robot (animating ``trajectory`` if given) [path].
 
-    No server is started. The file is written safely (:func:`rr4rr_pin.files.write_text`).
+    No server is started. The file is written safely (:func:`rr4rr_pin.files.write_text`);
+    with ``atomic=False``, ``path`` is written in place: a temporary of
+    :func:`rr4rr_pin.files.staged` that the caller commits (the CLI, once it has printed).
 
     Raises:
         OutputError: ``path`` exists and is not a regular file, or its folder is not writable.
@@ -328,5 +346,8 @@ def write_html(
     viewer = RobotViewer(robot, spring, serve=False)
     if trajectory is not None:
         viewer.animate(trajectory)
-    write_text(path, viewer.static_html(), "html file")
+    if atomic:
+        write_text(path, viewer.static_html(), "html file")
+    else:
+        Path(path).write_text(viewer.static_html(), encoding="utf-8")
     return Path(path)

@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..chain.forces import ForceElement, PointToPointSpring
-from ..checks import real
+from ..checks import expects, real
 from ..errors import ParameterError
 from ..robot.params import RobotParams
 from ..robot.urdf import S2_FRAME, S4_FRAME
@@ -149,6 +149,7 @@ class LinearSpring(Balancing):
             raise ParameterError(f"attachment must be an Attachment, got {self.attachment!r}")
 
     @classmethod
+    @expects(params=RobotParams, attachment=Attachment)
     def tuned(
         cls, params: RobotParams, T_n: float, attachment: Attachment = PAPER_ATTACHMENT
     ) -> LinearSpring:
@@ -184,6 +185,7 @@ class LinearSpring(Balancing):
         return cls(k_ls, l_und, attachment)
 
     @classmethod
+    @expects(params=RobotParams, attachment=Attachment)
     def from_length_ratio(
         cls, params: RobotParams, ratio: float, attachment: Attachment = PAPER_ATTACHMENT
     ) -> LinearSpring:

@@ -39,7 +39,7 @@ from scipy.optimize import brentq
 
 from ..chain.closed_chain import ClosedChain
 from ..chain.loops import LoopDescription
-from ..checks import is_real, real, shown
+from ..checks import expects, is_real, real, shown
 from ..errors import ParameterError
 from ..robot.closed_form import constants
 from ..robot.model import Robot
@@ -53,6 +53,7 @@ FREE_MODELS = ("pinocchio", "nonlinear", "linear")
 MAX_PERIODS = 1000
 
 
+@expects(params=RobotParams, balancing=Balancing)
 def static_equilibrium(params: RobotParams, balancing: Balancing) -> float:
     """Crank angle [rad] where the elastic moment holds gravity, ``tau_3el = m_eq g l3 cos(theta3)``.
 
@@ -97,6 +98,7 @@ def linear_stiffness(params: RobotParams, balancing: Balancing, theta3_eq: float
     return float(balancing.stiffness(params, t)) + gravity_moment(params) * math.sin(t)
 
 
+@expects(params=RobotParams, balancing=Balancing)
 def natural_period(params: RobotParams, balancing: Balancing) -> float:
     """Linearized natural period ``2 pi sqrt(I_eq / k)`` [s] about the static equilibrium, Eqs. (41)/(44)."""
     balancing.check_fits(params)
@@ -158,6 +160,7 @@ class LockedFourBar:
         held: the held angles ``(theta1, theta2, theta4)`` [rad].
     """
 
+    @expects(robot=Robot, balancing=Balancing)
     def __init__(
         self, robot: Robot, balancing: Balancing, held: tuple[float, float, float] = (0.0, 0.0, 0.0)
     ):
@@ -257,6 +260,7 @@ class LockedFourBar:
         )
 
 
+@expects(robot=(Robot, RobotParams), balancing=Balancing)
 def free_vibration(
     robot: Robot | RobotParams,
     balancing: Balancing,
@@ -359,6 +363,7 @@ def _linear_response(
     return FreeResponse("linear", t, theta, rate, turning_times, turning_angles)
 
 
+@expects(params=RobotParams, balancing=Balancing)
 def period_vs_payload(params: RobotParams, balancing: Balancing, payloads: ArrayLike) -> np.ndarray:
     """Natural period [s] of a fixed spring versus payload mass ``m_p`` [kg], by Eq. (41) (Fig. 6).
 
@@ -372,6 +377,7 @@ def period_vs_payload(params: RobotParams, balancing: Balancing, payloads: Array
     return 2.0 * np.pi * np.sqrt(inertia / k)
 
 
+@expects(params=RobotParams, balancing=Balancing)
 def unloaded_period(params: RobotParams, balancing: Balancing) -> float:
     """The natural period [s] of a spring tuned on ``params`` once the payload is removed (Eq. 41, Fig. 6).
 

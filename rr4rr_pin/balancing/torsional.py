@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..chain.forces import ForceElement, joint_spring
-from ..checks import real
+from ..checks import expects, real
 from ..robot.params import RobotParams
 from .base import Balancing, as_angles, gravity_moment, stiffness_for_period
 
@@ -45,6 +45,7 @@ class TorsionalSpring(Balancing):
         real(self.theta3n, "theta3n", -MAX_THETA3N, MAX_THETA3N, unit="rad")
 
     @classmethod
+    @expects(params=RobotParams)
     def tuned(cls, params: RobotParams, T_n: float) -> TorsionalSpring:
         r"""The spring with linearized natural period ``T_n`` [s], statically balanced at ``theta3 = 0``.
 
@@ -57,6 +58,7 @@ class TorsionalSpring(Balancing):
         return cls.balanced(params, stiffness_for_period(params, T_n))
 
     @classmethod
+    @expects(params=RobotParams)
     def balanced(cls, params: RobotParams, k_ts: float) -> TorsionalSpring:
         """A spring of stiffness ``k_ts`` [N m/rad] preloaded to balance at ``theta3 = 0`` (Eq. 34)."""
         k = real(k_ts, "k_ts", 0.0, MAX_K_TS, low_open=True, unit="N m/rad")

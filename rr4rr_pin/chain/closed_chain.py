@@ -38,6 +38,7 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
+from ..checks import expects, finite_result
 from ..errors import ParameterError, Rr4rrError, ShapeError
 from ..samples import as_samples, unbatch
 from .batched import BatchedTree
@@ -157,6 +158,7 @@ class ClosedChain:
             batch is reached from it by continuation.
     """
 
+    @expects(model=pin.Model, description=LoopDescription)
     def __init__(
         self,
         model: pin.Model,
@@ -452,7 +454,7 @@ class ClosedChain:
             tau = tau_tree @ self.selection_matrix()
         else:
             tau = np.array([t @ self.selection_matrix(qi) for t, qi in zip(tau_tree, q, strict=True)])
-        return unbatch(tau, single)
+        return unbatch(finite_result(tau, "the inverse dynamics"), single)
 
     def tree_torques(
         self, q: np.ndarray, v: np.ndarray, a: np.ndarray, forces: np.ndarray | None = None
@@ -511,7 +513,7 @@ class ClosedChain:
         thd, taus = self.same_shape(theta_d, "theta_d", th), self.same_shape(tau, "tau", th)
         q, v, _ = (np.atleast_2d(x) for x in self.tree_state(th, thd))
         out = self.dynamics(elements).accelerations(q, v, taus, self.external_forces(fext, len(q)))
-        return unbatch(out, single)
+        return unbatch(finite_result(out, "the forward dynamics"), single)
 
     def energy(
         self, theta: ArrayLike, theta_d: ArrayLike, elements: Sequence[ForceElement] = ()

@@ -42,7 +42,8 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from ..errors import ParameterError
+from ..checks import real, shown, text, vector
+from ..errors import ArgumentError, ParameterError
 from .batched import joint_placements
 from .closure import frame_id
 
@@ -102,6 +103,11 @@ def joint_id(model: pin.Model, name: str, what: str = "joint") -> int:
     return int(model.getJointId(name))
 
 
+#: Bounds of a spring between two frames: a stiffness [N/m], lengths and offsets [m] of any machine.
+MAX_STIFFNESS = 1e10
+MAX_LENGTH = 100.0
+
+
 @dataclass(frozen=True)
 class PointToPointSpring(ForceElement):
     """A linear spring between a point on one body and a point on another.
@@ -119,6 +125,16 @@ class PointToPointSpring(ForceElement):
     free_length: float
     offset_a: tuple[float, float, float] = (0.0, 0.0, 0.0)
     offset_b: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        text(self.frame_a, "frame_a")
+        text(self.frame_b, "frame_b")
+        real(self.stiffness, "stiffness", 0.0, MAX_STIFFNESS, low_open=True, unit="N/m")
+        real(self.free_length, "free_length", 0.0, MAX_LENGTH, unit="m")
+        for name in ("offset_a", "offset_b"):
+            offset = getattr(self, name)
+            offset = tuple(offset) if isinstance(offset, (list, np.ndarray)) else offset
+            vector(offset, name, 3, -MAX_LENGTH, MAX_LENGTH, unit="m")
 
     def check(self, model: pin.Model) -> None:
         """Both frames exist in ``model``."""
@@ -238,6 +254,14 @@ class JointCouple(ForceElement):
     joint: str
     moment: Callable[[np.ndarray], np.ndarray] = field(compare=False)
     energy: Callable[[np.ndarray], np.ndarray] = field(compare=False)
+
+    def __post_init__(self) -> None:
+        text(self.joint, "joint")
+        for name in ("moment", "energy"):
+            if not callable(getattr(self, name)):
+                raise ArgumentError(
+                    f"{name} must be a function of the joint angle [rad], got {shown(getattr(self, name))}"
+                )
 
     def check(self, model: pin.Model) -> None:
         """The joint exists and is 1-DoF (nq = nv = 1)."""

@@ -149,6 +149,10 @@ class LoopDescription:
     def __post_init__(self) -> None:
         if self.reference is not None:
             object.__setattr__(self, "reference", reference_values(self.reference))
+        for name, kind in (("actuated", str), ("loops", LoopConstraint)):
+            items = getattr(self, name)
+            if not isinstance(items, (tuple, list)) or not all(isinstance(v, kind) for v in items):
+                raise ParameterError(f"{name} must be a tuple of {kind.__name__}, got {shown(items)}")
         if not self.actuated:
             raise ParameterError("a loop description needs at least one actuated joint")
         if len(set(self.actuated)) != len(self.actuated):
@@ -182,7 +186,7 @@ class LoopDescription:
             try:
                 loops.append(
                     LoopConstraint(
-                        str(entry.get("name", f"loop{i}")),
+                        entry.get("name", f"loop{i}"),
                         entry["frame_a"],
                         entry["frame_b"],
                         entry.get("type", "point"),

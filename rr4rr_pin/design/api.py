@@ -20,7 +20,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from ..balancing.linear import PAPER_ATTACHMENT, Attachment
-from ..checks import table
+from ..checks import expects, table
 from ..errors import ParameterError
 from ..robot.model import Robot
 from ..tables import read_table
@@ -57,6 +57,7 @@ def load_bounds(path: str | Path) -> tuple[TSBounds, LSBounds]:
     )
 
 
+@expects(robot=Robot)
 def design_spring(
     tasks: TaskMix | TaskSpec | Sequence[TaskSpec],
     spring: str = "ts",

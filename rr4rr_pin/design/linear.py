@@ -44,6 +44,7 @@ from scipy.optimize import minimize
 from scipy.stats import qmc
 
 from ..balancing.linear import PAPER_ATTACHMENT, Attachment, LinearSpring
+from ..checks import expects
 from ..errors import ParameterError
 from ..robot.model import Robot
 from ..robot.params import RobotParams
@@ -183,6 +184,7 @@ def solve_qp(
 
 
 @one_blas_thread
+@expects(robot=Robot, attachment=Attachment)
 def optimize_ls(
     tasks: TaskMix | TaskSpec | Sequence[TaskSpec],
     goal: str | Objective = "ice",

@@ -12,7 +12,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..balancing.base import Balancing
 from ..balancing.linear import LinearSpring
+from ..checks import expects
 from ..errors import ParameterError
 from ..robot.model import Robot
 from .materials import Material
@@ -47,8 +49,9 @@ def requirements(
     )
 
 
+@expects(design=(SpringDesign, Balancing), robot=Robot)
 def order_spring(
-    design: SpringDesign | LinearSpring,
+    design: SpringDesign | Balancing,
     tasks: TaskMix | TaskSpec | Sequence[TaskSpec],
     robot: Robot | None = None,
     material: str | Material = "music_wire",

@@ -192,16 +192,22 @@ def attachment_constraints(a: np.ndarray, bounds: LSBounds, params: RobotParams)
     }
 
 
+def _unit(x: float, z: float) -> np.ndarray:
+    """The gradient of ``hypot(x, z)``: the unit vector; 0 on the pivot itself (a subgradient)."""
+    n = math.hypot(x, z)
+    return np.array([x, z]) / n if n > 0 else np.zeros(2)
+
+
 def attachment_constraints_jacobian(a: np.ndarray, bounds: LSBounds, params: RobotParams) -> np.ndarray:
     """The derivatives of :func:`attachment_constraints` (in its order) w.r.t. ``a`` [-, m], (9, 4)."""
     xs2, zs2, xs4, zs4 = (float(v) for v in a)
     dd_min, dd_max = length_range_gradient(a, params.theta3_range)
     _, _, dC = abc_gradient(a)
     rows = np.zeros((9, 4))
-    rows[0, :2] = np.array([xs2, zs2]) / math.hypot(xs2, zs2)
-    rows[1, :2] = np.array([xs2, zs2 - params.l2]) / math.hypot(xs2, zs2 - params.l2)
-    rows[2, 2:] = np.array([xs4, zs4]) / math.hypot(xs4, zs4)
-    rows[3, 2:] = np.array([xs4 - params.l3, zs4]) / math.hypot(params.l3 - xs4, zs4)
+    rows[0, :2] = _unit(xs2, zs2)
+    rows[1, :2] = _unit(xs2, zs2 - params.l2)
+    rows[2, 2:] = _unit(xs4, zs4)
+    rows[3, 2:] = _unit(xs4 - params.l3, zs4)
     rows[4, 2] = -1.0
     rows[5, 1] = 1.0
     rows[6] = dd_min

@@ -13,6 +13,9 @@ from ..balancing.base import Balancing
 SLACK_UNIT = (
     "each constraint's own: m (lengths, clearances), N (force), N/m (stiffness), m^2 (C), - (stretch)"
 )
+#: By how much [-, a fraction of the objective] a reference must beat the design to be noted: above
+#: the optimizer's relative tolerance (1e-10), so that a tie is not reported as a loss.
+NOTE_MARGIN = 1e-9
 
 
 @dataclass(frozen=True)
@@ -62,6 +65,29 @@ class SpringDesign:
         """:attr:`vs_eb` in percent [%], for text."""
         return 100.0 * self.vs_eb
 
+    @property
+    def notes(self) -> tuple[str, ...]:
+        """Each reference that does better than the design, and what stops the design reaching it.
+
+        The design is the best spring of its kind in its box; WB (no spring) and EB (exact
+        balancing) are other devices, and the spring tuned to resonance may lie outside
+        the box. A reference better by more than :data:`NOTE_MARGIN` is reported, with the
+        box's active constraints when they bind (the box excludes the better spring), else
+        the statement that no spring of this kind in the box reaches it.
+        """
+        what = {"WB": "WB (no spring)", "EB": "EB (exact balancing)"}
+        why = (
+            f"the box binds it ({', '.join(self.active)})"
+            if self.active
+            else f"no {self.device.label} in the box reaches it"
+        )
+        return tuple(
+            f"worse than {what.get(name, f'the {self.device.label} tuned to resonance')}: "
+            f"{ref:.6g} {self.unit} < {self.value:.6g} {self.unit}; {why}"
+            for name, ref in self.references.items()
+            if np.isfinite(ref) and ref < self.value - NOTE_MARGIN * abs(self.value)
+        )
+
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready summary: ``balancing`` (the spring, as every command prints a device), the rest.
 
@@ -88,6 +114,7 @@ class SpringDesign:
             "grid_best": self.grid_best,
             "grid_gap": self.grid_gap,
             "active": list(self.active),
+            "notes": list(self.notes),
             "evaluations": self.evaluations,
             "seconds": self.seconds,
             **{k: _plain(v) for k, v in self.extra.items()},

@@ -27,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from ..checks import expects
 from ..errors import ParameterError
 from . import coil
 from .materials import WIRE_SERIES, ZIMMERLI_UNPEENED, Material, material
@@ -353,6 +354,7 @@ def _pick(ratios: dict[str, np.ndarray], mass: np.ndarray) -> int:
     return int(np.nanargmin(worst))
 
 
+@expects(req=Requirements)
 def size_spring(
     req: Requirements,
     kind: str = "extension",

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..balancing.base import stiffness_for_period
 from ..balancing.torsional import TorsionalSpring
-from ..checks import pair, table
+from ..checks import expects, pair, table
 from ..errors import ParameterError
 from ..robot.model import Robot
 from ..robot.params import RobotParams
@@ -107,6 +107,7 @@ def coefficients(x: np.ndarray) -> np.ndarray:
 
 
 @one_blas_thread
+@expects(robot=Robot)
 def optimize_ts(
     tasks: TaskMix | TaskSpec | Sequence[TaskSpec],
     goal: str | Objective = "ice",

@@ -17,7 +17,8 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from ..checks import shown, table, text
+from ..checks import expects, shown, table, text
+from ..checks import path as file_path
 from ..errors import ParameterError
 from .files import read_file
 from .motor import Motor
@@ -172,7 +173,9 @@ def combine(*catalogues: Catalogue, name: str | None = None) -> Catalogue:
 
 def load_catalogue(path: str | Path) -> Catalogue:
     """Read a catalogue file (``[catalogue]`` and ``[[motor]]`` tables); its name defaults to the stem."""
-    return Catalogue.from_dict(read_file(path, "motor catalogue"), str(path), Path(path).stem)
+    return Catalogue.from_dict(
+        read_file(path, "motor catalogue"), str(path), file_path(path, "motor catalogue file").stem
+    )
 
 
 @functools.cache
@@ -211,6 +214,7 @@ def lookup_motor(value: Any, catalogue: Catalogue | None, where: str) -> Motor:
     )
 
 
+@expects(catalogue=Catalogue)
 def select_motor(
     catalogue: Catalogue, check: Callable[[Motor], AxisSizing], candidates: list[Motor] | None = None
 ) -> tuple[Motor, AxisSizing]:

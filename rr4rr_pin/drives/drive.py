@@ -40,6 +40,13 @@ from .files import build
 from .friction import Friction
 from .motor import Motor
 
+#: The range of a gear ratio [-]: a speed-up of 1000 to a reduction of 1e5 (harmonic drives reach ~200).
+GEAR_RATIO = (1e-3, 1e5)
+#: The lowest gear efficiency [-] (a self-locking worm is ~0.3; below 1 % is not a gear).
+MIN_EFFICIENCY = 1e-2
+#: The largest inertia at a gear input [kg m^2].
+MAX_INERTIA = 1e2
+
 
 @dataclass(frozen=True)
 class Drive:
@@ -80,9 +87,9 @@ class Drive:
         if not isinstance(self.friction, Friction):
             raise ParameterError(f"friction must be a Friction, got {shown(self.friction)}")
         checked = {
-            "gear_ratio": real(self.gear_ratio, "gear_ratio", 0.0, low_open=True),
-            "gear_efficiency": real(self.gear_efficiency, "gear_efficiency", 0.0, 1.0, low_open=True),
-            "input_inertia": real(self.input_inertia, "input_inertia", 0.0, unit="kg m^2"),
+            "gear_ratio": real(self.gear_ratio, "gear_ratio", *GEAR_RATIO),
+            "gear_efficiency": real(self.gear_efficiency, "gear_efficiency", MIN_EFFICIENCY, 1.0),
+            "input_inertia": real(self.input_inertia, "input_inertia", 0.0, MAX_INERTIA, unit="kg m^2"),
         }
         if self.backdrive_efficiency is not None:
             back = self.backdrive_efficiency

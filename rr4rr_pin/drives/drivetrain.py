@@ -18,7 +18,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from ..checks import shown, table
+from ..checks import expects, shown, table
 from ..errors import ParameterError
 from ..robot.params import RobotParams
 from .catalogue import Catalogue
@@ -113,6 +113,7 @@ class Drivetrain:
         return dataclasses.replace(self, driver=driver)
 
 
+@expects(params=RobotParams, drivetrain=Drivetrain)
 def with_drives(params: RobotParams, drivetrain: Drivetrain) -> RobotParams:
     """The robot ``params`` carrying the rotors of the drives (``armature = n^2 J_m`` per joint)."""
     return params.replace(armature=drivetrain.armature)

@@ -33,6 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..checks import array
+from ..errors import ShapeError
 from ..samples import as_samples, same_shape
 from .drivetrain import Drivetrain
 from .integrals import negative_part, positive_part, trapezoid
@@ -139,7 +141,9 @@ def drive_cycle(
     qd, _ = as_samples(theta_d, "theta_d")
     qdd = same_shape(theta_dd, "theta_dd", qd)
     tj = same_shape(tau, "tau", qd)
-    time = np.asarray(t, dtype=float)
+    time = array(t, "t", "s")
+    if time.shape != (len(qd),):
+        raise ShapeError(f"t must have one time per sample, shape ({len(qd)},), got {time.shape}")
     cols = range(4)
     drives = drivetrain.drives
     tau_m = np.column_stack([drives[i].motor_torque(tj[:, i], qd[:, i], qdd[:, i]) for i in cols])

@@ -33,6 +33,7 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any, TypeVar
 
+from ..checks import path as file_path
 from ..checks import table
 from ..errors import ParameterError
 from ..tables import read_table
@@ -42,7 +43,7 @@ T = TypeVar("T")
 
 def read_file(path: str | Path, what: str) -> dict[str, Any]:
     """The mapping in a ``.toml``, ``.yaml`` or ``.yml`` file; a :class:`ParameterError` naming it."""
-    p = Path(path)
+    p = file_path(path, f"{what} file")
     data = read_table(p, what)
     if not isinstance(data, dict):
         raise ParameterError(f"{what} file {p} must hold a mapping, got {type(data).__name__}")

@@ -26,6 +26,12 @@ from .files import build, plain
 UNITS = {"coulomb": "N m", "viscous": "N m s/rad", "stribeck": "N m", "stribeck_speed": "rad/s"}
 
 
+#: The largest friction coefficient of a joint (N m, N m s/rad): beyond any machine's joint.
+MAX_FRICTION = 1e5
+#: The range of the Stribeck speed [rad/s]: a breakaway below a microradian per second is not friction.
+STRIBECK_SPEED = (1e-6, 1e4)
+
+
 @dataclass(frozen=True)
 class Friction:
     """Friction of a joint, at the joint side of the gear.
@@ -51,8 +57,9 @@ class Friction:
 
     def __post_init__(self) -> None:
         for field in ("coulomb", "viscous", "stribeck"):
-            object.__setattr__(self, field, real(getattr(self, field), field, 0.0, unit=UNITS[field]))
-        speed = real(self.stribeck_speed, "stribeck_speed", 0.0, low_open=True, unit=UNITS["stribeck_speed"])
+            value = real(getattr(self, field), field, 0.0, MAX_FRICTION, unit=UNITS[field])
+            object.__setattr__(self, field, value)
+        speed = real(self.stribeck_speed, "stribeck_speed", *STRIBECK_SPEED, unit=UNITS["stribeck_speed"])
         object.__setattr__(self, "stribeck_speed", speed)
 
     @classmethod

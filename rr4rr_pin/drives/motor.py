@@ -28,6 +28,18 @@ from ..checks import real, text
 from ..errors import ParameterError
 from .files import build, plain
 
+#: The physical range of each field [low, high] (SI): the smallest servo to the largest torque motor made,
+#: with a wide margin; beyond them a number is a unit mistake (mN m/A as N m/A, rpm as rad/s), not a motor.
+RANGES = {
+    "k_t": (1e-4, 1e3),
+    "R": (0.0, 1e4),
+    "J_m": (0.0, 1e2),
+    "tau_cont": (1e-4, 1e6),
+    "tau_peak": (1e-4, 1e6),
+    "speed_max": (1e-2, 1e5),
+    "voltage": (1.0, 1e5),
+}
+
 #: The unit of each field of a motor (messages, and the JSON of a motor: :mod:`rr4rr_pin.units`).
 UNITS = {
     "k_t": "N m/A",
@@ -73,12 +85,10 @@ class Motor:
 
     def __post_init__(self) -> None:
         text(self.name, "name")
-        for field in ("k_t", "tau_cont", "tau_peak", "speed_max", "voltage"):
+        for field, (low, high) in RANGES.items():
             value = getattr(self, field)
             if field != "voltage" or value is not None:
-                object.__setattr__(self, field, real(value, field, 0.0, low_open=True, unit=UNITS[field]))
-        for field in ("R", "J_m"):
-            object.__setattr__(self, field, real(getattr(self, field), field, 0.0, unit=UNITS[field]))
+                object.__setattr__(self, field, real(value, field, low, high, unit=UNITS[field]))
         if self.tau_peak < self.tau_cont:
             raise ParameterError(
                 f"tau_peak must be >= tau_cont = {self.tau_cont!r} N m, got {self.tau_peak!r} ({self.name})"

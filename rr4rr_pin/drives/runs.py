@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..balancing.base import Balancing
+from ..checks import expects
 from ..robot.params import RobotParams
 from ..tasks.mix import TaskMix
 from ..tasks.simulate import Method
@@ -77,6 +78,7 @@ class DriveMixRun:
         return {"tasks": tasks, "supply": self.supply, "passes": list(self.passes)}
 
 
+@expects(params=RobotParams, mix=TaskMix, device=Balancing, drivetrain=Drivetrain)
 def drive_mix(
     params: RobotParams, mix: TaskMix, device: Balancing, drivetrain: Drivetrain, method: Method = "pinocchio"
 ) -> DriveMixRun:

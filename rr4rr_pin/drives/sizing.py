@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..checks import expects
 from .drivetrain import Drivetrain
 from .energy import DriveCycle
 
@@ -66,6 +67,7 @@ def _margin(rating: float, required: float) -> float:
     return float(rating / required - 1.0) if required > 0.0 else float("inf")
 
 
+@expects(cycle=DriveCycle, drivetrain=Drivetrain)
 def size_axes(cycle: DriveCycle, drivetrain: Drivetrain) -> list[AxisSizing]:
     """The sizing check of each axis J1..J4 of a drive cycle (module docstring)."""
     out = []

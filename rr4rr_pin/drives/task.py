@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..balancing.base import Balancing
+from ..checks import expects
 from ..robot.model import Robot
 from ..robot.params import RobotParams
 from ..tasks.simulate import Method, TaskResult, simulate
@@ -36,6 +37,7 @@ class DriveTask:
     drivetrain: Drivetrain
 
 
+@expects(params=(RobotParams, Robot), trajectory=Trajectory, balancing=Balancing, drivetrain=Drivetrain)
 def drive_task(
     params: RobotParams | Robot,
     trajectory: Trajectory,

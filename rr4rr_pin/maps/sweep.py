@@ -41,7 +41,8 @@ from threadpoolctl import threadpool_limits
 from tqdm.auto import tqdm
 
 from ..balancing.registry import LABELS, SPRINGS
-from ..checks import real
+from ..checks import expects, real
+from ..checks import path as file_path
 from ..errors import ParameterError
 from ..robot.model import Robot
 from ..robot.params import RobotParams
@@ -145,6 +146,7 @@ def feasibility(
     return ok, why.astype(str)
 
 
+@expects(params=RobotParams)
 def sweep(
     params: RobotParams | None = None,
     T_n: Sequence[float] | np.ndarray = DEFAULT_GRID,
@@ -407,6 +409,7 @@ def infeasible_summary(ds: xr.Dataset) -> list[tuple[str, int, str]]:
     return out
 
 
+@expects(ds=xr.Dataset)
 def save(ds: xr.Dataset, path: str | Path) -> Path:
     """Write a sweep to NetCDF (``.nc``) [path]; readable by any NetCDF tool."""
     path = Path(path)
@@ -416,8 +419,16 @@ def save(ds: xr.Dataset, path: str | Path) -> Path:
 
 def load(path: str | Path) -> xr.Dataset:
     """Read a sweep written by :func:`save`."""
-    with xr.open_dataset(Path(path), engine="scipy") as ds:
-        return ds.load()
+    p = file_path(path, "map file")
+    if not p.is_file():
+        raise ParameterError(f"map file not found: {p}")
+    try:
+        with xr.open_dataset(p, engine="scipy") as ds:
+            return ds.load()
+    except (TypeError, ValueError, OSError) as err:
+        raise ParameterError(
+            f"{p} is not a map written by rr4rr map (NetCDF 3): {' '.join(str(err).split())[:200]}"
+        ) from None
 
 
 def robot_params(ds: xr.Dataset) -> RobotParams:

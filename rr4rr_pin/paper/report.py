@@ -10,10 +10,12 @@ robot are left out.
 
 The output folder holds only what the package wrote
 (:class:`rr4rr_pin.files.OutputFolder`): a non-empty folder without the
-package's manifest is refused before anything is computed; the new files are
-written to a hidden staging folder inside it and replace only the files of
-the previous run (listed in the manifest) when the run has finished, so an
-interrupted run leaves the previous outputs intact.
+package's manifest, and a manifest that lists a file whose content is not the
+one it records (a file changed since, a manifest copied or forged), are
+refused before anything is computed; the new files are written to a hidden
+staging folder inside it and replace only the files of the previous run
+(listed in the manifest with their SHA-256, still unchanged) when the run has
+finished, so an interrupted run leaves the previous outputs intact.
 """
 
 from __future__ import annotations
@@ -277,21 +279,27 @@ def reproduce(
     name: str | None = None,
     studies: Sequence[tuple[str, Study]] = STUDIES,
     jobs: int | None = None,
+    announce: Callable[[Path, dict[str, int]], None] | None = None,
 ) -> Path:
     """Reproduce the paper into folder ``out``; return the path of ``report.html``.
 
     Args:
         out: output folder [path]: new, empty, or written by an earlier run (its manifest);
-            the files of that run are replaced when this one completes, nothing else is touched.
-
+            the files of that run are replaced when this one completes (only while they have the
+            content recorded in the manifest), nothing else is touched.
         progress: progress bar (``None``: only on a terminal).
         robot: the robot; ``None`` is the paper's.
         name: what to call another robot in the report's title (e.g. its parameters file).
         studies: ``(title, function)`` pairs to run (default: every study of the paper).
         jobs: worker processes (default: ``RR4RR_WORKERS`` or the cores), see :func:`run_rendered`.
+        announce: called with the report's path and the summary counts (:func:`summary`) before the
+            new files replace the old ones: the command line prints there, so a run whose output
+            cannot be written (a full disk behind stdout) exits with nothing replaced.
 
     Raises:
-        OutputError: ``out`` is a file, not writable, or a non-empty folder the package did not write.
+        OutputError: ``out`` is a file, not writable, a non-empty folder the package did not write,
+            or its manifest lists a file changed since the package wrote it (or names only, the
+            first format); checked before any study runs.
     """
     folder = OutputFolder(out, "--out")  # refuses a foreign or unwritable folder before the run
     folder.check_names(list(FIXED_OUTPUTS))
@@ -304,6 +312,8 @@ def reproduce(
         (tmp / "results.json").write_text(results + "\n")
         (tmp / "report.html").write_text(render(report))
         written = sorted(path.name for path in tmp.iterdir())
+        if announce is not None:  # before the commit: a run that fails to say so leaves no report
+            announce(folder.path / "report.html", summary(report.entries))
         folder.commit(tmp, written)
     finally:
         folder.discard(tmp)

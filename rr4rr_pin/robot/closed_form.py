@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..checks import array, expects, finite_result
 from ..jit import kernel
 from ..samples import as_samples, same_shape, unbatch
 from .params import RobotParams
@@ -75,6 +76,7 @@ class DynamicConstants:
         return self.kT4 + self.J_r3
 
 
+@expects(params=RobotParams)
 def constants(params: RobotParams) -> DynamicConstants:
     r"""Compute ``k_T1 .. k_T7`` (Eqs. 14-20) and ``m_eq`` (Eq. 21).
 
@@ -104,6 +106,7 @@ def constants(params: RobotParams) -> DynamicConstants:
     )
 
 
+@expects(params=RobotParams)
 def gravity_torque(params: RobotParams, theta3: ArrayLike) -> np.ndarray:
     """Gravitational moment on J3, ``tau_3g = m_eq g l3 cos(theta3)`` [N m] (Eq. 33).
 
@@ -112,9 +115,10 @@ def gravity_torque(params: RobotParams, theta3: ArrayLike) -> np.ndarray:
         theta3: crank angle [rad], any shape.
 
     """
-    return constants(params).m_eq * params.g * params.l3 * np.cos(theta3)
+    return constants(params).m_eq * params.g * params.l3 * np.cos(array(theta3, "theta3", "rad"))
 
 
+@expects(params=RobotParams)
 def constants_vector(params: RobotParams) -> np.ndarray:
     """``[k_T1 .. k_T7, m_eq, g l3]`` as one array (9,) [kg m^2, kg, m^2/s^2], for the compiled kernel."""
     k = constants(params)
@@ -179,6 +183,7 @@ def torque_terms(
     return tau1, tau2, tau3, tau4
 
 
+@expects(params=RobotParams)
 def torques(
     params: RobotParams,
     theta: ArrayLike,
@@ -219,14 +224,16 @@ def torques(
         d1, d2, d3, _ = qds.T
         a1, a2, a3, a4 = qdds.T
         tau = np.empty_like(qs)
-        tau[:, 0], tau[:, 1], tau[:, 2], tau[:, 3] = torque_terms(
-            c, t2, t3, d1, d2, d3, a1, a2, a3, a4, tau3_elastic
-        )
+        with np.errstate(over="ignore", invalid="ignore"):  # an overflow is refused below, not warned of
+            tau[:, 0], tau[:, 1], tau[:, 2], tau[:, 3] = torque_terms(
+                c, t2, t3, d1, d2, d3, a1, a2, a3, a4, tau3_elastic
+            )
     if any(params.armature):  # the drives' rotors: k_T4 + armature_3 = I_eq on J3 (Eq. 17 plus the rotor)
         tau = tau + qdds * np.asarray(params.armature)
-    return unbatch(tau, single)
+    return unbatch(finite_result(tau, "the closed-form torques"), single)
 
 
+@expects(params=RobotParams)
 def tau3_simplified(
     params: RobotParams, theta3: ArrayLike, theta3_dd: ArrayLike, tau3_elastic: ArrayLike | float = 0.0
 ) -> np.ndarray:
@@ -240,4 +247,5 @@ def tau3_simplified(
 
     """
     k = constants(params)
-    return k.I_eq * np.asarray(theta3_dd) - gravity_torque(params, theta3) + tau3_elastic
+    accel = array(theta3_dd, "theta3_dd", "rad/s^2")
+    return k.I_eq * accel - gravity_torque(params, theta3) + array(tau3_elastic, "tau3_elastic", "N m")

@@ -17,6 +17,7 @@ import warnings
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..checks import expects
 from ..errors import JointLimitError, ParameterError, UnreachableError
 from ..samples import as_samples, unbatch
 from .params import RobotParams
@@ -33,6 +34,7 @@ class NearSingularWarning(UserWarning):
     """IK was asked for a point where the arm is (nearly) extended, theta2 ~ 0."""
 
 
+@expects(params=RobotParams)
 def fk(params: RobotParams, theta: ArrayLike) -> np.ndarray:
     r"""Direct position analysis, Eq. (1).
 
@@ -63,6 +65,7 @@ def fk(params: RobotParams, theta: ArrayLike) -> np.ndarray:
     return unbatch(out, single)
 
 
+@expects(params=RobotParams)
 def jacobian(params: RobotParams, theta: ArrayLike) -> np.ndarray:
     """Analytic Jacobian ``d x / d theta`` of Eq. (3).
 
@@ -92,6 +95,7 @@ def jacobian(params: RobotParams, theta: ArrayLike) -> np.ndarray:
     return unbatch(jac, single)
 
 
+@expects(params=RobotParams)
 def solve_jacobian(params: RobotParams, theta: ArrayLike, xdot: ArrayLike) -> np.ndarray:
     """Solve ``J(theta) v = xdot`` for the joint rates ``v`` in closed form (Eq. 3).
 
@@ -125,6 +129,7 @@ def solve_jacobian(params: RobotParams, theta: ArrayLike, xdot: ArrayLike) -> np
     return unbatch(out, single)
 
 
+@expects(params=RobotParams)
 def jacobian_derivative(params: RobotParams, theta: ArrayLike, theta_d: ArrayLike) -> np.ndarray:
     """Time derivative of the Jacobian of Eq. (3) along a motion, for ``xdd = J qdd + Jd qd``.
 
@@ -179,6 +184,7 @@ def check_joint_limits(params: RobotParams, theta: ArrayLike, tol: float = LIMIT
             )
 
 
+@expects(params=RobotParams)
 def vertical_range(params: RobotParams) -> tuple[float, float]:
     """Lowest and highest reachable z of E [m] over the J3 range (Eq. 1)."""
     lo, hi = params.theta3_range
@@ -197,6 +203,7 @@ def check_elbow(elbow: object) -> None:
         raise ParameterError(f"elbow must be +1 or -1, got {elbow!r}")
 
 
+@expects(params=RobotParams)
 def ik(params: RobotParams, x: ArrayLike, elbow: int = 1, check_limits: bool = True) -> np.ndarray:
     r"""Inverse position analysis, Eq. (2).
 

@@ -27,6 +27,7 @@ from numpy.typing import ArrayLike
 
 from ..chain.closed_chain import ClosedChain, Method
 from ..chain.forces import ForceElement
+from ..checks import expects
 from ..samples import unbatch
 from . import kinematics
 from .params import RobotParams
@@ -47,6 +48,7 @@ class Robot(ClosedChain):
         urdf: the URDF text the model was built from.
     """
 
+    @expects(params=RobotParams)
     def __init__(self, params: RobotParams | None = None) -> None:
         self.params = params if params is not None else RobotParams()
         self.urdf = urdf_text(self.params)

@@ -24,6 +24,7 @@ import shapely
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
+from ..checks import expects
 from ..errors import ParameterError, UnreachableError
 from .kinematics import vertical_range
 from .params import RobotParams
@@ -89,6 +90,7 @@ def planar_workspace(params: RobotParams, rho: float, n: int = EDGE_SAMPLES) -> 
     return shapely.union_all(pieces)
 
 
+@expects(params=RobotParams)
 def rr4rr_workspace(params: RobotParams, z: float | None = None) -> Workspace:
     """Plan-view workspace of the RR-4R-R.
 
@@ -115,11 +117,13 @@ def rr4rr_workspace(params: RobotParams, z: float | None = None) -> Workspace:
     return Workspace(planar_workspace(params, rho), f"RR-4R-R at z = {z:.3f} m")
 
 
+@expects(params=RobotParams)
 def scara_workspace(params: RobotParams) -> Workspace:
     """Plan-view workspace of the SCARA of Fig. 3 (forearm ``l3``, same J1, J2 ranges)."""
     return Workspace(planar_workspace(params, params.l3), "SCARA")
 
 
+@expects(params=RobotParams)
 def workspace_volume(params: RobotParams, robot: str = "rr4rr", n: int = STROKE_SAMPLES) -> float:
     """Volume of the 3-D workspace [m^3]: plan areas integrated over the vertical stroke.
 
@@ -144,6 +148,7 @@ def workspace_volume(params: RobotParams, robot: str = "rr4rr", n: int = STROKE_
     return float(simpson(np.array(areas) * params.l3 * np.cos(theta3), x=theta3))
 
 
+@expects(params=RobotParams)
 def vertical_section(params: RobotParams, robot: str = "rr4rr", n: int = EDGE_SAMPLES) -> Workspace:
     """Workspace in the vertical half-plane through J1 at mid J1 range, in (r, z) [m].
 

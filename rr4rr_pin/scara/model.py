@@ -25,6 +25,7 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
+from ..checks import expects
 from ..errors import ParameterError, UnreachableError
 from ..samples import as_samples, same_shape, unbatch
 from .params import ScaraParams
@@ -39,6 +40,7 @@ class Scara:
         params: the SCARA; ``None`` is the one built on the paper's RR-4R-R.
     """
 
+    @expects(params=ScaraParams)
     def __init__(self, params: ScaraParams | None = None) -> None:
         self.params = params if params is not None else ScaraParams()
         self.urdf = urdf_text(self.params)

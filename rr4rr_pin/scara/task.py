@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..checks import expects
 from ..drives.drivetrain import Drivetrain
 from ..drives.energy import DriveCycle, drive_cycle
 from ..tasks.trajectories import Trajectory
@@ -37,6 +38,7 @@ class ScaraRun:
     cycle: DriveCycle
 
 
+@expects(params=ScaraParams, trajectory=Trajectory, drivetrain=Drivetrain)
 def scara_run(
     params: ScaraParams,
     trajectory: Trajectory,

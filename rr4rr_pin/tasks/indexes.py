@@ -20,6 +20,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..checks import array, real
+from ..errors import ShapeError
+
 
 def mechanical_power(tau: ArrayLike, theta_d: ArrayLike) -> np.ndarray:
     """Power of each actuator ``P_i = tau_i * theta_d_i`` [W], (N, 4)."""
@@ -35,11 +38,12 @@ def ice_integral(t: ArrayLike, tau: ArrayLike, theta_d: ArrayLike) -> np.ndarray
         theta_d: joint velocities [rad/s], broadcastable to ``tau``.
 
     Returns:
-        One integral per column, shape ``tau.shape[1:]``.
+        One integral per column, shape ``tau.shape[1:]``; NaN where a column has a NaN (a
+        candidate that does not exist, as in a design map); the times must be finite.
     """
-    time = np.asarray(t, dtype=float)
-    torque = np.asarray(tau, dtype=float)
-    power = torque * np.asarray(theta_d, dtype=float)
+    time = array(t, "t", "s")
+    torque = array(tau, "tau", "N m", finite=False)
+    power = torque * array(theta_d, "theta_d", "rad/s", finite=False)
     sigma = power >= 0.0
     step = np.diff(time)
     weight = np.zeros(len(time))  # trapezoid weights: sum of the half steps around each sample
@@ -72,20 +76,28 @@ def ice(t: ArrayLike, tau: ArrayLike, theta_d: ArrayLike) -> float:
         t: sample times [s], (N,).
         tau: actuator torques [N m], (N, 4).
         theta_d: joint velocities [rad/s], (N, 4).
+
+    Raises:
+        ShapeError: a torque or a velocity that is not a finite number.
     """
-    return float(ice_integral(t, tau, theta_d).sum())
+    return float(ice_integral(t, array(tau, "tau", "N m"), array(theta_d, "theta_d", "rad/s")).sum())
 
 
 def tau3_max(tau: ArrayLike) -> float:
     """Peak absolute torque of the J3 actuator, ``tau_3,max`` [N m]."""
-    return float(np.abs(np.asarray(tau, dtype=float)[..., 2]).max())
+    torque = array(tau, "tau", "N m")
+    if torque.ndim < 1 or torque.shape[-1] < 3 or torque.size == 0:
+        raise ShapeError(
+            f"tau must have the torques of J1..J4 along its last axis, (N, 4), got {torque.shape}"
+        )
+    return float(np.abs(torque[..., 2]).max())
 
 
 def percent_of(value: float | np.ndarray, reference: float | np.ndarray) -> float | np.ndarray:
     """``100 value / reference`` [%]: an index as a percentage of another (WB in Figs. 14-17)."""
-    return 100.0 * np.asarray(value) / np.asarray(reference)
+    return 100.0 * array(value, "value") / array(reference, "reference")
 
 
 def change_pct(value: float, reference: float) -> float:
     """Relative change ``100 (value - reference) / reference`` [%] (Fig. 20: natural vs EB)."""
-    return 100.0 * (value - reference) / reference
+    return 100.0 * (real(value, "value") - real(reference, "reference")) / real(reference, "reference")

@@ -35,19 +35,23 @@ from typing import Any
 
 import numpy as np
 
+from ..checks import path as file_path
 from ..checks import real, shown, table
-from ..errors import ParameterError, UnreachableError
+from ..errors import ArgumentError, ParameterError, UnreachableError
 from ..robot.model import Robot
 from ..robot.params import RobotParams
 from ..tables import read_table
 from .dynamics import TaskDynamics, task_dynamics
 from .spec import TaskSpec
-from .trajectories import MAX_SAMPLES, check_reachable, check_step
+from .trajectories import MAX_SAMPLES, check_reachable, check_step, sample_count
 
 #: Keys of a mix file: its tasks and the sampling step [s].
 MIX_KEYS = ("task", "dt")
 #: The range of the sampling step [s] (each move must also get MIN_STEPS_PER_MOVE steps).
 MIN_DT, MAX_DT = 1e-6, 1.0
+#: The most tasks of a mix, and samples of all its tasks together, unless the caller raises them.
+MAX_TASKS = 1000
+MAX_MIX_SAMPLES = 5_000_000
 
 
 def resonant_period(tasks: Sequence[TaskSpec]) -> float:
@@ -125,6 +129,39 @@ class TaskMix:
             except (ParameterError, UnreachableError) as err:
                 raise type(err)(f"task {i} ({spec.label}): {err}") from None
 
+    def check_size(
+        self,
+        params: RobotParams,
+        max_tasks: int = MAX_TASKS,
+        max_samples: int = MAX_MIX_SAMPLES,
+        names: Mapping[str, str] | None = None,
+    ) -> None:
+        """Refuse a mix too large to compute in bounded memory, before anything is sampled.
+
+        Args:
+            params: the robot (the moves of S and R are placed for it).
+            max_tasks: the most tasks.
+            max_samples: the most samples of all the tasks together at the step ``dt`` (the
+                designer keeps every task's dynamics, about 100 B per sample, and samples one
+                task at a time, about 1.5 kB per sample).
+            names: what to call ``max_tasks`` and ``max_samples`` in a message (the options).
+
+        Raises:
+            ParameterError: naming the count, the limit and what to raise.
+        """
+        n = {k: dict(names or {}).get(k, k) for k in ("max_tasks", "max_samples")}
+        if len(self.tasks) > max_tasks:
+            raise ParameterError(
+                f"the mix has {len(self.tasks)} tasks, above {n['max_tasks']} = {max_tasks}; "
+                f"raise {n['max_tasks']}"
+            )
+        total = sum(sample_count(spec.moves(params), self.dt) for spec in self.tasks)
+        if total > max_samples:
+            raise ParameterError(
+                f"the mix's {len(self.tasks)} tasks have {total:.3g} samples at dt = {self.dt:g} s, above "
+                f"{n['max_samples']} = {max_samples}; raise {n['max_samples']} or the step dt"
+            )
+
     def task(self, which: int | str) -> TaskSpec:
         """A task by its number (from 0; a string of digits too) or its name (:attr:`TaskSpec.label`).
 
@@ -192,7 +229,7 @@ def load_mix(path: str | Path) -> TaskMix:
         ParameterError: a missing or unreadable file, no task, an unknown key or an invalid value
             (the message names the task and the key).
     """
-    path = Path(path)
+    path = file_path(path, "task mix file")
     data = read_table(path, "task mix")
     return TaskMix.from_dict(data if data is not None else {}, str(path))
 
@@ -208,4 +245,6 @@ def as_mix(tasks: TaskMix | TaskSpec | Sequence[TaskSpec]) -> TaskMix:
         return tasks
     if isinstance(tasks, TaskSpec):
         return TaskMix((tasks,))
+    if isinstance(tasks, (str, bytes)) or not isinstance(tasks, Iterable):
+        raise ArgumentError(f"tasks must be a TaskMix, a TaskSpec or a list of them, got {shown(tasks)}")
     return TaskMix(tuple(tasks))

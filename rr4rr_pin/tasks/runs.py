@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from ..balancing.base import Balancing
+from ..checks import expects
 from ..files import write_atomic
 from ..robot.model import Robot
 from .mix import TaskMix
@@ -104,6 +105,7 @@ class MixRun:
         }
 
 
+@expects(robot=Robot, mix=TaskMix, device=Balancing)
 def simulate_mix(
     robot: Robot,
     mix: TaskMix,
@@ -137,6 +139,7 @@ def simulate_mix(
     return MixRun(tuple(runs), device, method, mix.dt)
 
 
+@expects(robot=Robot, mix=TaskMix, device=Balancing)
 def simulate_mix_csv(
     path: str | Path,
     robot: Robot,
@@ -145,11 +148,15 @@ def simulate_mix_csv(
     method: Method = "pinocchio",
     max_samples: int = MAX_SAMPLES,
     what: str = "CSV",
+    *,
+    atomic: bool = True,
 ) -> MixRun:
     """:func:`simulate_mix`, writing every task's time series to the CSV ``path`` as it goes [path].
 
     One file, a ``task`` column numbering the tasks (:class:`~rr4rr_pin.tasks.writers.TaskCsvWriter`),
     written chunk by chunk (bounded memory) and atomically: the file appears whole, or not at all.
+    With ``atomic=False``, ``path`` is written in place: a temporary of
+    :func:`rr4rr_pin.files.staged` that the caller commits (the CLI, once it has printed).
     """
     found: list[MixRun] = []
 
@@ -165,5 +172,8 @@ def simulate_mix_csv(
             found.append(simulate_mix(robot, mix, device, method, max_samples, on_chunk))
             writer.close()
 
-    write_atomic(path, write, what)
+    if atomic:
+        write_atomic(path, write, what)
+    else:
+        write(Path(path))
     return found[0]

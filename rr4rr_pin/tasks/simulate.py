@@ -31,6 +31,7 @@ from typing import Literal
 import numpy as np
 
 from ..balancing.base import Balancing
+from ..checks import expects
 from ..errors import ParameterError
 from ..robot.closed_form import tau3_simplified, torques
 from ..robot.model import Robot
@@ -69,6 +70,7 @@ class TaskResult:
         return self.device.label
 
 
+@expects(robot=Robot, trajectory=Trajectory, balancing=Balancing)
 def simulate(
     robot: Robot, trajectory: Trajectory, balancing: Balancing, method: Method = "pinocchio"
 ) -> TaskResult:
@@ -121,6 +123,7 @@ def simulate(
     )
 
 
+@expects(robot=Robot, trajectory=Trajectory, balancing=Balancing)
 def simplified_tau3(robot: Robot, trajectory: Trajectory, balancing: Balancing) -> np.ndarray:
     """tau3 of the simplified Eqs. (33)/(37), the inertial effects of J1, J2 left out (Fig. 10) [N m]."""
     tr = trajectory

@@ -29,13 +29,13 @@ from __future__ import annotations
 
 import math
 import numbers
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..checks import integer, real, shown, vector
+from ..checks import expects, integer, real, shown, vector
 from ..errors import JointLimitError, ParameterError, UnreachableError
 from ..robot.kinematics import check_elbow, ik, jacobian_derivative, solve_jacobian
 from ..robot.params import RobotParams
@@ -393,6 +393,20 @@ def check_step(
         )
 
 
+@expects(params=RobotParams)
+def check_task(
+    params: RobotParams, moves: Sequence[Move], dt: float, elbow: int = 1, max_samples: int = MAX_SAMPLES
+) -> None:
+    """The checks of :func:`sample` before anything is computed (its arguments and errors)."""
+    if isinstance(moves, (str, bytes)) or not isinstance(moves, Sequence) or not moves:
+        raise ParameterError(f"a task needs at least one move: a list of Move, got {shown(moves)}")
+    if not all(isinstance(m, Move) for m in moves):
+        raise ParameterError(f"moves must be Move objects, got {[type(m).__name__ for m in moves]}")
+    check_elbow(elbow)
+    check_step(moves, dt, max_samples)
+    check_reachable(params, moves, elbow)
+
+
 def sample(
     params: RobotParams,
     moves: Sequence[Move],
@@ -429,43 +443,134 @@ def sample(
         ParameterError: a bad step (see :func:`check_step`), elbow or move.
         ImportError: ``use_numba=True`` without numba.
     """
-    if not moves:
-        raise ParameterError("a task needs at least one move")
-    if not all(isinstance(m, Move) for m in moves):
-        raise ParameterError(f"moves must be Move objects, got {[type(m).__name__ for m in moves]}")
-    check_elbow(elbow)
-    check_step(moves, dt, max_samples)
-    check_reachable(params, moves, elbow)
-    segments = _segments(moves, dt)
-    lengths = [len(grid) for _, _, _, grid in segments]
-    t = np.repeat([start for _, _, start, _ in segments], lengths) + np.concatenate([g for *_, g in segments])
-    phase = np.repeat([k for k, _, _, _ in segments], lengths)
-    moving = np.repeat([is_move for _, is_move, _, _ in segments], lengths)
-    motion = _fused_motion(params, moves, segments, phase, elbow, use_numba) if fused else None
+    check_task(params, moves, dt, elbow, max_samples)
+    return sample_windows(params, moves, list(segments(moves, dt)), elbow, label, fused, use_numba)
+
+
+@dataclass(frozen=True)
+class Window:
+    """Samples ``lo`` to ``hi - 1`` of one segment of a task: a move, or the stop after it.
+
+    A segment of duration ``D`` is sampled on its own closed grid of ``steps + 1``
+    samples, ``np.linspace(0, D, steps + 1)``; a window holds consecutive
+    samples of that grid, the same floats at the same indices (:meth:`times`),
+    so a long move cut into windows that share their boundary samples
+    (:meth:`split`) is sampled exactly as whole. :func:`segments` gives the
+    whole segments of a task.
+
+    Attributes:
+        move: the move's index in the task.
+        moving: the move itself (``True``) or the stop after it (``False``).
+        duration: the segment's duration ``D`` [s].
+        steps: the steps of its grid.
+        lo: the window's first sample.
+        hi: one past its last sample.
+    """
+
+    move: int
+    moving: bool
+    duration: float
+    steps: int
+    lo: int
+    hi: int
+
+    @property
+    def closes(self) -> bool:
+        """Whether the window holds the segment's last sample (its end instant)."""
+        return self.hi == self.steps + 1
+
+    def times(self) -> np.ndarray:
+        """The window's local times [s], ``np.linspace(0, D, steps + 1)[lo:hi]`` computed on the window alone.
+
+        numpy's formula: sample ``i`` is ``i (D / steps)`` (``i / steps D`` where the
+        step underflows), the last exactly ``D``; ``tests/test_sampling.py``
+        holds it to ``np.linspace`` bit for bit.
+        """
+        index = np.arange(self.lo, self.hi, dtype=float)
+        step = self.duration / self.steps
+        grid = index * step if step != 0.0 else index / self.steps * self.duration
+        if self.closes:
+            grid[-1] = self.duration
+        return grid
+
+    def split(self, size: int) -> list[Window]:
+        """Windows of at most ``max(size, 2)`` samples that cover this one, sharing their boundary samples.
+
+        Each window's first sample is the last of the one before: the trapezoids
+        of an integral over the windows add up to those over the whole.
+        """
+        step = max(size - 1, 1)
+        return [
+            replace(self, lo=lo, hi=min(lo + step + 1, self.hi)) for lo in range(self.lo, self.hi - 1, step)
+        ]
+
+
+def segments(moves: Sequence[Move], dt: float) -> Iterator[Window]:
+    """The whole segments of a task in order, each move and the stop after it (if any), as windows."""
+    for k, m in enumerate(moves):
+        for duration, moving in ((m.T, True), (m.stop, False)):
+            if duration != 0.0:
+                steps = int(_steps(duration, dt))
+                yield Window(k, moving, duration, steps, 0, steps + 1)
+
+
+def sample_windows(
+    params: RobotParams,
+    moves: Sequence[Move],
+    windows: Sequence[Window],
+    elbow: int = 1,
+    label: str = "",
+    fused: bool = True,
+    use_numba: bool | None = None,
+) -> Trajectory:
+    """Sample consecutive windows of a task's segments: the samples of :func:`sample` at their indices.
+
+    The sampler of :func:`sample` (all the segments, whole) and of
+    :func:`~rr4rr_pin.tasks.stream.simulate_stream` (a chunk of a long task).
+    Time starts at the start of the first window's segment (its grid's 0, not
+    its first sample); ``phase`` numbers the moves of ``moves``, so a chunk
+    keeps the task's numbering. The task is checked by the caller
+    (:func:`check_task`); the arguments are those of :func:`sample`.
+
+    Args:
+        params: robot parameters.
+        moves: the whole task.
+        windows: consecutive windows of :func:`segments` of ``moves`` (or of their :meth:`Window.split`).
+        elbow: IK branch, +1 or -1 (Eq. 2).
+        label: a name for the trajectory.
+        fused: as in :func:`sample`.
+        use_numba: as in :func:`sample`.
+    """
+    first = windows[0].move
+    task = moves[first : windows[-1].move + 1]
+    placed = _placed(windows)
+    lengths = [len(grid) for _, _, _, grid in placed]
+    t = np.repeat([start for _, _, start, _ in placed], lengths) + np.concatenate([g for *_, g in placed])
+    phase = np.repeat([k for k, _, _, _ in placed], lengths)
+    moving = np.repeat([is_move for _, is_move, _, _ in placed], lengths)
+    motion = _fused_motion(params, task, placed, phase, elbow, use_numba) if fused else None
     if motion is None:  # the reference, or a point the fused kernel leaves to the reference's errors
-        motion = _reference_motion(params, moves, segments, phase, moving, elbow)
-    payloads = np.array([params.m_p if m.payload is None else m.payload for m in moves])[phase]
-    return Trajectory(t, *motion, payloads, phase, moving, label)
+        motion = _reference_motion(params, task, placed, phase, moving, elbow)
+    payloads = np.array([params.m_p if m.payload is None else m.payload for m in task])[phase]
+    return Trajectory(t, *motion, payloads, phase + first if first else phase, moving, label)
 
 
 Segment = tuple[int, bool, float, np.ndarray]
 
 
-def _segments(moves: Sequence[Move], dt: float) -> list[Segment]:
-    """``(move, is_move, start [s], local time grid [s])`` of each move and each stop after it."""
-    segments: list[Segment] = []
-    grids: dict[float, np.ndarray] = {}  # segments of one duration share their (read-only) grid
-    start = 0.0
-    for k, m in enumerate(moves):
-        for duration, is_move in ((m.T, True), (m.stop, False)):
-            if duration == 0.0:
-                continue
-            if duration not in grids:
-                grids[duration] = np.linspace(0.0, duration, int(_steps(duration, dt)) + 1)
-                grids[duration].flags.writeable = False
-            segments.append((k, is_move, start, grids[duration]))
-            start += duration
-    return segments
+def _placed(windows: Sequence[Window]) -> list[Segment]:
+    """``(move from the first window's, is_move, start [s], local time grid [s])`` of each window."""
+    placed: list[Segment] = []
+    grids: dict[tuple[float, int, int], np.ndarray] = {}  # equal windows share their (read-only) grid
+    start, first = 0.0, windows[0].move
+    for w in windows:
+        key = (w.duration, w.lo, w.hi)
+        if key not in grids:
+            grids[key] = w.times()
+            grids[key].flags.writeable = False
+        placed.append((w.move - first, w.moving, start, grids[key]))
+        start += w.duration
+    return placed
 
 
 def _tables(moves: Sequence[Move]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -512,7 +617,7 @@ def _fused_motion(
     ``theta3``) once per distinct grid, start height, height change and rise.
     """
     periods, a, delta, rise = _tables(moves)
-    grids: dict[tuple[float, int], int] = {}
+    grids: dict[tuple[float, float, int], int] = {}
     heights: dict[tuple[int, float, float, float], int] = {}
     s, period, moving = [np.ones(1)], [np.ones(1)], [np.zeros(1, dtype=bool)]
     vertical_law, vertical_move, table = [], [], []
@@ -521,7 +626,7 @@ def _fused_motion(
         n = len(grid)
         base, width = 0, 1
         if is_move:
-            key = (moves[k].T, n)
+            key = (moves[k].T, float(grid[0]), n)  # a window of a grid: its first time and length
             if key not in grids:
                 grids[key] = count
                 s.append(grid / periods[k])

@@ -6,8 +6,10 @@ the unit in every column name (``t_s``, ``tau3_Nm``, ...). At the end of a
 move the acceleration (and the torque) jumps: that instant is sampled twice,
 its left limit flagged ``left_limit = 1`` (the end of the move) and its right
 limit ``left_limit = 0`` (the next segment), so rows with ``left_limit = 0``
-have strictly increasing time within a task. :func:`summary_dict` is the JSON
-form of a task's indexes (:class:`~rr4rr_pin.tasks.stream.TaskSummary`).
+have strictly increasing time within a task. A move cut into several chunks
+(:func:`~rr4rr_pin.tasks.stream.simulate_stream`) shares the sample at a cut
+between them: one sample, not a jump, written once. :func:`summary_dict` is
+the JSON form of a task's indexes (:class:`~rr4rr_pin.tasks.stream.TaskSummary`).
 """
 
 from __future__ import annotations
@@ -36,30 +38,33 @@ class TaskCsvWriter:
     """The time series of tasks, chunk by chunk (module docstring).
 
     A chunk's last row is held until the next chunk shows whether its instant
-    repeats. ``task`` numbers the tasks of a mix (0 for one task); ``t_s`` and
-    ``phase`` restart at each task.
+    repeats: as a jump (the next segment, flagged ``left_limit``) or as the same
+    sample (a cut inside a segment: the same instant, move and ``moving``,
+    written once). ``task`` numbers the tasks of a mix (0 for one task); ``t_s``
+    and ``phase`` (the trajectory's: the task's moves) restart at each task.
 
     Args:
         handle: a text file open for writing.
     """
 
     def __init__(self, handle: IO[str]) -> None:
-        self.handle, self.task, self.phase0, self.pending = handle, 0, 0, None
+        self.handle, self.task, self.pending = handle, 0, None
         handle.write(",".join(name for name, _ in CSV_COLUMNS) + "\n")
 
     def start_task(self, task: int) -> None:
         """Begin task number ``task``: the held row is written, time and phases restart."""
         self._flush()
-        self.task, self.phase0 = task, 0
+        self.task = task
 
     def chunk(self, start: float, result: TaskResult) -> None:
         """Write a chunk of a task that starts at ``start`` [s] of the task."""
         tr = result.trajectory
         rows = np.column_stack(
-            (np.full(len(tr.t), self.task), start + tr.t, self.phase0 + tr.phase, tr.moving,
+            (np.full(len(tr.t), self.task), start + tr.t, tr.phase, tr.moving,
              np.zeros(len(tr.t)), tr.x[:, :3], tr.theta, result.tau, result.power, tr.payload)
         )  # fmt: skip
-        self.phase0 += int(tr.phase.max()) + 1
+        if self.pending is not None and np.array_equal(self.pending[1:4], rows[0, 1:4]):
+            rows = rows[1:]  # the chunk continues the held row's segment from that very sample
         if self.pending is not None:
             self.pending[4] = float(self.pending[1] == rows[0, 1])
             self._write(self.pending[None])

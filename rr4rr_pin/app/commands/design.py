@@ -5,10 +5,11 @@ from __future__ import annotations
 import argparse
 import math
 import shlex
+from contextlib import nullcontext
 from pathlib import Path
 from typing import Any
 
-from ..options import add_files
+from ..options import add_files, add_limit, option_names
 from ..output import emit
 
 NAME = "design"
@@ -20,6 +21,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     from ...design.api import DESIGNERS
     from ...design.materials import MATERIALS
     from ...tasks.metrics import METRICS
+    from ...tasks.mix import MAX_MIX_SAMPLES, MAX_TASKS
 
     add_files(p)
     p.add_argument("--tasks", type=Path, help="task mix, a TOML or YAML file of [[task]] (or --design FILE)")
@@ -44,6 +46,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="wire of the LS coil spring sized for the design (default music_wire)",
     )
     p.add_argument("--save", type=Path, help="write the design file (robot, spring, tasks, drives) here")
+    add_limit(p, "--max-tasks", MAX_TASKS, 10**6, "refuse a mix of more tasks")
+    add_limit(
+        p,
+        "--max-samples",
+        MAX_MIX_SAMPLES,
+        10**10,
+        "refuse a mix of more samples, its tasks together, ~100 B each",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="print JSON")
 
@@ -52,12 +62,12 @@ def run(args: argparse.Namespace) -> int:
     """Design the spring of the mix on the design's robot; print it; write the design file."""
     from ...design.api import design_spring, load_bounds
     from ...errors import ParameterError
-    from ...files import check_inputs
+    from ...files import check_inputs, staged
     from ...robot.model import Robot
     from ...tasks.mix import load_mix
     from ..options import load_files
 
-    check_inputs(args.save, "--save", args.params, args.design, args.tasks, args.bounds)
+    target = check_inputs(args.save, "--save", args.params, args.design, args.tasks, args.bounds)
     design = load_files(args)
     if args.tasks is not None:
         if design.tasks:
@@ -65,6 +75,10 @@ def run(args: argparse.Namespace) -> int:
         mix = load_mix(args.tasks)
         design = design.with_tasks(mix.tasks, mix.dt)
     mix = design.mix
+    mix.check_size(
+        design.params(), args.max_tasks, args.max_samples, option_names("max_tasks", "max_samples")
+    )
+    mix.check(design.params(), names=option_names("dt", "T_vert"))  # every task's step and reach, named
     bounds = None
     if args.bounds is not None:
         ts_bounds, ls_bounds = load_bounds(args.bounds)  # both tables checked, whichever is designed
@@ -81,12 +95,13 @@ def run(args: argparse.Namespace) -> int:
     )
     data = result.to_dict()
     lines = _lines(result, mix)
-    if args.save is not None:
-        command = "rr4rr " + " ".join(shlex.quote(a) for a in getattr(args, "argv", []))
-        path = design.with_spring(result.device).save(args.save, f"made by: {command}")
-        data["saved"] = str(path)
-        lines.append(f"wrote {args.save} (rr4rr simulate/energy/view --design {args.save})")
-    emit(args, data, lines, result.units())
+    with nullcontext() if args.save is None else staged(args.save, "--save") as tmp:
+        if tmp is not None:  # the design file replaces --save once the result is printed
+            command = "rr4rr " + " ".join(shlex.quote(a) for a in getattr(args, "argv", []))
+            design.with_spring(result.device).save(tmp, f"made by: {command}", "--save", atomic=False)
+            data["saved"] = str(target)
+            lines.append(f"wrote {args.save} (rr4rr simulate/energy/view --design {args.save})")
+        emit(args, data, lines, result.units())
     return 0
 
 
@@ -96,6 +111,8 @@ def _lines(result: Any, mix: Any) -> list[str]:
 
     ref, unit = result.references, result.unit
     shares = ", ".join(f"{s:.3g}" for s in mix.shares)
+    if len(mix.tasks) > 8:
+        shares = f"{min(mix.shares):.3g} to {max(mix.shares):.3g}"
     period = f"T_n = {resonant_period(mix.tasks):.4g} s (resonance, the tasks' mean T_vert)"
     tuned = "no tuning exists" if math.isnan(ref["tuned"]) else f"{ref['tuned']:.6g} {unit}"
     from ...tasks.metrics import METRICS
@@ -109,6 +126,7 @@ def _lines(result: Any, mix: Any) -> list[str]:
         f"{result.device.label} tuned to {period}: {tuned})",
         *(f"  {name:8s} = {value:.6g} {unit_of(name)}" for name, value in result.parameters.items()),
         f"  active constraints: {', '.join(result.active) or 'none'}",
+        *(f"  note: {note}" for note in result.notes),
         f"  check: best of the grid/other starts {result.grid_best:.6g} {unit} "
         f"(relative gap {result.grid_gap:+.2e}: >= 0, nothing better found)",
     ]

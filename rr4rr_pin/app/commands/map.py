@@ -5,9 +5,14 @@ from __future__ import annotations
 import argparse
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from ..options import add_files, count, design_of, number
+from ..options import add_files, add_limit, design_of, number
 from ..output import emit
+
+if TYPE_CHECKING:
+    import numpy as np
+    import xarray as xr
 
 NAME = "map"
 HELP = "a (T_n, T_vert) design map of ICE and tau3,max, to NetCDF"
@@ -57,11 +62,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default=1e-3,
         help="time step [s] (default 1e-3)",
     )
-    p.add_argument(
+    add_limit(
+        p,
         "--max-cells",
-        type=count("--max-cells", 10**9),
-        default=MAX_CELLS,
-        help=f"refuse a map of more cells, T_n x T_vert x trajectories x stop ratios (default {MAX_CELLS})",
+        MAX_CELLS,
+        10**9,
+        "refuse a map of more cells, T_n x T_vert x trajectories x stop ratios",
     )
     p.add_argument(
         "--method",
@@ -74,19 +80,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Sweep the design's robot over the grid and write the map."""
+    """Sweep the design's robot over the grid and write the map (once its summary is printed)."""
     from ...errors import ParameterError
-    from ...files import check_inputs, write_atomic
-    from ...maps.sweep import (
-        check_map_step,
-        check_scenarios,
-        infeasible_summary,
-        map_grid,
-        resonance_dict,
-        resonance_rows,
-        save,
-        sweep,
-    )
+    from ...files import check_inputs, staged
+    from ...maps.sweep import check_map_step, check_scenarios, map_grid, save, sweep
     from ..options import option_names
 
     check_inputs(args.out, "--out", args.params, args.design)
@@ -115,8 +112,17 @@ def run(args: argparse.Namespace) -> int:
         options={"LS": {"attachment": design.spring.attachment}},
         max_cells=args.max_cells,
     )
-    write_atomic(args.out, lambda p: save(ds, p), "--out")
-    seconds = time.perf_counter() - t0
+    with staged(args.out, "--out") as tmp:  # the map replaces --out only once the summary is out
+        save(ds, tmp)
+        seconds = time.perf_counter() - t0
+        _print(args, ds, grid, seconds)
+    return 0
+
+
+def _print(args: argparse.Namespace, ds: xr.Dataset, grid: np.ndarray, seconds: float) -> None:
+    """Print the map's summary: infeasible cells and the resonance at the fastest T_vert."""
+    from ...maps.sweep import infeasible_summary, resonance_dict, resonance_rows
+
     infeasible = infeasible_summary(ds)
     data = {
         "out": str(args.out),
@@ -137,4 +143,3 @@ def run(args: argparse.Namespace) -> int:
         for tr, sr, sp, ix, v in resonance_rows(ds, float(grid[0]))
     ]
     emit(args, data, lines)
-    return 0

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 from ..options import add_files, count, design_of
+from ..output import print_now
 
 NAME = "reproduce"
 HELP = "regenerate every result of the paper (figures, results.json, report.html); --design adds its report"
@@ -48,18 +48,21 @@ def run(args: argparse.Namespace) -> int:
     if args.design is not None and design.tasks:
         studies.append((f"Your design: {args.design.name}", DesignStudy(design, args.design.name)))
     name = f"the robot of {source.name}" if source is not None else None
-    report = reproduce(
+
+    def announce(report: Path, counts: dict[str, int]) -> None:
+        print_now(
+            f"wrote {report}: {counts['compared']} printed values compared, {counts['ok']} within "
+            f"tolerance, {counts['explained']} explained, {counts['unexplained']} unexplained"
+            + (f"; {counts['reference']} for reference only" if counts["reference"] else "")
+        )
+
+    reproduce(
         args.out,
         progress=False if args.quiet else None,
         robot=robot,
         name=name,
         studies=studies,
         jobs=args.jobs,
-    )
-    counts = json.loads((report.parent / "results.json").read_text())["summary"]
-    print(
-        f"wrote {report}: {counts['compared']} printed values compared, {counts['ok']} within tolerance, "
-        f"{counts['explained']} explained, {counts['unexplained']} unexplained"
-        + (f"; {counts['reference']} for reference only" if counts["reference"] else "")
+        announce=announce,
     )
     return 0

@@ -31,8 +31,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Simulate every task of the design with its robot and device."""
-    from ...files import check_inputs
+    """Simulate every task of the design with its robot and device; --csv kept once the result is printed."""
+    from contextlib import nullcontext
+
+    from ...files import check_inputs, staged
     from ...robot.model import Robot
     from ...tasks.runs import simulate_mix, simulate_mix_csv
 
@@ -43,14 +45,17 @@ def run(args: argparse.Namespace) -> int:
     kind = device_kind(args, design)
     device, tuned = design.device(kind, args.tn), design.tuned_to(kind, args.tn)
     robot = Robot(params)
-    if args.csv is None:
-        result = simulate_mix(robot, mix, device, args.method, args.max_samples)
-    else:
-        result = simulate_mix_csv(args.csv, robot, mix, device, args.method, args.max_samples, "--csv")
-    data = result.to_dict() | {"balancing": device_dict(device, tuned, params.m_p)}
-    if args.csv is not None:
-        data["csv"] = str(args.csv)
-    emit(args, data, _lines(result, device, tuned, params.m_p, args))
+    with nullcontext() if args.csv is None else staged(args.csv, "--csv") as tmp:
+        if tmp is None:
+            result = simulate_mix(robot, mix, device, args.method, args.max_samples)
+        else:
+            result = simulate_mix_csv(
+                tmp, robot, mix, device, args.method, args.max_samples, "--csv", atomic=False
+            )
+        data = result.to_dict() | {"balancing": device_dict(device, tuned, params.m_p)}
+        if args.csv is not None:
+            data["csv"] = str(args.csv)
+        emit(args, data, _lines(result, device, tuned, params.m_p, args))  # then --csv replaced
     return 0
 
 

@@ -36,9 +36,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Draw the design's robot and spring, and animate one of its tasks."""
-    from ...files import check_inputs
+    from ...files import check_inputs, staged
     from ...robot.model import Robot
     from ...tasks.mix import TaskMix
+    from ..output import print_now
     from ..viz import RobotViewer, write_html
 
     check_inputs(args.html, "--html", args.params, args.design, args.waypoints)
@@ -51,8 +52,9 @@ def run(args: argparse.Namespace) -> int:
     robot = Robot(params)
     spring = design.device(device_kind(args, design), args.tn)
     if args.html is not None:  # no server at all: the scene is built in this process
-        write_html(args.html, tr, robot, spring)
-        print(f"wrote {args.html}")
+        with staged(args.html, "--html") as tmp:  # --html replaced once the line is printed
+            write_html(tmp, tr, robot, spring, atomic=False)
+            print_now(f"wrote {args.html}")
         return 0
     host = "0.0.0.0" if args.listen_all else "127.0.0.1"
     if args.listen_all:
