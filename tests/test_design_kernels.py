@@ -223,3 +223,20 @@ def test_the_jacobians_of_the_attachment_constraints(robot):
         assert np.abs(jac - fd).max() < FD_REL * np.abs(fd).max()
         lengths = central(lambda x: np.array(length_range(x, params.theta3_range)), a)
         assert np.abs(np.array(length_range_gradient(a, params.theta3_range)) - lengths).max() < FD_REL
+
+
+@pytest.mark.parametrize("a", [[0.0, 0.0, 0.2, 0.0], [0.0, 0.11, 0.2, 0.0], [-0.1, 0.0, 0.0, 0.0]])
+def test_the_jacobian_on_a_pivot_is_finite_and_warns_nothing(a):
+    """An attachment on a pivot (S2 on O2 or O4, S4 on O4): a subgradient 0, no divide-by-zero warning."""
+    import warnings
+
+    from rr4rr_pin import RobotParams
+
+    params = RobotParams()
+    a = np.array(a)
+    if a[1] == 0.11:
+        a[1] = params.l2  # S2 on the upper pivot
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        jac = attachment_constraints_jacobian(a, BOUNDS, params)
+    assert np.all(np.isfinite(jac))

@@ -312,3 +312,30 @@ def test_tuning_names_the_period(kind, T_n):
     device = TorsionalSpring if kind == "TS" else LinearSpring
     with pytest.raises(ParameterError, match="T_n"):
         device.tuned(RobotParams(), T_n)
+
+
+QUIET_SUCCESSES = [
+    ["tune", "--tn", "0.6"],
+    ["simulate", "--balancing", "LS", "--t-vert", "0.5", "--payload", "1000"],
+    ["simulate", "--design", "degrees_ok.toml", "--balancing", "TS"],
+    ["design", "--tasks", "mix.toml", "--spring", "ls", "--quiet"],
+    ["design", "--tasks", "mix.toml", "--bounds", "narrow.toml", "--quiet"],
+    ["energy", "--design", "mix.toml", "--json"],
+    ["map", "--step", "0.2", "--out", "m.nc", "--serial"],
+]
+
+
+@pytest.mark.parametrize("argv", QUIET_SUCCESSES, ids=[" ".join(a)[:60] for a in QUIET_SUCCESSES])
+def test_a_success_prints_no_warning(argv, workdir, capsys):
+    """Exit 0 means a clean run: nothing on stderr, no Python warning (a NaN slack, a divide by zero)."""
+    import warnings
+
+    (workdir / "degrees_ok.toml").write_text(
+        "[[task]]\nwaypoints = [[0.8, 0.1, 0.3, 1.2], [0.6, 0, 0.3, 0]]\n"
+    )
+    (workdir / "narrow.toml").write_text("[ts]\ntheta3n = [2.0, 2.5]\n")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        status, out, err = run_inprocess(argv, capsys)
+    assert status == 0 and err == "", err
+    assert [str(w.message) for w in caught] == []
