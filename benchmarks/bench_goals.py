@@ -1,19 +1,20 @@
-"""The performance goals of issue 12, measured side by side in one run (ratios; absolute times swing with load).
+"""The performance goals of issue 21 ("every command fast from its first keystroke"), side by side in one run.
 
-Prints, each against its goal:
+Prints every row of the issue's table against its goal (ratios are measured in one run; absolute
+times swing with the load, printed beside them):
 
-1. ``Robot.inverse_dynamics`` / the raw ``pin.rnea`` loop, per sample (goal <= 1.0);
-2. ``simulate()`` with the LS spring / ``Robot.inverse_dynamics`` on the same samples (goal <= 1.5),
-   and the body-force cross-check path for comparison;
-3. the raw rnea loop / the closed form (numpy and compiled; goal >= 25x), and the closed form's
-   public call / its bare compiled kernel (goal within 1.5x);
-4. one scenario's serial map 145 x 145 / 37 x 37 (goal <= 5x), the T_n cost alone (T_vert fixed), and
-   the peak memory of the 145 x 145 map (goal < 500 MB, a subprocess's max RSS);
-5. wall time of the default ``rr4rr map`` (goal < 3 s) and, with ``--reproduce``, of ``rr4rr reproduce``
-   (goal < 15 s), both at the load printed beside them, after a first run has filled numba's cache;
-   run it from a ``pip install .`` environment (no dask) for the figure a user sees.
+1. the commands as a user runs them, whole processes, medians of ``--runs`` runs taken in turn
+   (A B C A B C ...): ``rr4rr --help`` (< 0.3 s), one ``rr4rr simulate`` (< 1.0 s),
+   ``rr4rr design --spring ts`` on one task (< 1.5 s), the default ``rr4rr map`` (< 1.5 s);
+2. with ``--reproduce``: ``rr4rr reproduce`` warm (< 10 s) and a first run with an empty numba cache
+   (``NUMBA_CACHE_DIR`` a new folder: what a new install sees), whose ratio to the warm run has the
+   goal < 1.5;
+3. one scenario's serial map 145 x 145 / 37 x 37 (<= 4.5);
+4. ``Robot.inverse_dynamics`` / the raw ``pin.rnea`` loop (<= 0.7), ``simulate()`` with the LS spring /
+   ``Robot.inverse_dynamics`` (<= 1.3), the raw rnea loop / the compiled closed form (>= 30x).
 
-Run: python benchmarks/bench_goals.py [--reproduce]
+Run it from a ``pip install .`` environment (no dask: xarray imports it for every data set when it
+is installed) for the figures a user sees: python benchmarks/bench_goals.py [--reproduce] [--runs N]
 """
 
 from __future__ import annotations
@@ -91,10 +92,10 @@ def dynamics() -> None:
         ("closed form, bare compiled kernel", t_floor),
     ):
         print(f"  {name:50s} {seconds / n * 1e6:8.3f} us/sample")
-    goal("Robot.inverse_dynamics / raw rnea loop", t_id / t_raw, "<= 1.0", t_id <= t_raw)
-    goal("simulate(LS) / Robot.inverse_dynamics", t_sim / t_id, "<= 1.5", t_sim <= 1.5 * t_id)
+    goal("Robot.inverse_dynamics / raw rnea loop", t_id / t_raw, "<= 0.7", t_id <= 0.7 * t_raw)
+    goal("simulate(LS) / Robot.inverse_dynamics", t_sim / t_id, "<= 1.3", t_sim <= 1.3 * t_id)
     print(f"  {'simulate(LS, pinocchio_forces) / Robot.inverse_dynamics':58s} {t_forces / t_id:8.2f}")
-    goal("raw rnea loop / closed form torques()", t_raw / t_cf, ">= 25", t_raw >= 25 * t_cf)
+    goal("raw rnea loop / closed form torques()", t_raw / t_cf, ">= 30", t_raw >= 30 * t_cf)
     print(f"  {'raw rnea loop / closed form numpy':58s} {t_raw / t_np:8.2f}")
     goal("closed form torques() / bare compiled kernel", t_cf / t_floor, "<= 1.5", t_cf <= 1.5 * t_floor)
 
@@ -130,8 +131,8 @@ def maps() -> None:
     goal(
         f"map {len(fine)}x{len(fine)} / {len(coarse)}x{len(coarse)}",
         t_fine / t_coarse,
-        "<= 5",
-        t_fine <= 5 * t_coarse,
+        "<= 4.5",
+        t_fine <= 4.5 * t_coarse,
     )
     print(
         f"  {'one T_vert, ' + str(len(fine)) + ' / ' + str(len(coarse)) + ' T_n (4x the T_n)':58s} "
@@ -141,30 +142,61 @@ def maps() -> None:
     goal(f"peak memory of the {len(fine)}x{len(fine)} map [MB]", rss, "< 500", rss < 500)
 
 
-def command_line(reproduce: bool) -> None:
-    def run(*args):
-        t0 = time.perf_counter()
-        subprocess.run(["rr4rr", *args], check=True, capture_output=True)
-        return time.perf_counter() - t0
+MIX = '[[task]]\ntrajectory = "S"\nT_vert = 0.55\nT_stop = 0.11\n'
 
+
+def timed(words: list[str], env: dict[str, str] | None = None) -> float:
+    """Wall time [s] of one whole ``rr4rr`` process (its start-up included)."""
+    t0 = time.perf_counter()
+    subprocess.run(["rr4rr", *words], check=True, capture_output=True, env=env)
+    return time.perf_counter() - t0
+
+
+def command_line(reproduce: bool, runs: int) -> None:
     with tempfile.TemporaryDirectory() as tmp:
+        mix = os.path.join(tmp, "mix.toml")
+        with open(mix, "w", encoding="utf-8") as handle:
+            handle.write(MIX)
+        commands = {
+            "rr4rr --help [s]": (["--help"], 0.3),
+            "rr4rr simulate (one task) [s]": (["simulate"], 1.0),
+            "rr4rr design --spring ts (one task) [s]": (
+                ["design", "--tasks", mix, "--spring", "ts", "--quiet"],
+                1.5,
+            ),
+            "rr4rr map (default) [s]": (["map", "--out", os.path.join(tmp, "map.nc")], 1.5),
+        }
+        for words, _ in commands.values():  # numba's cache filled (a first run compiles), files cached
+            timed(words)
         before = load()
-        run("map", "--out", os.path.join(tmp, "warm.nc"))  # numba's cache filled (a first run compiles)
-        t_map = run("map", "--out", os.path.join(tmp, "map.nc"))
+        times: dict[str, list[float]] = {name: [] for name in commands}
+        for _ in range(runs):  # in turn, so that a change of load falls on every command alike
+            for name, (words, _) in commands.items():
+                times[name].append(timed(words))
         dask = importlib.util.find_spec("dask") is not None
         print(
-            f"command line, load {before} -> {load()}; dask installed: {dask} "
+            f"command line, medians of {runs} runs in turn, load {before} -> {load()}; dask installed: {dask} "
             "(xarray then imports it for every data set, ~0.4 s; `pip install .` leaves it out)"
         )
-        goal("rr4rr map (default) [s]", t_map, "< 3", t_map < 3)
+        for name, (_, target) in commands.items():
+            median = float(np.median(times[name]))
+            goal(name, median, f"< {target:g}", median < target)
         if reproduce:
             before = load()
-            t_rep = run("reproduce", "--out", os.path.join(tmp, "results"), "--quiet")
-            print(f"  load {before} -> {load()}")
-            goal("rr4rr reproduce [s]", t_rep, "< 15", t_rep < 15)
+            out = os.path.join(tmp, "results")
+            warm = [timed(["reproduce", "--out", out, "--quiet"]) for _ in range(2)]
+            cold = []
+            for k in range(2):  # an empty numba cache: the first run after installing
+                env = dict(os.environ, NUMBA_CACHE_DIR=os.path.join(tmp, f"numba-{k}"))
+                cold.append(timed(["reproduce", "--out", out, "--quiet"], env))
+            t_warm, t_cold = float(np.median(warm)), float(np.median(cold))
+            print(f"  reproduce, load {before} -> {load()}: warm {warm}, first run {cold} [s]")
+            goal("rr4rr reproduce, warm [s]", t_warm, "< 10", t_warm < 10)
+            goal("first rr4rr reproduce / warm", t_cold / t_warm, "< 1.5", t_cold < 1.5 * t_warm)
 
 
 if __name__ == "__main__":
+    runs = int(sys.argv[sys.argv.index("--runs") + 1]) if "--runs" in sys.argv else 5
     dynamics()
     maps()
-    command_line("--reproduce" in sys.argv)
+    command_line("--reproduce" in sys.argv, runs)

@@ -107,5 +107,6 @@ from .tasks import (
     tau3_max,
     waypoint_task,
 )
+from .tasks.simulate import simulate_devices
 
 __version__: str

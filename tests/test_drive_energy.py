@@ -228,3 +228,67 @@ def test_the_units_table_has_no_key_the_summaries_lack():
     for data in (cycle_summary(cycle, size_axes(cycle, dt), dt), year_summary(LineYear(1e6, 10.0, 0.3))):
         keys |= {k for path, _ in numbers(data) for k in path if isinstance(k, str)}
     assert set(summary_units()) <= keys
+
+
+def _payload_task():
+    """A square task with stops whose payload changes at the corners (two payload stretches)."""
+    from rr4rr_pin.tasks.trajectories import square_task as square
+
+    return sample(
+        RobotParams(), square([0.5, 0.6, 0.5, 0.6], [0.1] * 4, payload=[0.5, 1.5, 0.5, 1.5]), dt=2e-3
+    )
+
+
+def _drivetrains():
+    from rr4rr_pin.drives import example_catalogue, example_drivetrain
+
+    ex = example_drivetrain()
+    big = Motor(k_t=3.0, R=0.6, J_m=0.3, tau_cont=40.0, tau_peak=120.0, speed_max=40.0)
+    yield ex
+    yield ex.with_drive(2, ex.drives[2].with_motor(example_catalogue()["DD-80"]))
+    yield Drivetrain(
+        (Drive(motor(1e-4), 50.0), Drive(motor(2e-4), 30.0), Drive(big), Drive(motor(1e-5), 20.0))
+    )
+
+
+@pytest.mark.parametrize("payloads", [False, True])
+def test_task_dynamics_is_drive_task(payloads):
+    """The shared rotor-free dynamics plus each drivetrain's armature: drive_task's numbers."""
+    from rr4rr_pin.balancing import ExactBalancing, LinearSpring, WithoutBalancing
+    from rr4rr_pin.drives.task import LinkDynamics
+
+    task = (
+        _payload_task() if payloads else sample(RobotParams(), square_task(T_vert=0.5, T_stop=0.1), dt=2e-3)
+    )
+    assert (len(np.unique(task.payload)) > 1) == payloads
+    shared = LinkDynamics(RobotParams(), task)
+    on_robot = LinkDynamics(Robot(), task)  # a Robot without rotors is used as it is
+    devices = [
+        lambda p: WithoutBalancing(),
+        lambda p: ExactBalancing(),
+        lambda p: TorsionalSpring.tuned(p, 0.8),
+        lambda p: LinearSpring.tuned(p, 0.6),
+    ]
+    for dt in _drivetrains():
+        for make in devices:
+            device = make(with_drives(RobotParams(), dt))
+            ref = drive_task(RobotParams(), task, device, dt)
+            for got in (shared.drive_task(device, dt), on_robot.drive_task(device, dt)):
+                scale = np.abs(ref.result.tau).max()
+                np.testing.assert_allclose(got.result.tau, ref.result.tau, rtol=1e-12, atol=1e-12 * scale)
+                power = np.abs(ref.result.power).max()
+                np.testing.assert_allclose(got.result.power, ref.result.power, rtol=1e-12, atol=1e-12 * power)
+                assert got.result.ice == pytest.approx(ref.result.ice, rel=1e-12)
+                assert got.result.tau3_max == pytest.approx(ref.result.tau3_max, rel=1e-12)
+                assert got.result.device is device and got.result.method == ref.result.method
+                ce, re = got.cycle.energy, ref.cycle.energy
+                assert ce.supply == pytest.approx(re.supply, rel=1e-12)
+                np.testing.assert_allclose(ce.copper, re.copper, rtol=1e-12)
+                np.testing.assert_allclose(
+                    got.cycle.motor_torque, ref.cycle.motor_torque, rtol=1e-12, atol=1e-12 * scale
+                )
+    # a robot already carrying rotors is solved without them: its armature is each drivetrain's
+    ex = next(_drivetrains())
+    got = LinkDynamics(with_drives(RobotParams(), dt), task).drive_task(ExactBalancing(), ex)
+    ref = drive_task(RobotParams(), task, ExactBalancing(), ex)
+    np.testing.assert_allclose(got.result.tau, ref.result.tau, rtol=1e-12, atol=1e-12 * scale)

@@ -288,8 +288,8 @@ def test_a_signal_during_start_up_ends_with_one_line_and_no_process(tmp_path, ar
         assert not list(tmp_path.iterdir())  # no map, no temporary file
 
 
-def signal_on_import(entry, module, sig):
-    """``rr4rr simulate`` started from ``entry``, sent ``sig`` by itself when ``module`` is imported."""
+def signal_on_import(entry, module, sig, words=("simulate",), cwd=None):
+    """``rr4rr simulate`` (or ``words``) started from ``entry``, sent ``sig`` by itself when ``module`` is imported."""
     code = f"""
 import os, sys
 
@@ -300,7 +300,7 @@ class SignalOnImport:
         return None
 
 sys.meta_path.insert(0, SignalOnImport())
-sys.argv = ["rr4rr", "simulate"]
+sys.argv = ["rr4rr", *{list(words)!r}]
 from {entry} import main
 sys.exit(main())
 """
@@ -310,7 +310,12 @@ sys.exit(main())
         text=True,
         timeout=120,
         preexec_fn=_deliverable_signals,
+        cwd=cwd,
     )
+
+
+#: A command that loads numba while it runs: a small map (one task of ``simulate`` samples in numpy).
+SMALL_MAP = ("map", "--serial", "--min", "0.8", "--max", "0.9", "--trajectory", "S", "--stop-ratio", "0")
 
 
 @SIGNALS
@@ -323,9 +328,11 @@ sys.exit(main())
         ("rr4rr_cli", "numba"),  # the run: the compiled kernels load
     ],
 )
-def test_a_signal_while_a_module_is_imported_ends_with_one_line(entry, module, sig):
-    run = signal_on_import(entry, module, sig)
+def test_a_signal_while_a_module_is_imported_ends_with_one_line(tmp_path, entry, module, sig):
+    words = SMALL_MAP if module == "numba" else ("simulate",)
+    run = signal_on_import(entry, module, sig, words, cwd=tmp_path)
     assert_ended_by(run, run.stderr, sig)
+    assert not list(tmp_path.iterdir())  # no map, no temporary file
 
 
 @SIGNALS

@@ -99,7 +99,7 @@ def test_thresholds_and_resonance_have_a_curve_per_scenario_and_spring(tiny_map)
         fig = make(tiny_map)
         for ax in fig.axes:
             labels = [line.get_label() for line in ax.get_lines() if not line.get_label().startswith("_")]
-            curves = [lab for lab in labels if lab != "$T_n = T_{vert}$"]
+            curves = [lab for lab in labels if lab != plots.IDENTITY_LABEL]
             assert len(curves) == 4 * 2 and len(set(curves)) == len(curves)  # no colliding labels
         _labels_have_units(fig)
         plt.close(fig)

@@ -145,3 +145,10 @@ def test_a_bad_jobs_value_is_refused(tmp_path, jobs):
     with pytest.raises(ParameterError, match="jobs must be an integer >= 1"):
         reproduce(tmp_path / "out", progress=False, studies=STUDIES, jobs=jobs)
     assert not (tmp_path / "out" / "results.json").exists()
+
+
+def test_every_study_has_the_cost_that_orders_the_pool():
+    from rr4rr_pin.paper.report import STUDY_SECONDS
+    from rr4rr_pin.paper.studies import STUDIES
+
+    assert {study.__name__ for _, study in STUDIES} == set(STUDY_SECONDS)

@@ -105,3 +105,39 @@ def test_scara_run_counterbalance_saves_energy():
     # with the constant-force counterbalance the J3 force is the inertial force only
     m = sp.vertical_mass + with_drives(sp, dt).armature[2]
     assert np.abs(balanced.tau[:, 2] - m * plain.qdd[:, 2]).max() < 1e-10
+
+
+def test_scara_task_is_scara_run():
+    """The IK and rotor-free RNEA once, each drivetrain's armature added: scara_run's numbers."""
+    from rr4rr_pin.scara import ScaraTask
+    from rr4rr_pin.tasks.trajectories import square_task as square
+
+    p = RobotParams()
+    tasks = [
+        sample(p, square_task(T_vert=0.8, T_stop=0.16), dt=2e-3),
+        sample(p, square([0.5, 0.6, 0.5, 0.6], [0.1] * 4, payload=[0.5, 1.5, 0.5, 1.5]), dt=2e-3),
+    ]
+    sp = ScaraParams(p, armature=(0.1, 0.2, 0.3, 0.4))  # its own armature is replaced by the drives'
+    big = Motor(k_t=1.2, R=0.8, J_m=6e-4, tau_cont=3.0, tau_peak=9.0, speed_max=300.0)
+    screws = [SCREW, BallScrew(lead=0.01, efficiency=0.7, screw_inertia=3e-5)]
+    for task in tasks:
+        shared = ScaraTask(sp, task)
+        for screw in screws:
+            for m in (MOTOR, big):
+                dt = example_drivetrain().with_drive(2, screw.drive(m))
+                with_rotors = with_drives(sp, dt)
+                for spring in (
+                    None,
+                    VerticalSpring.counterbalance(sp),
+                    VerticalSpring.tuned(with_rotors, 0.8),
+                ):
+                    ref, got = scara_run(sp, task, dt, spring), shared.run(dt, spring)
+                    for a, b in ((got.q, ref.q), (got.qd, ref.qd), (got.qdd, ref.qdd)):
+                        assert np.array_equal(a, b)  # the same IK
+                    scale = np.abs(ref.tau).max()
+                    np.testing.assert_allclose(got.tau, ref.tau, rtol=1e-12, atol=1e-12 * scale)
+                    assert got.cycle.energy.supply == pytest.approx(ref.cycle.energy.supply, rel=1e-12)
+                    torque = np.abs(ref.cycle.motor_torque).max()
+                    np.testing.assert_allclose(
+                        got.cycle.motor_torque, ref.cycle.motor_torque, rtol=1e-12, atol=1e-12 * torque
+                    )

@@ -3,8 +3,9 @@ import pytest
 
 from rr4rr_pin.balancing import ExactBalancing, LinearSpring, TorsionalSpring, WithoutBalancing
 from rr4rr_pin.balancing.registry import DEVICES
-from rr4rr_pin.errors import ParameterError
-from rr4rr_pin.tasks.simulate import simplified_tau3, simulate
+from rr4rr_pin.errors import ArgumentError, ParameterError
+from rr4rr_pin.tasks.indexes import ice, mechanical_power, tau3_max
+from rr4rr_pin.tasks.simulate import simplified_tau3, simulate, simulate_devices
 from rr4rr_pin.tasks.trajectories import radial_task, sample, square_task
 
 
@@ -15,6 +16,8 @@ def trajectories(robot):
         "S": sample(p, square_task(1.0, 0.2)),
         "R": sample(p, radial_task(0.8, 0.16)),
         "S-payload": sample(p, square_task([0.934, 1.0, 0.934, 1.0], payload=[0, 1, 0, 1])),
+        "S-no-stop": sample(p, square_task(1.0)),
+        "R-no-stop": sample(p, radial_task(1.0)),
     }
 
 
@@ -90,3 +93,65 @@ def test_power_is_torque_times_velocity(robot, trajectories):
     tr = trajectories["S"]
     r = simulate(robot, tr, WithoutBalancing())
     assert np.array_equal(r.power, r.tau * tr.theta_d)
+
+
+def four_devices(p, tn=0.8):
+    """WB, EB, TS, LS of the registry at natural period ``tn``."""
+    return [DEVICES[label].make(p, tn) for label in ("WB", "EB", "TS", "LS")]
+
+
+def assert_bit_equal(a, b):
+    assert a.device is b.device and a.trajectory is b.trajectory and a.method == b.method
+    for name in ("tau", "power"):
+        assert np.array_equal(getattr(a, name), getattr(b, name)), name
+    assert a.ice == b.ice and a.tau3_max == b.tau3_max
+
+
+@pytest.mark.parametrize("name", ["S", "R", "S-no-stop", "R-no-stop", "S-payload"])
+def test_devices_sharing_the_rnea_equal_separate_simulations_bit_for_bit(robot, trajectories, name):
+    tr = trajectories[name]
+    devices = four_devices(robot.params)
+    shared = simulate_devices(robot, tr, devices)
+    assert [r.label for r in shared] == ["WB", "EB", "TS", "LS"]
+    for r, device in zip(shared, devices, strict=True):
+        assert_bit_equal(r, simulate(robot, tr, device))
+    for a, b in zip(shared, shared[1:]):  # each result owns its torques
+        assert not np.shares_memory(a.tau, b.tau)
+
+
+@pytest.mark.parametrize("name", ["S", "S-payload"])
+def test_the_default_path_is_the_rnea_plus_the_elastic_moment_bit_for_bit(robot, trajectories, name):
+    """The computation of ``simulate`` as written before ``simulate_devices`` shared it."""
+    tr = trajectories[name]
+    devices = four_devices(robot.params)
+    for r, device in zip(simulate_devices(robot, tr, devices), devices, strict=True):
+        tau = np.empty_like(tr.theta)
+        masses = np.unique(tr.payload)
+        for mass in masses:
+            rows = slice(None) if len(masses) == 1 else tr.payload == mass
+            carrying = robot.with_payload(float(mass))
+            theta = tr.theta[rows]
+            tau[rows] = carrying.inverse_dynamics(theta, tr.theta_d[rows], tr.theta_dd[rows])
+            tau[rows, 2] += device.torque(carrying.params, theta[:, 2])
+        assert np.array_equal(r.tau, tau)
+        assert np.array_equal(r.power, mechanical_power(tau, tr.theta_d))
+        assert r.ice == ice(tr.t, tau, tr.theta_d) and r.tau3_max == tau3_max(tau)
+
+
+@pytest.mark.parametrize("method", ["closed_form", "pinocchio_forces"])
+def test_the_methods_without_a_shared_rnea_equal_separate_simulations(robot, trajectories, method):
+    tr = trajectories["S-payload"]
+    devices = four_devices(robot.params)[2:] if method == "pinocchio_forces" else four_devices(robot.params)
+    for r, device in zip(simulate_devices(robot, tr, devices, method), devices, strict=True):
+        assert_bit_equal(r, simulate(robot, tr, device, method))
+
+
+def test_simulate_devices_checks_its_arguments(robot, trajectories):
+    tr = trajectories["S"]
+    assert simulate_devices(robot, tr, []) == []
+    with pytest.raises(ArgumentError, match=r"devices\[1\]"):
+        simulate_devices(robot, tr, [ExactBalancing(), "LS"])
+    with pytest.raises(ParameterError, match="l_und"):
+        simulate_devices(robot, tr, [ExactBalancing(), LinearSpring(800.0, 0.7)])
+    with pytest.raises(ParameterError, match="method"):
+        simulate_devices(robot, tr, [ExactBalancing()], "rnea")

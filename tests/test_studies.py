@@ -1,5 +1,7 @@
+import dataclasses
 import math
 
+import numpy as np
 import pytest
 
 from rr4rr_pin import Robot
@@ -121,3 +123,65 @@ def test_fig20_variable_payload(payload):
     assert payload["fig20b.cycle"].computed == pytest.approx(
         paper_value("fig20a.cycle"), abs=5e-4
     )  # same cycle
+
+
+class DrawNothing:
+    """Stands in for ``rr4rr_pin.paper.plots`` in a study: records what each figure is given, draws nothing."""
+
+    def __init__(self):
+        self.calls = []
+
+    def __getattr__(self, name):
+        def figure(*args, **kwargs):
+            self.calls.append((name, args, kwargs))
+            return name
+
+        return figure
+
+
+def same(a, b):
+    """Equal, bit for bit: arrays by ``np.array_equal``, dataclasses field by field, containers in order."""
+    if isinstance(a, np.ndarray):
+        return isinstance(b, np.ndarray) and a.dtype == b.dtype and np.array_equal(a, b)
+    if dataclasses.is_dataclass(a):
+        return type(a) is type(b) and all(
+            same(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a)
+        )
+    if isinstance(a, dict):
+        return isinstance(b, dict) and list(a) == list(b) and all(same(a[k], b[k]) for k in a)
+    if isinstance(a, (list, tuple)):
+        return type(a) is type(b) and len(a) == len(b) and all(map(same, a, b))
+    return type(a) is type(b) and a == b
+
+
+def test_tasks_study_sharing_the_rnea_is_the_study_of_separate_simulations(robot, monkeypatch):
+    """Entries, validation and every figure's data of ``tasks_study`` equal, bit for bit, those computed
+    with one ``simulate`` per device (the study before it shared the RNEA by ``simulate_devices``)."""
+    from rr4rr_pin.paper import studies
+    from rr4rr_pin.tasks.simulate import simulate
+
+    def run():
+        figures = DrawNothing()
+        monkeypatch.setattr(studies, "plots", figures)
+        result = studies.tasks_study(robot)
+        return result, figures.calls
+
+    shared, shared_figures = run()
+
+    def separate(robot, tr, devices, method="pinocchio"):
+        return [simulate(robot, tr, d, method) for d in devices]
+
+    monkeypatch.setattr(studies, "simulate_devices", separate)
+    reference, reference_figures = run()
+    assert len(shared.entries) == 20 and shared.entries == reference.entries
+    assert shared.validation == reference.validation
+    assert [c[0] for c in shared_figures] == [
+        "trajectory_figure",
+        "trajectory_figure",
+        "fig8_torques",
+        "tau3_comparison",
+        "tau3_comparison",
+        "tau3_comparison",
+    ]
+    assert same(shared_figures, reference_figures)
+    assert list(shared.figures) == list(reference.figures)

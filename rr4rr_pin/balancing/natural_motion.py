@@ -34,8 +34,6 @@ from typing import Literal
 import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
-from scipy.integrate import solve_ivp
-from scipy.optimize import brentq
 
 from ..chain.closed_chain import ClosedChain
 from ..chain.loops import LoopDescription
@@ -85,6 +83,8 @@ def static_equilibrium(params: RobotParams, balancing: Balancing) -> float:
             f"[{math.degrees(lo):.4g}, {math.degrees(hi):.4g}] deg"
         )
     near = sign_change[np.argmin(np.abs(grid[sign_change]))]
+    from scipy.optimize import brentq  # on first use: ~0.6 s to import
+
     return float(brentq(net, grid[near], grid[near + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps))
 
 
@@ -252,6 +252,8 @@ class LockedFourBar:
             a, b = max(lo, guess - half), min(hi, guess + half)
             fa, fb = self.static_torque(a), self.static_torque(b)
             if fa * fb < 0:
+                from scipy.optimize import brentq  # on first use: ~0.6 s to import
+
                 return float(brentq(self.static_torque, a, b, xtol=1e-15, rtol=4 * np.finfo(float).eps))
             half *= 0.5
         raise ParameterError(
@@ -323,6 +325,8 @@ def free_vibration(
 
     def turning(_t: float, y: np.ndarray) -> float:
         return float(y[1])
+
+    from scipy.integrate import solve_ivp  # on first use: ~0.5 s to import
 
     sol = solve_ivp(
         rhs,

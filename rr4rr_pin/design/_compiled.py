@@ -10,10 +10,6 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-#: ``rcond`` of the unconstrained least-squares solve: numpy's default for a 2 x 2 (eps * 2).
-_RCOND = 2.0 * np.finfo(np.float64).eps
-
-
 #: Reassociation only (the sums vectorize; every product, quotient and root stays IEEE-exact).
 _SUMS = {"reassoc", "nsz"}
 
@@ -95,16 +91,17 @@ def _feasible(M: np.ndarray, r: np.ndarray, c0: float, c1: float) -> bool:  # pr
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def qp_2d(
-    G: np.ndarray, h: np.ndarray, M: np.ndarray, r: np.ndarray
+    G: np.ndarray, h: np.ndarray, M: np.ndarray, r: np.ndarray, free: np.ndarray
 ) -> tuple[bool, np.ndarray]:  # pragma: no cover - compiled; tested through linear.solve_qp
     """The active-set enumeration of :func:`rr4rr_pin.design.linear.qp_2d`, candidates in its order.
 
+    ``free`` is the unconstrained minimum, numpy's ``lstsq(G, -h)`` computed by the caller: numba's
+    own ``lstsq`` (a general LAPACK binding) took 9 s to compile, the rest of the kernel 0.3 s.
     Returns ``(found, c)``; ``found`` is ``False`` when no candidate is feasible.
     """
     best = np.zeros(2)
     value = np.inf
     found = False
-    free = np.linalg.lstsq(G, -h, _RCOND)[0]
     c0, c1 = free[0], free[1]
     if _feasible(M, r, c0, c1):
         v = _value(G, h, c0, c1)

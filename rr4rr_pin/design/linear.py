@@ -40,8 +40,6 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-from scipy.optimize import minimize
-from scipy.stats import qmc
 
 from ..balancing.linear import PAPER_ATTACHMENT, Attachment, LinearSpring
 from ..checks import expects
@@ -174,11 +172,10 @@ def solve_qp(
     compiled = compiled_qp(use_numba)
     if compiled is None or not (np.isfinite(G).all() and np.isfinite(h).all()):
         return qp_2d(G, h, M, r)
+    G, h = np.ascontiguousarray(G, dtype=float), np.ascontiguousarray(h, dtype=float)
+    free = np.linalg.lstsq(G, -h, rcond=None)[0]  # the reference's own unconstrained candidate
     found, c = compiled(
-        np.ascontiguousarray(G, dtype=float),
-        np.ascontiguousarray(h, dtype=float),
-        np.ascontiguousarray(M, dtype=float),
-        np.ascontiguousarray(r, dtype=float),
+        G, h, np.ascontiguousarray(M, dtype=float), np.ascontiguousarray(r, dtype=float), free
     )
     return np.asarray(c) if found else None
 
@@ -265,6 +262,9 @@ def optimize_ls(
             return 1e6, zero
         return value, span * inner_gradient(terms, a, c, G, h, bounds, params) / q_ref
 
+    from scipy.optimize import minimize  # on first use: scipy.optimize ~0.7 s, scipy.stats ~1 s to import
+    from scipy.stats import qmc
+
     sobol = qmc.Sobol(4, scramble=True, seed=0).random(max(starts, 1))[:starts]
     points = [np.clip((_paper() - low) / span, 0, 1), np.full(4, 0.5), *sobol]
     bar = _bar(len(points) + refined, progress)
@@ -348,6 +348,8 @@ def _refine(
         return np.array([v / _scale(n, bounds) for n, v in slack.items()])
 
     z0 = np.array([*((a0 - low) / span), 0.0, c0[1] / c0[0] / _L_REF])
+    from scipy.optimize import minimize  # on first use
+
     res = minimize(
         f,
         z0,

@@ -18,6 +18,19 @@ from .robustness import Robustness  # noqa: E402
 from .scenarios import COLUMNS, ScenarioRow  # noqa: E402
 
 
+def _margins(
+    fig: Figure, left: float = 0.85, bottom: float = 0.55, right: float = 0.2, top: float = 0.4
+) -> None:
+    """Fixed margins [in] of a one-panel figure, in place of ``tight_layout`` (which lays out every text).
+
+    As :func:`rr4rr_pin.paper.plots.fixed_layout`, without importing the report's plotting module.
+    """
+    width, height = fig.get_size_inches()
+    fig.subplots_adjust(
+        left=left / width, bottom=bottom / height, right=1 - right / width, top=1 - top / height
+    )
+
+
 def _color(column: str) -> str:
     return DEVICES[column.split()[0]].color
 
@@ -31,10 +44,11 @@ def pareto_figure(front: ParetoFront, title: str = "TS: ICE vs tau3,max") -> Fig
         ax.annotate(f"{w:.2g}", (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
     eb_ice, eb_peak = front.references["EB"]
     ax.plot([eb_peak], [eb_ice], "D", color=DEVICES["EB"].color, label="EB")
-    ax.set(xlabel="tau3,max [N m]", ylabel="ICE [N$^2$ m$^2$ s]", title=title)
+    ax.set(xlabel="tau3,max [N m]", ylabel="ICE [N² m² s]")
+    ax.set_title(title, y=1.0)  # fixed: matplotlib otherwise lays the tick labels out twice to place it
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
+    _margins(fig)
     return fig
 
 
@@ -46,10 +60,11 @@ def robustness_figure(r: Robustness, title: str = "over the payload distribution
         r.payloads[order], r.spring[order], ".-", label=f"spring (beats EB in {100 * r.p_beats_eb:.0f} %)"
     )
     ax.plot(r.payloads[order], r.eb[order], ".-", color=DEVICES["EB"].color, label="EB")
-    ax.set(xlabel="payload [kg]", ylabel="objective", title=title)
+    ax.set(xlabel="payload [kg]", ylabel="objective")
+    ax.set_title(title, y=1.0)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
+    _margins(fig)
     return fig
 
 
@@ -72,8 +87,9 @@ def scenarios_figure(rows: Sequence[ScenarioRow]) -> Figure:
         )
     ax.set_xticks(x, [f"{r.trajectory} {r.stop_ratio:g}\n{r.T_vert:g} s" for r in rows], fontsize=8)
     objective = rows[0].objective if rows else ""
-    ax.set(ylabel=f"{objective} [% of WB]", title=f"EB vs tuned vs optimal springs ({objective})")
+    ax.set(ylabel=f"{objective} [% of WB]")
+    ax.set_title(f"EB vs tuned vs optimal springs ({objective})", y=1.0)
     ax.grid(alpha=0.3, axis="y")
     ax.legend(fontsize=8, ncol=5)
-    fig.tight_layout()
+    _margins(fig, right=0.15, bottom=0.7)  # two lines of tick labels
     return fig

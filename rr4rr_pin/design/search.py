@@ -19,7 +19,6 @@ from functools import wraps
 from typing import Any, TypeVar
 
 import numpy as np
-from scipy.optimize import minimize
 from threadpoolctl import threadpool_limits
 
 from ..tasks.dynamics import TaskDynamics, shares
@@ -107,6 +106,8 @@ def local_search(
 
     z0 = np.clip((x0 - low) / span, 0.0, 1.0)
     unit = [(0.0, 1.0)] * len(z0)
+    from scipy.optimize import minimize  # on first use: ~0.7 s to import
+
     a = minimize(g, z0, method="L-BFGS-B", bounds=unit, options={"ftol": 1e-14, "gtol": 1e-10})
     b = minimize(
         g,

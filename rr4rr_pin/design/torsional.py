@@ -34,6 +34,7 @@ from ..balancing.base import stiffness_for_period
 from ..balancing.torsional import TorsionalSpring
 from ..checks import expects, pair, table
 from ..errors import ParameterError
+from ..jit import preferred, worth_compiling
 from ..robot.model import Robot
 from ..robot.params import RobotParams
 from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, tuned_spring
@@ -47,6 +48,10 @@ PERIOD_BOUNDS = (0.2, 5.0)
 THETA3N_BOUNDS = (-2.0 * math.pi, 2.0 * math.pi)
 #: Default grid (k_ts, theta3n) of the certificate.
 GRID = (41, 81)
+#: Passes over the mix's samples a TS design costs, about: two local searches (~250 evaluations of one
+#: candidate) and the certificate grid (:data:`GRID`, one vector pass); numba repays its start-up from
+#: :data:`rr4rr_pin.jit.STARTUP_SAMPLES` sample-passes on (a mix of about 3 tasks), numpy below.
+TS_PASSES = 300
 #: Largest stiffness bound [N m/rad] and preload bound [rad] of a design box: any real spring is inside.
 MAX_STIFFNESS = 1e8
 MAX_ANGLE = 8 * math.pi
@@ -145,24 +150,26 @@ def optimize_ts(
     def f(x: np.ndarray) -> float:
         return float(values(np.asarray(x))[0])
 
-    c0 = least_squares(dynamics, bases)
-    x0 = np.clip(np.array([c0[0], -c0[1] / c0[0] if c0[0] > 0 else 0.0]), low, high)
-    start = f(x0)
-    x, value, _ = local_search(f, x0, low, high)
-    ks = np.linspace(low[0], high[0], grid[0])
-    ts = np.linspace(low[1], high[1], grid[1])
-    kk, tt = np.meshgrid(ks, ts, indexing="ij")
-    grid_x = np.vstack((kk.ravel(), tt.ravel()))
-    grid_values = values(grid_x)
-    best = int(np.nanargmin(grid_values))
-    grid_best = float(grid_values[best])
-    if grid_best < value:
-        x2, value2, _ = local_search(f, grid_x[:, best], low, high)
-        if value2 < value:
-            x, value = x2, value2
-    return _design(
-        evaluator, dynamics, x, value, start, grid_best, low, high, count, start_time, robot.params
-    )
+    samples = sum(len(d.base.t) for d in dynamics)
+    with preferred(worth_compiling(TS_PASSES * samples)):  # one choice of kernels for the whole search
+        c0 = least_squares(dynamics, bases)
+        x0 = np.clip(np.array([c0[0], -c0[1] / c0[0] if c0[0] > 0 else 0.0]), low, high)
+        start = f(x0)
+        x, value, _ = local_search(f, x0, low, high)
+        ks = np.linspace(low[0], high[0], grid[0])
+        ts = np.linspace(low[1], high[1], grid[1])
+        kk, tt = np.meshgrid(ks, ts, indexing="ij")
+        grid_x = np.vstack((kk.ravel(), tt.ravel()))
+        grid_values = values(grid_x)
+        best = int(np.nanargmin(grid_values))
+        grid_best = float(grid_values[best])
+        if grid_best < value:
+            x2, value2, _ = local_search(f, grid_x[:, best], low, high)
+            if value2 < value:
+                x, value = x2, value2
+        return _design(
+            evaluator, dynamics, x, value, start, grid_best, low, high, count, start_time, robot.params
+        )
 
 
 def _design(

@@ -31,7 +31,6 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from ..balancing.base import Balancing, gravity_moment
 from ..balancing.natural_motion import LockedFourBar, natural_period, static_equilibrium
@@ -147,6 +146,8 @@ def damped_vibration(
             return float(y[1] * d)
 
         stop.terminal, stop.direction = True, -1.0  # type: ignore[attr-defined]
+        from scipy.integrate import solve_ivp  # on first use: scipy.integrate costs ~0.5 s to import
+
         sol = solve_ivp(
             lambda _t, y, d=direction: [y[1], accel(y[0], y[1], d)],
             (t0, t_end),
@@ -216,6 +217,8 @@ def sustain_natural_motion(
 
         back.direction = -1.0  # type: ignore[attr-defined] # the rate turns from + to -: one period
         start = [theta_e + amplitude, 0.0]
+        from scipy.integrate import solve_ivp  # on first use
+
         sol = solve_ivp(
             rhs,
             (0.0, 3 * natural_period(p, balancing)),

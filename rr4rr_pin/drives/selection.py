@@ -2,10 +2,11 @@ r"""Motor selection for an axis of the RR-4R-R over a task mix: the rotor change
 
 A candidate motor's rotor adds ``n^2 J_m`` to the axis (and to ``I_eq`` on
 J3, which retunes a spring designed for a natural period), so every candidate
-re-runs every task: :func:`axis_check` builds that check for one task, and
-:func:`select_axis_motor` tries the catalogue over one task or several. A
-candidate passes if its sizing check (:mod:`rr4rr_pin.drives.sizing`) passes
-on every task; among those that pass it takes
+re-runs every task (on its rotor-free dynamics, solved once): :func:`axis_check`
+builds that check for one task, and :func:`select_axis_motor` tries the
+catalogue over one task or several. A candidate passes if its sizing check
+(:mod:`rr4rr_pin.drives.sizing`) passes on every task; among those that pass
+it takes
 
 * ``by="size"``: the smallest (by continuous torque, the catalogue's order);
 * ``by="energy"``: the one of least weighted-mean supply energy per cycle,
@@ -32,7 +33,7 @@ from .catalogue import Catalogue
 from .drivetrain import Drivetrain, with_drives
 from .motor import Motor
 from .sizing import AxisSizing, size_axes
-from .task import drive_task
+from .task import LinkDynamics
 
 #: A balancing device for a robot carrying its drives (e.g. ``lambda p: LinearSpring.tuned(p, 1.0)``).
 DeviceFactory = Callable[[RobotParams], Balancing]
@@ -103,12 +104,19 @@ class MotorChoice:
 def _axis_run(
     params: RobotParams, trajectory: Trajectory, device: DeviceFactory, drivetrain: Drivetrain, axis: int
 ) -> Callable[[Motor], tuple[AxisSizing, float]]:
-    """The sizing of joint ``axis`` and the supply energy per cycle [J] with a candidate motor."""
+    """The sizing of joint ``axis`` and the supply energy per cycle [J] with a candidate motor.
+
+    The task's rotor-free dynamics are solved at the first candidate and shared by the
+    others (:class:`~rr4rr_pin.drives.task.LinkDynamics`: :func:`drive_task`'s operations).
+    """
     integer(axis, "axis", 0, 3)
+    shared: list[LinkDynamics] = []
 
     def run(motor: Motor) -> tuple[AxisSizing, float]:
+        if not shared:
+            shared.append(LinkDynamics(params, trajectory))
         candidate = drivetrain.with_drive(axis, drivetrain.drives[axis].with_motor(motor))
-        task = drive_task(params, trajectory, device(with_drives(params, candidate)), candidate)
+        task = shared[0].drive_task(device(with_drives(params, candidate)), candidate)
         return size_axes(task.cycle, candidate)[axis], task.cycle.energy.supply
 
     return run

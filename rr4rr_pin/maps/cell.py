@@ -17,7 +17,6 @@ from collections.abc import Mapping
 from typing import Any, Literal
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..errors import ParameterError
 from ..robot.closed_form import torques
@@ -105,5 +104,7 @@ def thresholds(
         if values[i] == 0.0:
             roots.append(float(T_n[i]))
         elif values[i + 1] != 0.0:
+            from scipy.optimize import brentq  # on first use: ~0.6 s to import
+
             roots.append(float(brentq(gap, T_n[i], T_n[i + 1], xtol=THRESHOLD_XTOL)))
     return sorted(set(roots))

@@ -44,6 +44,7 @@ from ..balancing.registry import LABELS, SPRINGS
 from ..checks import expects, real
 from ..checks import path as file_path
 from ..errors import ParameterError
+from ..jit import preferred
 from ..robot.model import Robot
 from ..robot.params import RobotParams
 from ..tasks.registry import check_named
@@ -97,7 +98,8 @@ def _task(
     results are bitwise the same on any executor, and threads of BLAS do not
     fight the pool's processes for the cores.
     """
-    base = base_dynamics(_robot(params), trajectory, stop_ratio, T_vert, dt, method, options)
+    with preferred(None):  # a cell runs the compiled crank kernels anyway: its samples too
+        base = base_dynamics(_robot(params), trajectory, stop_ratio, T_vert, dt, method, options)
     springs = tuple(d for d in devices if d in SPRINGS)
     values = np.full((len(devices), len(indexes), len(T_n)), np.nan)
     for b, label in enumerate(devices):
@@ -251,9 +253,15 @@ def sweep(
                     results.append(_task(p, *job, tn, dt, method, labels, names, opts))
                     bar.update()
         else:
-            futures = [pool.submit(_task, p, *job, tn, dt, method, labels, names, opts) for job in jobs]
+            done = 0
+            if own_pool:  # the first cell here: the workers fork with its kernels and modules loaded
+                with threadpool_limits(1, user_api="blas"):
+                    results.append(_task(p, *jobs[0], tn, dt, method, labels, names, opts))
+                done = 1
+            rest = jobs[done:]
+            futures = [pool.submit(_task, p, *job, tn, dt, method, labels, names, opts) for job in rest]
             # the workers fork on submit, before the bar starts its monitor thread
-            bar = tqdm(total=len(jobs), desc="rr4rr sweep", unit="map cell", disable=hide)
+            bar = tqdm(total=len(jobs), initial=done, desc="rr4rr sweep", unit="map cell", disable=hide)
             for future in as_completed(futures):
                 results.append(future.result())
                 bar.update()
@@ -415,6 +423,12 @@ def save(ds: xr.Dataset, path: str | Path) -> Path:
     path = Path(path)
     ds.to_netcdf(path, engine="scipy")
     return path
+
+
+@expects(ds=xr.Dataset)
+def encode(ds: xr.Dataset) -> bytes:
+    """The bytes :func:`save` writes (NetCDF 3): a worker encodes its map, the caller writes them."""
+    return bytes(ds.to_netcdf(engine="scipy"))
 
 
 def load(path: str | Path) -> xr.Dataset:

@@ -11,18 +11,20 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..tasks.runs import MixRun
-from .plots import COLORS, plt
+from .plots import COLORS, plt, styled
 
 #: The colour of the design's own spring.
 OWN_COLOR = "tab:purple"
 
 
+@styled
 def design_figure(runs: Mapping[str, MixRun], name: str = "the design") -> Figure:
     """Bars of ICE and tau3,max [% of WB] per task and over the mix, one bar per column."""
     columns = list(runs)
     first = runs[columns[0]]
     labels = [r.spec.label for r in first.runs] + (["weighted mean"] if len(first.runs) > 1 else [])
-    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.2), constrained_layout=True)
+    # constrained, not fixed margins: the slanted task labels are the design file's, of any length
+    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.2), layout="constrained")
     width = 0.8 / len(columns)
     x = np.arange(len(labels))
     wb = runs.get("WB")

@@ -15,11 +15,12 @@ from matplotlib.figure import Figure
 from ..drives.drivetrain import Drivetrain
 from ..drives.energy import DriveCycle
 from ..scara.compare import Comparison
-from .plots import COLORS, plt
+from .plots import COLORS, IDENTITY_LABEL, fixed_layout, plain_log_labels, plt, styled, sub
 
 _STYLES = {0.0: "-", 0.2: "--"}
 
 
+@styled
 def energy_thresholds(ds: xr.Dataset, indexes: Sequence[str] = ("E_cu", "E_bus")) -> Figure:
     """Fig. 18 for energy metrics: the T_n [s] where TS/LS equal EB, versus T_vert [s], per index."""
     fig, axes = plt.subplots(1, len(indexes), figsize=(5.5 * len(indexes), 4.6), sharey=True, squeeze=False)
@@ -33,17 +34,18 @@ def energy_thresholds(ds: xr.Dataset, indexes: Sequence[str] = ("E_cu", "E_bus")
                     label = f"{spring}, {traj}, stop {float(stop):g} T_vert"
                     ax.plot(tv, curve, style, color=COLORS[str(spring)], label=label)
         ax.grid(alpha=0.3)
-        ax.plot(tv, tv, color="0.6", lw=0.8, label="$T_n = T_{vert}$")
-        ax.set(xlabel="$T_{vert}$ [s]", title=f"threshold of convenience, {index} [J]")
-    axes[0][0].set(ylabel="$T_n$ [s]")
+        ax.plot(tv, tv, color="0.6", lw=0.8, label=IDENTITY_LABEL)
+        ax.set(xlabel=f"T{sub('vert')} [s]", title=f"threshold of convenience, {index} [J]")
+    axes[0][0].set(ylabel=f"T{sub('n')} [s]")
     axes[0][-1].legend(fontsize=6, ncol=2)
-    fig.tight_layout()
+    fixed_layout(fig, right=0.15, wspace=0.25)
     return fig
 
 
 _ROBOT_STYLES = {"SCARA": "k-", "SCARA CB": "k--", "SCARA NB": "k:"}
 
 
+@styled
 def energy_vs_t_vert(comparison: Comparison, title: str = "SCARA vs RR-4R-R, illustrative drives") -> Figure:
     """Energy per cycle [J] vs T_vert [s]: SCARA (three springs), RR-4R-R (EB, TS, LS, optimal TS)."""
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
@@ -55,27 +57,30 @@ def energy_vs_t_vert(comparison: Comparison, title: str = "SCARA vs RR-4R-R, ill
             ax.plot(comparison.T_vert, values, line, color=COLORS[device], label=f"RR-4R-R {label}")
         else:
             ax.plot(comparison.T_vert, values, style, marker="s", label=label)
-    ax.set(xlabel="$T_{vert}$ [s]", ylabel="energy from the supply per cycle [J]", yscale="log")
+    ax.set(xlabel=f"T{sub('vert')} [s]", ylabel="energy from the supply per cycle [J]", yscale="log")
+    plain_log_labels(ax.yaxis)
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
-    fig.tight_layout()
+    fixed_layout(fig)
     return fig
 
 
+@styled
 def screw_sensitivity(leads: Sequence[float], efficiencies: Sequence[float], energy: np.ndarray) -> Figure:
     """The SCARA's energy per cycle [J] versus screw lead [mm], one curve per efficiency."""
     fig, ax = plt.subplots(figsize=(6.0, 4.4))
     for j, eff in enumerate(efficiencies):
-        ax.plot(1e3 * np.asarray(leads), energy[:, j], "o-", label=f"$\\eta$ = {eff:g}")
+        ax.plot(1e3 * np.asarray(leads), energy[:, j], "o-", label=f"η = {eff:g}")
     ax.set(xlabel="screw lead [mm]", ylabel="energy from the supply per cycle [J]")
     ax.set_title("SCARA: sensitivity to the ball screw", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
+    fixed_layout(fig, right=0.15)
     return fig
 
 
+@styled
 def assumptions_table(rows: Sequence[tuple[str, str, str]]) -> Figure:
     """The assumptions of the SCARA comparison as a table: quantity, value, source."""
     fig, ax = plt.subplots(figsize=(12, 0.32 * len(rows) + 0.8))
@@ -90,10 +95,11 @@ def assumptions_table(rows: Sequence[tuple[str, str, str]]) -> Figure:
     table.set_fontsize(8)
     table.auto_set_column_width([0, 1, 2])
     ax.set_title("SCARA vs RR-4R-R: assumptions", fontsize=10)
-    fig.tight_layout()
+    fixed_layout(fig, left=0.15, bottom=0.15, right=0.15, top=0.35)
     return fig
 
 
+@styled
 def operating_points(cycles: dict[str, DriveCycle], drivetrain: Drivetrain, axis: int) -> Figure:
     """Speed-torque operating points of one axis [rad/s, N m] against its motor's envelope and ratings."""
     motor = drivetrain.drives[axis].motor
@@ -110,5 +116,5 @@ def operating_points(cycles: dict[str, DriveCycle], drivetrain: Drivetrain, axis
     ax.set_title(f"J{axis + 1} operating points", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
+    fixed_layout(fig, right=0.15)
     return fig

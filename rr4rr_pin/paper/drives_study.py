@@ -16,10 +16,10 @@ from ..balancing.torsional import TorsionalSpring
 from ..balancing.without import WithoutBalancing
 from ..drives.drivetrain import example_drivetrain, with_drives
 from ..drives.integrals import trapezoid
-from ..drives.task import DriveTask, drive_task
+from ..drives.task import DriveTask, LinkDynamics
 from ..maps.sweep import sweep
 from ..robot.model import Robot
-from ..scara.compare import EXAMPLE_SCREW, assumptions, energy_vs_t_vert, screw_sensitivity, task_of
+from ..scara.compare import EXAMPLE_SCREW, assumptions, comparisons, screw_sensitivity, task_of
 from ..scara.params import ScaraParams
 from . import drive_plots
 from .results import Entry, StudyResult
@@ -43,9 +43,9 @@ def _advantage(robot: Robot, figures: dict[str, Any] | None = None) -> list[Entr
     """
     dt = example_drivetrain()
     p = with_drives(robot.params, dt)
-    task = task_of(p, "S", 0.4, 0.2, 1e-3)
+    task = LinkDynamics(p, task_of(p, "S", 0.4, 0.2, 1e-3))  # one task, three devices on the same drives
     runs = {
-        label: drive_task(p, task, device, dt)
+        label: task.drive_task(device, dt)
         for label, device in (
             ("WB", WithoutBalancing()),
             ("EB", ExactBalancing()),
@@ -94,8 +94,9 @@ def drives_study(robot: Robot) -> StudyResult:
     )
     out.figures["drives_energy_thresholds"] = drive_plots.energy_thresholds(ds, ("ICE", "E_cu", "E_bus"))
     sp = ScaraParams(robot.params)
+    both = comparisons(COMPARISON_T_VERT, robot.params, sp, dt=2e-3, criteria=("smallest", "energy"))
     for criterion, what in (("smallest", "smallest passing"), ("energy", "least-energy passing")):
-        comparison = energy_vs_t_vert(COMPARISON_T_VERT, robot.params, sp, dt=2e-3, criterion=criterion)
+        comparison = both[criterion]
         title = f"SCARA vs RR-4R-R, J3: {what} motor (illustrative)"
         out.figures[f"drives_scara_vs_rr4rr_{criterion}"] = drive_plots.energy_vs_t_vert(comparison, title)
         for label, values in comparison.supply.items():

@@ -6,8 +6,10 @@ data the science modules produced. Every axis is labelled with its unit.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from typing import Literal
+import functools
+import re
+from collections.abc import Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Literal, ParamSpec
 
 import matplotlib
 
@@ -16,13 +18,19 @@ matplotlib.use("Agg")  # no screen needed; figures are written to files
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
+from matplotlib.axis import Axis  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.ticker import LogFormatterSciNotation  # noqa: E402
 
 from ..balancing.natural_motion import FreeResponse  # noqa: E402
 from ..balancing.registry import DEVICES  # noqa: E402
 from ..robot.workspace import Workspace  # noqa: E402
 from ..tasks.simulate import TaskResult  # noqa: E402
 from ..tasks.trajectories import Trajectory  # noqa: E402
+
+if TYPE_CHECKING:
+    from matplotlib.typing import RcKeyType
 
 #: Colours by device label, from the registry, plus the linear model of Fig. 5.
 COLORS = {label: e.color for label, e in DEVICES.items()} | {"lin": "k"}
@@ -40,27 +48,120 @@ LegendLoc = Literal[
     "center",
 ]
 
+#: The settings every figure is built with: titles at their fixed height above their panel (by
+#: default matplotlib lays out the tick labels of every titled panel once more at each draw, to see
+#: whether the title must move up out of their way; no figure here has ticks on top).
+STYLE: dict[RcKeyType, Any] = {"axes.titley": 1.0}
 
+P = ParamSpec("P")
+
+
+def styled(func: Callable[P, Figure]) -> Callable[P, Figure]:
+    """A figure function that builds its figure with :data:`STYLE`."""
+
+    @functools.wraps(func)
+    def build(*args: P.args, **kwargs: P.kwargs) -> Figure:
+        with plt.rc_context(STYLE):
+            return func(*args, **kwargs)
+
+    return build
+
+
+def fixed_layout(
+    fig: Figure,
+    left: float = 0.85,
+    bottom: float = 0.55,
+    right: float = 0.2,
+    top: float = 0.4,
+    wspace: float = 0.0,
+    hspace: float = 0.0,
+) -> None:
+    """Place the panels of ``fig`` at fixed margins and gaps [in], in place of ``tight_layout``.
+
+    ``tight_layout`` (and ``layout="constrained"``) lays out every tick label and text of the
+    figure to find the margins, on top of the drawing that lays them out again: most of the cost
+    of a figure. The margins here are in inches, so they hold at any figure size; the defaults
+    leave room for a title, tick labels of up to six characters and one line of axis label.
+
+    Args:
+        fig: a figure whose panels are on one grid (``plt.subplots`` or ``add_subplot``).
+        left: the margin left of the panels [in].
+        bottom: the margin below them [in].
+        right: the margin right of them [in].
+        top: the margin above them [in].
+        wspace: the gap between columns of panels [in].
+        hspace: the gap between rows of panels [in].
+    """
+    width, height = fig.get_size_inches()
+    spec = fig.axes[0].get_subplotspec()
+    nrows, ncols = spec.get_gridspec().get_geometry() if spec is not None else (1, 1)
+    panel_w = (width - left - right - (ncols - 1) * wspace) / ncols
+    panel_h = (height - bottom - top - (nrows - 1) * hspace) / nrows
+    fig.subplots_adjust(
+        left=left / width,
+        bottom=bottom / height,
+        right=1 - right / width,
+        top=1 - top / height,
+        wspace=wspace / panel_w,
+        hspace=hspace / panel_h,
+    )
+
+
+def sub(text: str) -> str:
+    """``text`` in unicode subscript characters (``sub("3,max")`` is ``"₃,ₘₐₓ"``): no mathtext to parse.
+
+    Characters without a subscript form in the figures' font (DejaVu Sans), such as ``g``, are left
+    as they are.
+    """
+    return text.translate(_SUBSCRIPTS)
+
+
+_SUBSCRIPTS = str.maketrans("0123456789+-=()aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ")
+_SUPERSCRIPTS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+class PlainLogFormatter(LogFormatterSciNotation):
+    """matplotlib's labels of a log axis (``10⁻¹⁷``, ``2×10¹``) in plain unicode text, not mathtext."""
+
+    def __call__(self, x: float, pos: int | None = None) -> str:
+        """The label of tick ``x``, as :class:`LogFormatterSciNotation` chooses it."""
+        label = super().__call__(x, pos)
+        match = re.fullmatch(r"\$\\mathdefault\{(.*)\}\$", label)
+        if match is None:
+            return label
+        body = match.group(1).replace(r"\times", "×")
+        body = re.sub(r"\^\{([^}]*)\}", lambda m: m.group(1).translate(_SUPERSCRIPTS), body)
+        return body.replace("-", "\N{MINUS SIGN}")
+
+
+def plain_log_labels(axis: Axis) -> None:
+    """Label the log-scaled ``axis`` with :class:`PlainLogFormatter`, major and minor ticks as matplotlib."""
+    axis.set_major_formatter(PlainLogFormatter())
+    axis.set_minor_formatter(PlainLogFormatter(labelOnlyBase=False))
+
+
+@styled
 def fig3_workspace(plan: Sequence[Workspace], section: Sequence[Workspace]) -> Figure:
     """Fig. 3: plan view and vertical section of the RR-4R-R and SCARA workspaces."""
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.8))
     styles = [dict(color="tab:green", ls="-"), dict(color="tab:blue", ls="--")]
     for ws, style in zip(plan, styles, strict=False):
         for i, curve in enumerate(ws.boundaries()):
-            ax1.plot(*curve.T, **style, label=f"{ws.label} ({ws.area:.3f} m$^2$)" if i == 0 else None)
+            ax1.plot(*curve.T, **style, label=f"{ws.label} ({ws.area:.3f} m²)" if i == 0 else None)
     for ws, style in zip(section, styles, strict=False):
         for i, curve in enumerate(ws.boundaries()):
-            ax2.plot(*curve.T, **style, label=f"{ws.label} ({ws.area:.4f} m$^2$)" if i == 0 else None)
+            ax2.plot(*curve.T, **style, label=f"{ws.label} ({ws.area:.4f} m²)" if i == 0 else None)
     ax1.set(xlabel="x [m]", ylabel="y [m]", title="Plan view")
     ax2.set(xlabel="horizontal distance from J1 [m]", ylabel="z [m]", title="Vertical section")
     for ax in (ax1, ax2):
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="lower left")
-    fig.tight_layout()
+    fixed_layout(fig, right=0.15, wspace=0.9)
     return fig
 
 
+@styled
 def validation_residuals(residuals: Mapping[str, np.ndarray]) -> Figure:
     """Histogram of |closed form - Pinocchio| per actuator [N m] (log scale)."""
     fig, ax = plt.subplots(figsize=(6, 3.6))
@@ -69,27 +170,31 @@ def validation_residuals(residuals: Mapping[str, np.ndarray]) -> Figure:
     for name, r in residuals.items():
         ax.hist(np.maximum(np.abs(r), floor), bins=bins, histtype="step", label=name)
     ax.set_xscale("log")
+    plain_log_labels(ax.xaxis)
     ax.axvline(1e-9, color="k", ls=":", label="tolerance 1e-9 N m")
     ax.set(
         xlabel="|tau closed form - tau Pinocchio| [N m]", ylabel="samples", title="Closed form vs Pinocchio"
     )
     ax.legend(fontsize=8, loc="upper center")
-    fig.tight_layout()
+    fixed_layout(fig, right=0.25)
     return fig
 
 
+@styled
 def validation_energy(run: FreeResponse, title: str) -> Figure:
     """Relative energy drift [-] of a Pinocchio free vibration over time."""
     fig, ax = plt.subplots(figsize=(6, 3.6))
     if run.energy is None or run.kinetic_peak is None:
         raise ValueError("the energy is recorded by the 'pinocchio' model only")
     ax.plot(run.t, (run.energy - run.energy[0]) / run.kinetic_peak, color="k")
-    ax.set(xlabel="t [s]", ylabel="(E - E0) / max T [-]", title=title)
+    ax.set(xlabel="t [s]", ylabel="(E - E0) / max T [-]")
+    ax.set_title(title, pad=18)  # above the y axis's offset (1e-10), not on it
     ax.grid(alpha=0.3)
-    fig.tight_layout()
+    fixed_layout(fig, top=0.55, right=0.25)
     return fig
 
 
+@styled
 def fig5_free_vibration(responses: Mapping[float, Mapping[str, FreeResponse]]) -> Figure:
     """Fig. 5: free responses theta3(t) [deg] of TS, LS and the linear model, one panel per release angle.
 
@@ -101,27 +206,29 @@ def fig5_free_vibration(responses: Mapping[float, Mapping[str, FreeResponse]]) -
         for name, style in (("TS", "-"), ("LS", "--"), ("lin", ":")):
             r = runs[name]
             ax.plot(
-                r.t, np.degrees(r.theta3), style, color=COLORS[name], label=f"$\\theta_{{3,{name.lower()}}}$"
+                r.t, np.degrees(r.theta3), style, color=COLORS[name], label=f"θ{sub('3,' + name.lower())}"
             )
-        ax.set(xlabel="t [s]", ylabel="$\\theta_3$ [deg]", title=f"$\\theta_{{3,0}}$ = {angle:g} deg")
+        ax.set(xlabel="t [s]", ylabel=f"θ{sub('3')} [deg]", title=f"θ{sub('3,0')} = {angle:g} deg")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="lower center")
-    fig.tight_layout()
+    fixed_layout(fig, right=0.15, wspace=0.85)
     return fig
 
 
+@styled
 def fig6_period_vs_payload(payload: np.ndarray, period: np.ndarray, reference: float) -> Figure:
     """Fig. 6: natural period T_n [s] versus payload mass m_p [kg]."""
     fig, ax = plt.subplots(figsize=(5.5, 3.6))
     ax.plot(payload, period, color="k")
     ax.axvline(reference, color="0.6", ls=":", label=f"tuning payload {reference:g} kg")
-    ax.set(xlabel="$m_p$ [kg]", ylabel="$T_n$ [s]", title="Natural period vs payload (Eq. 41)")
+    ax.set(xlabel=f"m{sub('p')} [kg]", ylabel=f"T{sub('n')} [s]", title="Natural period vs payload (Eq. 41)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="lower right")
-    fig.tight_layout()
+    fixed_layout(fig)
     return fig
 
 
+@styled
 def fig12_elastic_moments(
     theta3: np.ndarray, gravity: np.ndarray, moments: Mapping[float, Mapping[str, np.ndarray]]
 ) -> Figure:
@@ -134,17 +241,18 @@ def fig12_elastic_moments(
     """
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     deg = np.degrees(theta3)
-    ax.plot(deg, gravity, color="k", lw=2, label="$\\tau_{3g}$")
+    ax.plot(deg, gravity, color="k", lw=2, label=f"τ{sub('3')}g (gravity)")
     for (tn, m), ls in zip(moments.items(), ("--", "-", "-."), strict=False):
-        ax.plot(deg, m["TS"], ls, color=COLORS["TS"], label=f"$\\tau_{{3el,ts}}$, $T_n$ = {tn:g} s")
-        ax.plot(deg, m["LS"], ls, color=COLORS["LS"], label=f"$\\tau_{{3el,ls}}$, $T_n$ = {tn:g} s")
-    ax.set(xlabel="$\\theta_3$ [deg]", ylabel="moment [N m]", title="Elastic and gravity moments on J3")
+        ax.plot(deg, m["TS"], ls, color=COLORS["TS"], label=f"τ{sub('3el,ts')}, T{sub('n')} = {tn:g} s")
+        ax.plot(deg, m["LS"], ls, color=COLORS["LS"], label=f"τ{sub('3el,ls')}, T{sub('n')} = {tn:g} s")
+    ax.set(xlabel=f"θ{sub('3')} [deg]", ylabel="moment [N m]", title="Elastic and gravity moments on J3")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2, loc="upper left")
-    fig.tight_layout()
+    fixed_layout(fig)
     return fig
 
 
+@styled
 def trajectory_figure(
     tr: Trajectory, title: str, legend_locs: tuple[LegendLoc, LegendLoc] = ("lower left", "upper right")
 ) -> Figure:
@@ -170,16 +278,17 @@ def trajectory_figure(
     axx.legend(fontsize=8, loc=legend_locs[0])
     axq = fig.add_subplot(2, 2, 4)
     for j in range(4):
-        axq.plot(tr.t, np.degrees(tr.theta[:, j]), label=f"$\\theta_{j + 1}$")
+        axq.plot(tr.t, np.degrees(tr.theta[:, j]), label=f"θ{sub(str(j + 1))}")
     axq.set(xlabel="t [s]", ylabel="joint angles [deg]", title="internal coordinates")
     axq.legend(fontsize=8, loc=legend_locs[1])
     for ax in (ax2, axx, axq):
         ax.grid(alpha=0.3)
     fig.suptitle(title)
-    fig.tight_layout()
+    fixed_layout(fig, top=0.7, right=0.15, wspace=0.9, hspace=0.9)
     return fig
 
 
+@styled
 def fig8_torques(results: Mapping[str, TaskResult], title: str) -> Figure:
     """Fig. 8: tau1..tau4 [N m] over the cycle; tau3 for every balancing case."""
     fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex=True)
@@ -192,15 +301,16 @@ def fig8_torques(results: Mapping[str, TaskResult], title: str) -> Figure:
             ax.legend(fontsize=8, loc="lower right")
         else:
             ax.plot(t, any_result.tau[:, j], color="k")
-        ax.set(ylabel=f"$\\tau_{j + 1}$ [N m]")
+        ax.set(ylabel=f"τ{sub(str(j + 1))} [N m]")
         ax.grid(alpha=0.3)
     for ax in axes[1]:
         ax.set(xlabel="t [s]")
     fig.suptitle(title)
-    fig.tight_layout()
+    fixed_layout(fig, top=0.45, right=0.15, wspace=0.9, hspace=0.2)
     return fig
 
 
+@styled
 def tau3_comparison(
     curves: Mapping[str, tuple[np.ndarray, np.ndarray, str, str]],
     title: str,
@@ -216,35 +326,43 @@ def tau3_comparison(
     fig, ax = plt.subplots(figsize=(9, 4))
     for legend, (t, tau3, color, style) in curves.items():
         ax.plot(t, tau3, style, color=color, label=legend, lw=1.3)
-    ax.set(xlabel="t [s]", ylabel="$\\tau_3$ [N m]", title=title)
+    ax.set(xlabel="t [s]", ylabel=f"τ{sub('3')} [N m]", title=title)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=3, loc=legend_loc)
-    fig.tight_layout()
+    fixed_layout(fig)
     return fig
 
 
+@styled
 def design_map(ds: xr.Dataset, trajectory: str, stop_ratio: float) -> Figure:
     """Figs. 14-17: ICE and tau3,max [% of WB] over (T_n, T_vert) for TS (red), LS (blue), EB (green)."""
     fig = plt.figure(figsize=(12, 5))
     tn, tv = np.meshgrid(ds["T_n"].values, ds["T_vert"].values)
     for k, index in enumerate(ds["index"].values[:2]):
         ax = fig.add_subplot(1, 2, k + 1, projection="3d")
+        handles = []  # a surface in a legend is projected for its colour, once more than drawn
         for label in [d for d in ds["balancing"].values if d != "WB"]:
             z = ds["pct_of_wb"].sel(
                 trajectory=trajectory, stop_ratio=stop_ratio, balancing=label, index=index
             )
             ax.plot_surface(tn, tv, z.values, color=COLORS[label], alpha=0.55, linewidth=0, label=label)
-        name = "ICE" if index == "ICE" else "$\\tau_{3,max}$"
-        ax.set(xlabel="$T_n$ [s]", ylabel="$T_{vert}$ [s]", zlabel=f"{name} [% of WB]", title=name)
+            handles.append(Patch(color=COLORS[label], alpha=0.55, label=label))
+        name = "ICE" if index == "ICE" else f"τ{sub('3,max')}"
+        ax.set(
+            xlabel=f"T{sub('n')} [s]", ylabel=f"T{sub('vert')} [s]", zlabel=f"{name} [% of WB]", title=name
+        )
         ax.view_init(elev=25, azim=-130)
-        ax.legend(fontsize=8, loc="upper right")
+        ax.legend(handles=handles, fontsize=8, loc="upper right")
     stops = "0 s" if stop_ratio == 0 else f"{stop_ratio:g} T_vert"
     fig.suptitle(f"Trajectory {trajectory}, T_stop = {stops} (TS red, LS blue, EB green)")
-    fig.tight_layout()
+    fixed_layout(fig, left=0.3, bottom=0.1, right=0.3, top=0.6, wspace=0.6)
     return fig
 
 
 _SCENARIO_STYLES = {("S", 0.0): "-", ("S", 0.2): "--", ("R", 0.0): "-.", ("R", 0.2): ":"}
+
+#: The label of the line T_n = T_vert of the thresholds of convenience (Fig. 18).
+IDENTITY_LABEL = f"T{sub('n')} = T{sub('vert')}"
 
 
 def _scenario_curves(ax: plt.Axes, data: xr.DataArray, index: str, legend: str) -> None:
@@ -263,27 +381,29 @@ def _scenario_curves(ax: plt.Axes, data: xr.DataArray, index: str, legend: str) 
     ax.grid(alpha=0.3)
 
 
+@styled
 def fig18_thresholds(ds: xr.Dataset) -> Figure:
     """Fig. 18: thresholds of convenience T_n(T_vert) between TS/LS and EB, for ICE and tau3,max."""
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.6), sharey=True)
     tv = ds["T_vert"].values
     for ax, index in zip(axes, ("ICE", "tau3_max"), strict=True):
         _scenario_curves(ax, ds["threshold"], index, "{spring}, {traj}, stop {stop:g} T_vert")
-        ax.plot(tv, tv, color="0.6", lw=0.8, label="$T_n = T_{vert}$")
-        ax.set(xlabel="$T_{vert}$ [s]", title=f"threshold of convenience, {index}")
-    axes[0].set(ylabel="$T_n$ [s]")
+        ax.plot(tv, tv, color="0.6", lw=0.8, label=IDENTITY_LABEL)
+        ax.set(xlabel=f"T{sub('vert')} [s]", title=f"threshold of convenience, {index}")
+    axes[0].set(ylabel=f"T{sub('n')} [s]")
     axes[1].legend(fontsize=6, ncol=2, loc="upper left")
-    fig.tight_layout()
+    fixed_layout(fig, right=0.15, wspace=0.25)
     return fig
 
 
+@styled
 def fig19_resonance(ds: xr.Dataset) -> Figure:
     """Fig. 19: (TS - EB) and (LS - EB) at T_n = T_vert [percentage points of WB] versus T_vert."""
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
     for ax, index in zip(axes, ("ICE", "tau3_max"), strict=True):
         _scenario_curves(ax, ds["resonance"], index, "{spring} - EB, {traj}, stop {stop:g} T_vert")
         ax.axhline(0, color="k", lw=0.8)
-        ax.set(xlabel="$T_{vert}$ [s]", ylabel="difference [% of WB]", title=f"{index} at resonance")
+        ax.set(xlabel=f"T{sub('vert')} [s]", ylabel="difference [% of WB]", title=f"{index} at resonance")
     axes[1].legend(fontsize=6, ncol=2, loc="lower right")
-    fig.tight_layout()
+    fixed_layout(fig, right=0.15, wspace=0.9)
     return fig

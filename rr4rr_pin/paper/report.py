@@ -38,7 +38,7 @@ from tqdm.auto import tqdm
 from .. import __version__
 from ..checks import integer
 from ..files import OutputFolder
-from ..maps.sweep import save
+from ..maps.sweep import encode, save
 from ..robot.model import Robot
 from ..robot.params import RobotParams, field_units
 from ..workers import process_pool, stop_pool, worker_count
@@ -109,6 +109,9 @@ class Report:
 FIXED_OUTPUTS = ("results.json", "report.html")
 #: Resolution of the report's figures [dots per inch].
 FIGURE_DPI = 110
+#: zlib level of the rendered PNGs: 3 encodes them in about two thirds of the time of PIL's default
+#: (6), for about 3 % more bytes (``benchmarks/bench_figures.py``).
+PNG_COMPRESSION = 3
 
 Study = Callable[[Robot], StudyResult]
 
@@ -165,12 +168,17 @@ def build_report(
             if isinstance(fig, bytes):  # rendered already (:func:`render_figures`)
                 (folder / f"{fig_name}.png").write_bytes(fig)
             else:
-                fig.savefig(folder / f"{fig_name}.png", dpi=FIGURE_DPI)
+                fig.savefig(
+                    folder / f"{fig_name}.png", dpi=FIGURE_DPI, pil_kwargs={"compress_level": PNG_COMPRESSION}
+                )
                 plt.close(fig)
             item = (fig_name, f"{fig_name}.png", caption(fig_name))
             (val_figures if is_validation(fig_name) else figures).append(item)
         for data_name, dataset in result.data.items():
-            save(dataset, folder / f"{data_name}.nc")
+            if isinstance(dataset, bytes):  # encoded already (:func:`render_figures`)
+                (folder / f"{data_name}.nc").write_bytes(dataset)
+            else:
+                save(dataset, folder / f"{data_name}.nc")
         val_entries += [
             Entry(f"validation.{k}", k.replace("_", " "), _validation_unit(k), v)
             for k, v in result.validation.items()
@@ -194,14 +202,18 @@ def _validation_unit(key: str) -> str:
 
 
 def render_figures(result: StudyResult) -> StudyResult:
-    """The study's result with each figure rendered to PNG bytes (as :func:`build_report` writes it)."""
+    """The study's result with its figures as PNG bytes and its data sets as NetCDF bytes.
+
+    As :func:`build_report` writes them: the work of writing is done where the study ran.
+    """
     rendered = {}
     for name, fig in result.figures.items():
         buffer = io.BytesIO()
-        fig.savefig(buffer, format="png", dpi=FIGURE_DPI)
+        fig.savefig(buffer, format="png", dpi=FIGURE_DPI, pil_kwargs={"compress_level": PNG_COMPRESSION})
         plt.close(fig)
         rendered[name] = buffer.getvalue()
-    return replace(result, figures=rendered)
+    data = {name: encode(ds) for name, ds in result.data.items()}
+    return replace(result, figures=rendered, data=data)
 
 
 def _rendered_study(title: str, study: Study, params: RobotParams) -> tuple[str, StudyResult, float]:
@@ -223,6 +235,24 @@ def _can_pool(robot: Robot, studies: Sequence[tuple[str, Study]]) -> bool:
     return True
 
 
+#: Seconds each study of :data:`STUDIES` took on this 2-core machine (``run_rendered`` with 2 jobs, load
+#: 1.5): the pool takes the longest first, so that the last to end is a short one.
+STUDY_SECONDS = {
+    "maps_study": 5.6,
+    "drives_study": 4.0,
+    "springs_beyond_study": 3.9,
+    "tasks_study": 1.9,
+    "natural_motion_study": 1.6,
+    "kinematics_study": 0.6,
+    "validation_study": 0.4,
+    "payload_study": 0.3,
+}
+
+
+def _name(study: Study) -> str:
+    return str(getattr(study, "__name__", ""))
+
+
 def run_rendered(
     robot: Robot | None = None,
     studies: Sequence[tuple[str, Study]] = STUDIES,
@@ -233,7 +263,7 @@ def run_rendered(
 
     The studies are independent, so they run side by side on a process pool of
     ``jobs`` workers (default :func:`rr4rr_pin.workers.worker_count`), the
-    costly studies beyond the paper (last in :data:`STUDIES`) first; a study's
+    longest first (:data:`STUDY_SECONDS`; others after them); a study's
     own pools run inside its worker (``RR4RR_WORKERS=1`` there). With one job,
     a :class:`Robot` subclass, or studies that cannot be pickled (closures),
     they run here one after another: the same computation, the same bytes
@@ -256,9 +286,9 @@ def run_rendered(
         return [done[i] for i in range(len(studies))]
     pool = process_pool(jobs)
     try:
+        order = sorted(range(len(studies)), key=lambda i: -STUDY_SECONDS.get(_name(studies[i][1]), 0.0))
         futures = {  # submitted (the workers forked) before the progress bar starts its thread
-            pool.submit(_rendered_study, title, study, robot.params): i
-            for i, (title, study) in reversed(list(enumerate(studies)))
+            pool.submit(_rendered_study, *studies[i], robot.params): i for i in order
         }
         with tqdm(total=len(studies), desc="rr4rr reproduce", unit="study", disable=hide) as bar:
             for future in as_completed(futures):

@@ -32,7 +32,7 @@ from ..robot.model import Robot
 from ..robot.params import RobotParams
 from ..robot.workspace import rr4rr_workspace, scara_workspace, vertical_section, workspace_volume
 from ..tasks.indexes import change_pct
-from ..tasks.simulate import TaskResult, simplified_tau3, simulate
+from ..tasks.simulate import TaskResult, simplified_tau3, simulate, simulate_devices
 from ..tasks.trajectories import Trajectory, radial_task, sample, square_task
 from . import plots
 from .drives_study import drives_study
@@ -191,19 +191,37 @@ def tasks_study(robot: Robot) -> StudyResult:
     out = StudyResult()
     square = sample(p, square_task(1.0, params=p), label="S")
     radial = sample(p, radial_task(1.0, params=p), label="R")
+    stopped = sample(p, square_task(1.0, 0.2, params=p), label="S")
     out.figures["fig07_trajectory_S"] = plots.trajectory_figure(square, "Trajectory S, T_vert = 1 s")
     out.figures["fig13_trajectory_R"] = plots.trajectory_figure(
         radial, "Trajectory R, T_vert = 1 s", ("upper center", "center right")
     )
+
+    def simulated(tr: Trajectory, *groups: dict[str, Balancing]) -> list[dict[str, TaskResult]]:
+        """Each group of devices along ``tr``: one RNEA of the robot for all (``simulate_devices``)."""
+        runs = iter(simulate_devices(robot, tr, [device for group in groups for device in group.values()]))
+        return [{k: next(runs) for k in group} for group in groups]
+
+    def all_devices(tn: float) -> dict[str, Balancing]:
+        return {label: make_device(label, p, tn) for label in DEVICES}
+
+    def by_period() -> list[dict[str, Balancing]]:
+        """EB, then the springs at each period of Figs. 9, 11."""
+        return [{"EB": ExactBalancing()}, *(_springs(p, tn) for tn in FIG12_PERIODS)]
+
+    checked_s, fig8, *fig9, fig10 = simulated(
+        square, all_devices(1.0), all_devices(0.7), *by_period(), _springs(p, 0.7)
+    )
+    (checked_r,) = simulated(radial, all_devices(1.0))
+    fig11 = simulated(stopped, *by_period())
+
     worst = 0.0
-    devices = [make_device(label, p, 1.0) for label in DEVICES]
-    for tr in (square, radial):
-        for device in devices:
-            a, b = simulate(robot, tr, device), simulate(robot, tr, device, "closed_form")
+    for tr, checked in ((square, checked_s), (radial, checked_r)):
+        for a in checked.values():
+            b = simulate(robot, tr, a.device, "closed_form")
             worst = max(worst, float(np.abs(a.tau - b.tau).max()))
     out.validation["task_pinocchio_vs_closed_form_max_Nm"] = worst
 
-    fig8 = {label: simulate(robot, square, make_device(label, p, 0.7)) for label in DEVICES}
     out.figures["fig08_torques"] = plots.fig8_torques(fig8, "Trajectory S, T_vert = 1 s, T_n = 0.7 s")
     for k in DEVICES:
         out.entries.append(
@@ -212,13 +230,11 @@ def tasks_study(robot: Robot) -> StudyResult:
             )
         )
 
-    for name, stop in (("fig09", 0.0), ("fig11", 0.2)):
-        tr = square if stop == 0.0 else sample(p, square_task(1.0, stop, params=p), label="S")
-        eb = simulate(robot, tr, ExactBalancing())
+    for name, stop, tr, (eb_run, *periods) in (("fig09", 0.0, square, fig9), ("fig11", 0.2, stopped, fig11)):
+        eb = eb_run["EB"]
         curves = {"EB": (tr.t, eb.tau[:, 2], COLORS["EB"], "-")}
-        for tn, style in zip(FIG12_PERIODS, ("--", "-", "-."), strict=True):
-            for k, device in _springs(p, tn).items():
-                r = simulate(robot, tr, device)
+        for tn, style, runs in zip(FIG12_PERIODS, ("--", "-", "-."), periods, strict=True):
+            for k, r in runs.items():
                 curves[f"{k}, T_n = {tn:g} s"] = (tr.t, r.tau[:, 2], COLORS[k], style)
                 out.entries.append(
                     Entry(
@@ -242,9 +258,9 @@ def tasks_study(robot: Robot) -> StudyResult:
         )
 
     curves = {}
-    for k, spring in _springs(p, 0.7).items():
-        full = simulate(robot, square, spring).tau[:, 2]
-        simple = simplified_tau3(robot, square, spring)
+    for k, run in fig10.items():
+        full = run.tau[:, 2]
+        simple = simplified_tau3(robot, square, run.device)
         curves[f"{k} complete (Eqs. 24/28)"] = (square.t, full, COLORS[k], "-")
         curves[f"{k} simplified (Eqs. 33/37)"] = (square.t, simple, COLORS[k], "--")
         out.entries.append(

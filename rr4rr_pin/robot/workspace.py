@@ -8,6 +8,16 @@ rectangle of (theta1, theta2) ranges, traced here elbow by elbow (on each side
 of theta2 = 0 the map is one-to-one, so each image is bounded by the image of
 its rectangle's edges) and united with ``shapely``.
 
+A traced boundary crosses itself by a sliver near the corners where two
+edges meet tangentially (chords of the samples), so each image is made valid
+(``shapely.make_valid``: the faces of the noded ring that it winds an odd
+number of times). Where the ring winds every face at most once, odd and
+non-zero are the same faces, and :func:`_valid` takes GEOS's "structure"
+repair (the non-zero ones), ten times cheaper; any other ring takes
+``make_valid`` itself. ``tests/test_workspace.py`` holds the two equal to
+1e-12 relative. :func:`planar_workspace` keeps its last results by their
+exact inputs (an exact memo: the geometries are immutable).
+
 The RR-4R-R's plan-view workspace of Fig. 3 is the region reachable over the
 whole vertical stroke (``z=None``): the intersection of the planar
 workspaces for every theta3 of the J3 range, which the SCARA with an equal
@@ -17,6 +27,8 @@ stroke is compared with.
 from __future__ import annotations
 
 import math
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,6 +45,10 @@ from .params import RobotParams
 EDGE_SAMPLES = 600
 #: theta3 values over which the full-stroke workspace is intersected.
 STROKE_SAMPLES = 41
+#: Planar workspaces kept per process by their exact inputs (:func:`planar_workspace`).
+PLANAR_CACHE_SIZE = 64
+_PLANAR_CACHE: OrderedDict[tuple[object, ...], BaseGeometry] = OrderedDict()
+_PLANAR_LOCK = threading.Lock()
 
 
 @dataclass(frozen=True)
@@ -70,6 +86,21 @@ class Workspace:
 
 def planar_workspace(params: RobotParams, rho: float, n: int = EDGE_SAMPLES) -> BaseGeometry:
     """Workspace of a planar arm with links ``l1`` and ``rho`` [m] and the J1, J2 ranges."""
+    key = (params.l1, params.theta1_range, params.theta2_range, type(rho), rho, type(n), n)
+    with _PLANAR_LOCK:
+        found = _PLANAR_CACHE.get(key)
+        if found is not None:
+            _PLANAR_CACHE.move_to_end(key)
+            return found
+    found = _planar_workspace(params, rho, n)
+    with _PLANAR_LOCK:
+        _PLANAR_CACHE[key] = found
+        if len(_PLANAR_CACHE) > PLANAR_CACHE_SIZE:
+            _PLANAR_CACHE.popitem(last=False)
+    return found
+
+
+def _planar_workspace(params: RobotParams, rho: float, n: int) -> BaseGeometry:
     (a1, b1), (a2, b2) = params.theta1_range, params.theta2_range
     pieces = []
     for lo, hi in ((max(a2, 0.0), b2), (a2, min(b2, 0.0))):
@@ -86,8 +117,50 @@ def planar_workspace(params: RobotParams, rho: float, n: int = EDGE_SAMPLES) -> 
         angles = np.vstack(edges)
         x = params.l1 * np.cos(angles[:, 0]) + rho * np.cos(angles.sum(axis=1))
         y = params.l1 * np.sin(angles[:, 0]) + rho * np.sin(angles.sum(axis=1))
-        pieces.append(shapely.make_valid(Polygon(np.column_stack((x, y)))))
+        pieces.append(_valid(Polygon(np.column_stack((x, y)))))
     return shapely.union_all(pieces)
+
+
+def _valid(polygon: Polygon) -> BaseGeometry:
+    """``shapely.make_valid(polygon)`` of a polygon without holes, by a cheaper repair where it is the same.
+
+    ``make_valid`` keeps the faces of the noded ring that the ring winds an odd
+    number of times (and the collapsed parts as lines); GEOS's "structure"
+    repair keeps the faces it winds a non-zero number of times. They are the
+    same region when the ring has no collapsed part and winds every face at most
+    once, which is checked on the faces of the noded ring: the winding number at
+    a point inside each, and ``sum_f w_f A_f`` equal to the ring's signed area.
+    """
+    if polygon.is_valid:
+        return polygon
+    ring = polygon.exterior
+    try:
+        faces, cuts, dangles, invalid = shapely.polygonize_full(shapely.get_parts(shapely.node(ring)))
+    except shapely.errors.GEOSException:
+        return shapely.make_valid(polygon)
+    if not (shapely.is_empty(cuts) and shapely.is_empty(dangles) and shapely.is_empty(invalid)):
+        return shapely.make_valid(polygon)
+    parts = shapely.get_parts(faces)
+    xy = np.asarray(ring.coords)
+    winding = _winding_numbers(xy, shapely.get_coordinates(shapely.point_on_surface(parts)))
+    signed = 0.5 * float(np.dot(xy[:-1, 0], xy[1:, 1]) - np.dot(xy[1:, 0], xy[:-1, 1]))
+    wound = float(np.dot(winding, shapely.area(parts)))
+    if len(parts) == 0 or np.abs(winding).max() > 1 or abs(wound - signed) > 1e-12 * abs(signed):
+        return shapely.make_valid(polygon)
+    try:
+        return shapely.make_valid(polygon, method="structure")
+    except (TypeError, ValueError, shapely.errors.UnsupportedGEOSVersionError):  # shapely < 2.1, GEOS < 3.10
+        return shapely.make_valid(polygon)
+
+
+def _winding_numbers(ring: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Winding numbers of the closed ring (K, 2) about each point (F, 2) (crossings of a ray to +x)."""
+    x0, y0, x1, y1 = ring[:-1, 0], ring[:-1, 1], ring[1:, 0], ring[1:, 1]
+    px, py = points[:, :1], points[:, 1:]
+    left = (x1 - x0) * (py - y0) - (px - x0) * (y1 - y0)
+    up = (y0 <= py) & (y1 > py) & (left > 0.0)
+    down = (y1 <= py) & (y0 > py) & (left < 0.0)
+    return np.asarray(up.sum(axis=1) - down.sum(axis=1))
 
 
 @expects(params=RobotParams)

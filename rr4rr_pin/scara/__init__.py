@@ -4,6 +4,15 @@ from .ballscrew import BallScrew
 from .model import Scara
 from .params import ScaraParams, with_drives
 from .spring import VerticalSpring
-from .task import ScaraRun, scara_run
+from .task import ScaraRun, ScaraTask, scara_run
 
-__all__ = ["BallScrew", "Scara", "ScaraParams", "ScaraRun", "VerticalSpring", "scara_run", "with_drives"]
+__all__ = [
+    "BallScrew",
+    "Scara",
+    "ScaraParams",
+    "ScaraRun",
+    "ScaraTask",
+    "VerticalSpring",
+    "scara_run",
+    "with_drives",
+]

@@ -11,6 +11,13 @@ no motor of the catalogue passes.
 Labels: ``SCARA`` (no spring), ``SCARA CB`` (ideal constant-force
 counterbalance), ``SCARA NB`` (counterbalance spring tuned to ``T_n = T_vert``),
 ``EB``, ``TS``, ``LS`` (the RR-4R-R's devices; TS, LS tuned to ``T_n = T_vert``).
+
+A motor changes a robot only by its rotor's armature, so each robot's task is
+solved once per ``T_vert`` (:class:`~rr4rr_pin.drives.task.LinkDynamics`,
+:class:`~rr4rr_pin.scara.task.ScaraTask`: the same operations as
+:func:`~rr4rr_pin.drives.drive_task` and :func:`~rr4rr_pin.scara.scara_run`) and
+every candidate motor and spring is run on it, once for all the criteria
+(:func:`comparisons`).
 """
 
 from __future__ import annotations
@@ -30,7 +37,7 @@ from ..drives.drivetrain import with_drives as rr_with
 from ..drives.friction import Friction
 from ..drives.motor import Motor
 from ..drives.sizing import AxisSizing, size_axes
-from ..drives.task import drive_task
+from ..drives.task import LinkDynamics
 from ..errors import ParameterError
 from ..maps.cell import task_trajectory
 from ..robot.params import RobotParams
@@ -38,7 +45,7 @@ from ..tasks.trajectories import Trajectory
 from .ballscrew import BallScrew
 from .params import ScaraParams, with_drives
 from .spring import VerticalSpring
-from .task import scara_run
+from .task import ScaraTask
 
 #: An example ball screw of the vertical axis: ILLUSTRATIVE values (20 mm lead, 90 % efficiency,
 #: screw inertia of a 16 mm x 0.4 m steel screw, guide and spline friction 5 N + 10 N s/m).
@@ -103,10 +110,13 @@ def scara_check(
     spring: Callable[[ScaraParams], VerticalSpring | None],
 ) -> Callable[[Motor], AxisSizing]:
     """The sizing of the SCARA's J3 with a candidate motor on the screw (spring tuned with its rotor)."""
+    shared: list[ScaraTask] = []  # the task on the SCARA, solved at the first check
 
     def check(motor: Motor) -> AxisSizing:
+        if not shared:
+            shared.append(ScaraTask(sp, task))
         dt = scara_drivetrain(screw, motor)
-        run = scara_run(sp, task, dt, spring(with_drives(sp, dt)))
+        run = shared[0].run(dt, spring(with_drives(sp, dt)))
         return size_axes(run.cycle, dt)[2]
 
     return check
@@ -157,42 +167,83 @@ def energy_vs_t_vert(
     """
     if criterion not in CRITERIA:
         raise ParameterError(f"criterion must be one of {CRITERIA}, got {criterion!r}")
+    return comparisons(T_vert, params, scara, screw, trajectory, stop_ratio, dt, catalogue, (criterion,))[
+        criterion
+    ]
+
+
+def comparisons(
+    T_vert: Sequence[float],
+    params: RobotParams | None = None,
+    scara: ScaraParams | None = None,
+    screw: BallScrew = EXAMPLE_SCREW,
+    trajectory: str = "S",
+    stop_ratio: float = 0.2,
+    dt: float = 2e-3,
+    catalogue: Catalogue | None = None,
+    criteria: Sequence[str] = ("smallest", "energy"),
+) -> dict[str, Comparison]:
+    """:func:`energy_vs_t_vert` for each of ``criteria``, every robot, motor and T_vert run once.
+
+    Returns:
+        ``{criterion: Comparison}``, each equal to ``energy_vs_t_vert(..., criterion=criterion)``.
+    """
+    for criterion in criteria:
+        if criterion not in CRITERIA:
+            raise ParameterError(f"criterion must be one of {CRITERIA}, got {criterion!r}")
     p = params if params is not None else RobotParams()
     sp = scara if scara is not None else ScaraParams(p)
     cat = catalogue if catalogue is not None else example_catalogue()
     rr_dt = example_drivetrain()
-    supply = {label: np.full(len(T_vert), np.nan) for label in LABELS}
-    motors: dict[str, list[str]] = {label: [] for label in LABELS}
+    supply = {c: {label: np.full(len(T_vert), np.nan) for label in LABELS} for c in criteria}
+    motors: dict[str, dict[str, list[str]]] = {c: {label: [] for label in LABELS} for c in criteria}
     devices = dict(RR_DEVICES) | {"TS opt": _optimal_ts(p, trajectory, stop_ratio, dt)}
     for i, tv in enumerate(T_vert):
         task = task_of(p, trajectory, float(tv), stop_ratio, dt)
+        on_scara, on_rr = ScaraTask(sp, task), LinkDynamics(p, task)
         runs: dict[str, Callable[[Motor], tuple[AxisSizing, float]]] = {}
         for label, make_spring in SCARA_SPRINGS.items():
 
             def scara_eval(
-                motor: Motor, f: Callable = make_spring, t: float = float(tv), tr: Trajectory = task
+                motor: Motor, f: Callable = make_spring, t: float = float(tv), on: ScaraTask = on_scara
             ) -> tuple[AxisSizing, float]:
                 d = scara_drivetrain(screw, motor)
-                run = scara_run(sp, tr, d, f(with_drives(sp, d), t))
+                run = on.run(d, f(with_drives(sp, d), t))
                 return size_axes(run.cycle, d)[2], run.cycle.energy.supply
 
-            runs[label] = scara_eval
+            runs[label] = _once(scara_eval)
         for label, make_device in devices.items():
 
             def rr_eval(
-                motor: Motor, f: Callable = make_device, t: float = float(tv), tr: Trajectory = task
+                motor: Motor, f: Callable = make_device, t: float = float(tv), on: LinkDynamics = on_rr
             ) -> tuple[AxisSizing, float]:
                 d = rr_dt.with_drive(2, rr_dt.drives[2].with_motor(motor))
-                cycle = drive_task(p, tr, f(rr_with(p, d), t), d).cycle
+                cycle = on.drive_task(f(rr_with(p, d), t), d).cycle
                 return size_axes(cycle, d)[2], cycle.energy.supply
 
-            runs[label] = rr_eval
+            runs[label] = _once(rr_eval)
         for label, evaluate in runs.items():
             default = cat[EXAMPLE_SCARA_MOTOR] if label.startswith("SCARA") else rr_dt.drives[2].motor
-            motor, energy = _choose(cat, evaluate, criterion, default)
-            motors[label].append(motor.name if motor is not None else "-")
-            supply[label][i] = energy
-    return Comparison(np.asarray(T_vert, dtype=float), supply, motors)
+            for criterion in criteria:
+                motor, energy = _choose(cat, evaluate, criterion, default)
+                motors[criterion][label].append(motor.name if motor is not None else "-")
+                supply[criterion][label][i] = energy
+    t_vert = np.asarray(T_vert, dtype=float)
+    return {c: Comparison(t_vert.copy(), supply[c], motors[c]) for c in criteria}
+
+
+def _once(
+    evaluate: Callable[[Motor], tuple[AxisSizing, float]],
+) -> Callable[[Motor], tuple[AxisSizing, float]]:
+    """``evaluate`` run once per motor (the criteria of :func:`comparisons` share the runs)."""
+    done: dict[Motor, tuple[AxisSizing, float]] = {}
+
+    def run(motor: Motor) -> tuple[AxisSizing, float]:
+        if motor not in done:
+            done[motor] = evaluate(motor)
+        return done[motor]
+
+    return run
 
 
 def _choose(
@@ -232,14 +283,14 @@ def screw_sensitivity(
     :data:`EXAMPLE_SCREW`'s; the back-drive efficiency follows ``2 - 1/eta``.
     """
     sp = scara if scara is not None else ScaraParams()
-    task = task_of(sp.robot, trajectory, T_vert, stop_ratio, dt)
+    task = ScaraTask(sp, task_of(sp.robot, trajectory, T_vert, stop_ratio, dt))
     out = np.empty((len(leads), len(efficiencies)))
     for i, lead in enumerate(leads):
         for j, eff in enumerate(efficiencies):
             screw = BallScrew(lead, eff, EXAMPLE_SCREW.screw_inertia, EXAMPLE_SCREW.friction)
             d = scara_drivetrain(screw)
             spring = VerticalSpring.counterbalance(sp) if counterbalance else None
-            out[i, j] = scara_run(sp, task, d, spring).cycle.energy.supply
+            out[i, j] = task.run(d, spring).cycle.energy.supply
     return out
 
 

@@ -2,7 +2,7 @@
 
 from .indexes import change_pct, ice, ice_integral, mechanical_power, percent_of, tau3_max
 from .metrics import METRICS, Metric, metric, register_metric
-from .simulate import TaskResult, simplified_tau3, simulate
+from .simulate import TaskResult, simplified_tau3, simulate, simulate_devices
 from .stream import TaskSummary, simulate_stream
 from .trajectories import Move, Trajectory, radial_task, sample, square_task, waypoint_task
 
@@ -24,6 +24,7 @@ __all__ = [
     "sample",
     "simplified_tau3",
     "simulate",
+    "simulate_devices",
     "simulate_stream",
     "square_task",
     "tau3_max",

@@ -190,10 +190,9 @@ def _crank_pair(
     return ice, best
 
 
-@numba.njit(cache=True, nogil=True)
 def crank(
     t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled; tested through kernels.crank_columns
+) -> tuple[np.ndarray, np.ndarray]:
     """ICE (Eq. 48) and ``max_i |tau3|`` of each candidate, in one pass over the samples.
 
     Samples outside, candidates inside: each sample updates all K candidates in
@@ -202,6 +201,11 @@ def crank(
     as :func:`_ice_by_candidate` and :func:`_peak_by_candidate`, which fewer than
     :data:`VECTOR_MIN` candidates take. A basis of one column is padded to two
     (a zero column adds an exact zero); more than two take :func:`_crank_general`.
+
+    The choice is made here, in Python (a microsecond a call), so that each compiled
+    loop is compiled on its own and only when a caller needs it: one kernel calling
+    the others would compile them all again inside it (numba links and optimizes
+    its callees into each caller), ~11 s on a first run against ~4 s.
     """
     m, k = coefficients.shape
     if k < VECTOR_MIN:
@@ -210,24 +214,22 @@ def crank(
             _peak_by_candidate(tau3_wb, basis, coefficients),
         )
     if m == 2:
-        return _crank_pair(t, tau3_wb, theta_d3, basis, coefficients)
+        return _crank_pair(t, tau3_wb, theta_d3, basis, coefficients)  # type: ignore[no-any-return]
     if m < 2:
         padded_basis = np.zeros((len(t), 2))
-        padded = np.zeros((2, coefficients.shape[1]))
+        padded = np.zeros((2, k))
         padded_basis[:, :m] = basis
         padded[:m] = coefficients
-        return _crank_pair(t, tau3_wb, theta_d3, padded_basis, padded)
-    return _crank_general(t, tau3_wb, theta_d3, basis, coefficients)
+        return _crank_pair(t, tau3_wb, theta_d3, padded_basis, padded)  # type: ignore[no-any-return]
+    return _crank_general(t, tau3_wb, theta_d3, basis, coefficients)  # type: ignore[no-any-return]
 
 
 @numba.njit(cache=True, nogil=True)
-def peak(
+def _peak_vector(
     tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
 ) -> np.ndarray:  # pragma: no cover - compiled; tested through kernels.peak_columns
-    """``max_i |tau3^(k)_i|`` of each candidate alone; NaN where a torque is NaN, as ``np.max`` gives."""
+    """:func:`peak` of :data:`VECTOR_MIN` candidates or more: a vector loop over the candidates."""
     n, k = len(tau3_wb), coefficients.shape[1]
-    if k < VECTOR_MIN:
-        return _peak_by_candidate(tau3_wb, basis, coefficients)
     best, tau = np.zeros(k), np.empty(k)
     nan = np.zeros(k, dtype=np.bool_)
     for i in range(n):
@@ -243,13 +245,19 @@ def peak(
     return best
 
 
-@numba.njit(cache=True, nogil=True)
+def peak(tau3_wb: np.ndarray, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+    """``max_i |tau3^(k)_i|`` of each candidate alone; NaN where a torque is NaN, as ``np.max`` gives."""
+    if coefficients.shape[1] < VECTOR_MIN:
+        return _peak_by_candidate(tau3_wb, basis, coefficients)  # type: ignore[no-any-return]
+    return _peak_vector(tau3_wb, basis, coefficients)  # type: ignore[no-any-return]
+
+
 def ice(
     t: np.ndarray, tau3_wb: np.ndarray, theta_d3: np.ndarray, basis: np.ndarray, coefficients: np.ndarray
-) -> np.ndarray:  # pragma: no cover - compiled; tested through kernels.ice_columns
+) -> np.ndarray:
     """ICE of each candidate alone: few candidates one at a time, more through :func:`crank`."""
     if coefficients.shape[1] < VECTOR_MIN:
-        return _ice_by_candidate(t, tau3_wb, theta_d3, basis, coefficients)
+        return _ice_by_candidate(t, tau3_wb, theta_d3, basis, coefficients)  # type: ignore[no-any-return]
     return crank(t, tau3_wb, theta_d3, basis, coefficients)[0]
 
 

@@ -21,17 +21,24 @@ relative in ``tests/test_simulate.py``.
 A payload that changes along the task is handled by evaluating each stretch
 of constant payload with the robot carrying it (and the device checked to fit
 it).
+
+:func:`simulate_devices` simulates several devices on one trajectory: on the
+default path the device does not enter the RNEA, so :math:`\tau^{WB}` is
+computed once and each device only adds its elastic moment, with the same
+results, bit for bit, as one :func:`simulate` per device (the other methods
+run one inverse dynamics per device, as :func:`simulate` does).
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
 
 from ..balancing.base import Balancing
-from ..checks import expects
+from ..checks import expects, instance
 from ..errors import ParameterError
 from ..robot.closed_form import tau3_simplified, torques
 from ..robot.model import Robot
@@ -88,33 +95,92 @@ def simulate(
         ParameterError: an unknown method, a device that does not fit the robot, or
             torques that overflow (never a result with NaN or inf inside).
     """
+    return _simulate(robot, trajectory, (balancing,), method)[0]
+
+
+@expects(robot=Robot, trajectory=Trajectory)
+def simulate_devices(
+    robot: Robot, trajectory: Trajectory, devices: Sequence[Balancing], method: Method = "pinocchio"
+) -> list[TaskResult]:
+    """:func:`simulate` of each device along one trajectory, the robot's inverse dynamics shared.
+
+    With ``"pinocchio"`` the RNEA of the unbalanced robot runs once per stretch of
+    constant payload, and each device adds its elastic moment on tau3: the results
+    are those of ``[simulate(robot, trajectory, d, method) for d in devices]``, bit
+    for bit, for a fraction of the cost. ``"pinocchio_forces"`` (the device is on the
+    model) and ``"closed_form"`` (the device's moment enters the closed form) have
+    nothing to share and run one inverse dynamics per device.
+
+    Args:
+        robot: the robot (its payload is replaced by the trajectory's).
+        trajectory: the sampled task.
+        devices: the balancing devices (each checked to fit the robot).
+        method: as in :func:`simulate`.
+
+    Returns:
+        One :class:`TaskResult` per device, in the order of ``devices``.
+
+    Raises:
+        ArgumentError: a device that is not a :class:`~rr4rr_pin.balancing.base.Balancing`.
+        ParameterError: as :func:`simulate`, for the first device that fails (before any
+            inverse dynamics when a device does not fit).
+    """
+    devices = tuple(devices)
+    for i, device in enumerate(devices):
+        instance(device, Balancing, f"devices[{i}]", "simulate_devices")
+    return _simulate(robot, trajectory, devices, method)
+
+
+def _simulate(
+    robot: Robot, trajectory: Trajectory, devices: Sequence[Balancing], method: str
+) -> list[TaskResult]:
+    """:func:`simulate_devices` without the argument checks: the computation of :func:`simulate`."""
     if method not in METHODS:
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
     tr = trajectory
-    tau = np.empty_like(tr.theta)
     masses = np.unique(tr.payload)
+    stretches: list[tuple[slice | np.ndarray, Robot]] = []
     for mass in masses:
         rows: slice | np.ndarray = slice(None) if len(masses) == 1 else tr.payload == mass  # one: no copies
         carrying = robot.with_payload(float(mass))
-        balancing.check_fits(carrying.params)
-        theta, theta_d, theta_dd = tr.theta[rows], tr.theta_d[rows], tr.theta_dd[rows]
-        if method == "pinocchio":
-            tau[rows] = carrying.inverse_dynamics(theta, theta_d, theta_dd)
-            tau[rows, 2] += balancing.torque(carrying.params, theta[:, 2])
-        elif method == "pinocchio_forces":
-            tau[rows] = carrying.inverse_dynamics(theta, theta_d, theta_dd, balancing=balancing)
-        else:
-            p = carrying.params
-            tau[rows] = torques(p, theta, theta_d, theta_dd, balancing.torque(p, theta[:, 2]))
+        for device in devices:
+            device.check_fits(carrying.params)
+        stretches.append((rows, carrying))
+    wb = np.empty_like(tr.theta)
+    if method == "pinocchio" and devices:  # the robot without the device: shared by all of them
+        for rows, carrying in stretches:
+            wb[rows] = carrying.inverse_dynamics(tr.theta[rows], tr.theta_d[rows], tr.theta_dd[rows])
+    results = []
+    for n, device in enumerate(devices, 1):
+        # the last device (the only one of simulate) takes the WB torques themselves: no copy
+        tau = (wb if n == len(devices) else wb.copy()) if method == "pinocchio" else np.empty_like(tr.theta)
+        for rows, carrying in stretches:
+            theta, theta_d, theta_dd = tr.theta[rows], tr.theta_d[rows], tr.theta_dd[rows]
+            if method == "pinocchio":
+                tau[rows, 2] += device.torque(carrying.params, theta[:, 2])
+            elif method == "pinocchio_forces":
+                tau[rows] = carrying.inverse_dynamics(theta, theta_d, theta_dd, balancing=device)
+            else:
+                p = carrying.params
+                tau[rows] = torques(p, theta, theta_d, theta_dd, device.torque(p, theta[:, 2]))
+        results.append(task_result(tr, device, tau, method))
+    return results
+
+
+def task_result(tr: Trajectory, device: Balancing, tau: np.ndarray, method: str) -> TaskResult:
+    """The :class:`TaskResult` of torques ``tau`` [N m], (N, 4), refused if they overflowed.
+
+    Power, ICE (Eq. 48) and tau3,max computed from ``tau``; ``method`` names how it was found.
+    """
     if not np.all(np.isfinite(tau)):
         bad = int(np.argwhere(~np.isfinite(tau))[0, 0])
         raise ParameterError(
             f"the torques are not finite (overflow) at t = {tr.t[bad]:.6g} s with payload "
-            f"{tr.payload[bad]!r} kg and {balancing.label}: the inputs are out of any physical range"
+            f"{tr.payload[bad]!r} kg and {device.label}: the inputs are out of any physical range"
         )
     return TaskResult(
         tr,
-        balancing,
+        device,
         tau,
         mechanical_power(tau, tr.theta_d),
         ice(tr.t, tau, tr.theta_d),

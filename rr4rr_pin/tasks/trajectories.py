@@ -37,6 +37,7 @@ from numpy.typing import ArrayLike
 
 from ..checks import expects, integer, real, shown, vector
 from ..errors import JointLimitError, ParameterError, UnreachableError
+from ..jit import choice
 from ..robot.kinematics import check_elbow, ik, jacobian_derivative, solve_jacobian
 from ..robot.params import RobotParams
 from .sampling import Motion, cartesian, joint_motion, profile, sample_rows
@@ -435,8 +436,9 @@ def sample(
             times faster); ``False`` runs the reference: :func:`~rr4rr_pin.robot.kinematics.ik`,
             :func:`~rr4rr_pin.robot.kinematics.solve_jacobian` and
             :func:`~rr4rr_pin.robot.kinematics.jacobian_derivative` on all samples.
-        use_numba: the fused kernel compiled (``True``), in numpy (``False``), or either (``None``, see
-            :func:`rr4rr_pin.jit.kernel`).
+        use_numba: the fused kernel compiled (``True``), in numpy (``False``), or either (``None``:
+            :func:`rr4rr_pin.jit.choice`, compiled from :data:`rr4rr_pin.jit.STARTUP_SAMPLES` samples
+            on, where it repays numba's start-up; the same bits either way, ``tests/test_sampling.py``).
 
     Raises:
         UnreachableError: a waypoint or a point of the path is out of reach.
@@ -548,6 +550,8 @@ def sample_windows(
     t = np.repeat([start for _, _, start, _ in placed], lengths) + np.concatenate([g for *_, g in placed])
     phase = np.repeat([k for k, _, _, _ in placed], lengths)
     moving = np.repeat([is_move for _, is_move, _, _ in placed], lengths)
+    if use_numba is None:
+        use_numba = choice(len(t))
     motion = _fused_motion(params, task, placed, phase, elbow, use_numba) if fused else None
     if motion is None:  # the reference, or a point the fused kernel leaves to the reference's errors
         motion = _reference_motion(params, task, placed, phase, moving, elbow)
