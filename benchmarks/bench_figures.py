@@ -6,7 +6,8 @@ again from those data and rendering it as :func:`rr4rr_pin.paper.report.render_f
 ``FIGURE_DPI`` into memory). Only the drawing is timed, not the studies. The first pass is what a
 fresh ``reproduce`` process pays (font and text caches cold); the best of ``--repeat`` passes is
 the steady cost, as wall and as CPU time (CPU: less sensitive to the other processes of a shared
-machine). The machine load (``os.getloadavg()``) is printed beside the numbers.
+machine). The machine load (``os.getloadavg()``) is printed beside the numbers, and the number of
+``matplotlib.axis.Tick`` objects each figure made (a few ms each, most of a figure's cost).
 
 Run: python benchmarks/bench_figures.py [--repeat 3] [--cache data.pkl] [--png-dir DIR]
 (``--cache``: the recorded data are pickled there on the first run and read back on the next ones,
@@ -24,7 +25,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-import matplotlib.pyplot as plt
+import matplotlib.axis
 import numpy as np
 import xarray as xr
 
@@ -32,6 +33,7 @@ from rr4rr_pin import Robot
 from rr4rr_pin.design import plots as design_plots_mod
 from rr4rr_pin.paper import design_plots as paper_design_plots
 from rr4rr_pin.paper import design_study, drive_plots, plots, studies
+from rr4rr_pin.paper.plots import close_figure
 from rr4rr_pin.paper.report import FIGURE_DPI, render_figures
 from rr4rr_pin.paper.results import StudyResult
 
@@ -73,7 +75,7 @@ def record_calls() -> list[tuple[str, Call]]:
             result: StudyResult = study(robot)
             for fig_name, fig in result.figures.items():
                 figures.append((fig_name, calls[fig._bench_call]))
-                plt.close(fig)
+                close_figure(fig)
             print(f"  study {title!r}: {time.perf_counter() - t0:.1f} s", file=sys.stderr)
     finally:
         for (module, name), func in originals.items():
@@ -82,20 +84,40 @@ def record_calls() -> list[tuple[str, Call]]:
 
 
 def _draws(func: Any, module: Any) -> bool:
-    """Whether ``func`` is one of ``module``'s own figure functions."""
-    return getattr(func, "__module__", None) == module.__name__ and getattr(func, "__annotations__", {}).get(
-        "return"
-    ) in ("Figure", "'Figure'")
+    """Whether ``func`` is one of ``module``'s own figure functions (not its blank-figure factory)."""
+    return (
+        getattr(func, "__module__", None) == module.__name__
+        and getattr(func, "__name__", "") != "new_figure"
+        and getattr(func, "__annotations__", {}).get("return") in ("Figure", "'Figure'")
+    )
 
 
-def draw(call: Call) -> tuple[float, float, bytes]:
-    """Build the figure of ``call`` and render it as the report does; ``(wall s, CPU s, PNG bytes)``."""
+class TickCounter:
+    """Counts the :class:`matplotlib.axis.Tick` objects made (each costs a few ms: its lines and label)."""
+
+    def __init__(self) -> None:
+        self.count = 0
+        init = matplotlib.axis.Tick.__init__
+
+        def counting_init(tick: Any, *args: Any, **kwargs: Any) -> None:
+            self.count += 1
+            init(tick, *args, **kwargs)
+
+        matplotlib.axis.Tick.__init__ = counting_init  # type: ignore[method-assign]
+
+
+def draw(call: Call, ticks: TickCounter) -> tuple[float, float, bytes, int]:
+    """Build the figure of ``call`` and render it as the report does.
+
+    Returns ``(wall s, CPU s, PNG bytes, ticks made)``.
+    """
     module_name, name, args, kwargs = call
     func = getattr(sys.modules[module_name], name)
+    before = ticks.count
     t0, c0 = time.perf_counter(), time.process_time()
     fig = func(*args, **kwargs)
     png = render_figures(StudyResult(figures={"f": fig})).figures["f"]
-    return time.perf_counter() - t0, time.process_time() - c0, png
+    return time.perf_counter() - t0, time.process_time() - c0, png, ticks.count - before
 
 
 def main() -> None:
@@ -122,12 +144,15 @@ def main() -> None:
     wall: dict[str, float] = {}
     cpu: dict[str, float] = {}
     sizes: dict[str, int] = {}
+    ticks: dict[str, int] = {}
+    counter = TickCounter()
     for k in range(max(1, args.repeat)):
         for fig_name, call in figures:
-            seconds, cpu_seconds, png = draw(call)
+            seconds, cpu_seconds, png, made = draw(call, counter)
             if k == 0:
                 first[fig_name] = seconds
                 sizes[fig_name] = len(png)
+                ticks[fig_name] = made
                 if args.png_dir is not None:
                     args.png_dir.mkdir(parents=True, exist_ok=True)
                     (args.png_dir / f"{fig_name}.png").write_bytes(png)
@@ -136,17 +161,18 @@ def main() -> None:
     print(f"figures of rr4rr reproduce, build + savefig (PNG, {FIGURE_DPI} dpi) [ms]")
     print(f"load (1, 5, 15 min) before {load_before}, after {_load()}; {os.cpu_count()} cores")
     print(f"first: wall time of the first pass (caches cold, as in a fresh process); best of {args.repeat}:")
-    print("wall and CPU time (CPU: this process only, less sensitive to the load of a shared machine)")
-    print(f"  {'figure':36s} {'first':>8s} {'wall':>8s} {'CPU':>8s} {'PNG kB':>8s}")
+    print("wall and CPU time (CPU: this process only, less sensitive to the load of a shared machine);")
+    print("ticks: the matplotlib Tick objects the figure made (major and minor, every axis)")
+    print(f"  {'figure':36s} {'first':>8s} {'wall':>8s} {'CPU':>8s} {'ticks':>6s} {'PNG kB':>8s}")
     for fig_name, _ in figures:
         print(
             f"  {fig_name:36s} {1e3 * first[fig_name]:8.1f} {1e3 * wall[fig_name]:8.1f}"
-            f" {1e3 * cpu[fig_name]:8.1f} {sizes[fig_name] / 1e3:8.1f}"
+            f" {1e3 * cpu[fig_name]:8.1f} {ticks[fig_name]:6d} {sizes[fig_name] / 1e3:8.1f}"
         )
     total = f"total ({len(figures)} figures)"
     print(
         f"  {total:36s} {1e3 * sum(first.values()):8.1f} {1e3 * sum(wall.values()):8.1f}"
-        f" {1e3 * sum(cpu.values()):8.1f} {sum(sizes.values()) / 1e3:8.1f}"
+        f" {1e3 * sum(cpu.values()):8.1f} {sum(ticks.values()):6d} {sum(sizes.values()) / 1e3:8.1f}"
     )
 
 

@@ -103,3 +103,53 @@ def test_thresholds_and_resonance_have_a_curve_per_scenario_and_spring(tiny_map)
             assert len(curves) == 4 * 2 and len(set(curves)) == len(curves)  # no colliding labels
         _labels_have_units(fig)
         plt.close(fig)
+
+
+def test_figures_need_no_pyplot_and_join_it_where_it_is_in_use(square, monkeypatch):
+    """The report never imports pyplot: a plain Figure, saved to PNG; with pyplot in use, pyplot's figure."""
+    import io
+    import sys
+
+    from rr4rr_pin.paper.report import render_figures
+    from rr4rr_pin.paper.results import StudyResult
+
+    fig = plots.trajectory_figure(square, "S")
+    assert fig.canvas.manager is not None and plt.fignum_exists(fig.number)  # pyplot is imported here
+    plt.close(fig)
+    with monkeypatch.context() as m:
+        m.delitem(sys.modules, "matplotlib.pyplot")
+        fig = plots.trajectory_figure(square, "S")
+        assert fig.canvas.manager is None
+        png = render_figures(StudyResult(figures={"f": fig})).figures["f"]
+    assert png.startswith(b"\x89PNG") and len(png) > 10_000
+    fig.savefig(io.BytesIO(), format="png")  # and a plain figure saves again
+
+
+def test_ticks_are_made_inside_the_view_only(square):
+    """The default ticks minus the ones beyond the ends (made, never drawn); 3-D axes at most 7 labels."""
+    fig = plots.trajectory_figure(square, "S")
+    fig.canvas.draw()
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis, *([ax.zaxis] if ax.name == "3d" else [])):
+            lo, hi = sorted(axis.get_view_interval())
+            locs = axis.get_majorticklocs()
+            assert len(locs) >= 3 and np.all(
+                (locs >= lo - 1e-9 * (hi - lo)) & (locs <= hi + 1e-9 * (hi - lo))
+            )
+            assert len(axis.get_major_ticks()) == len(locs)
+            if ax.name == "3d":
+                assert len(locs) <= plots.TICKS_3D + 1
+    plt.close(fig)
+
+
+def test_log_axes_label_every_tick_and_have_no_minor_ticks():
+    residuals = {"tau1": np.logspace(-16, -13, 50)}
+    fig = plots.validation_residuals(residuals)
+    fig.canvas.draw()
+    axis = fig.axes[0].xaxis
+    labels = [t.get_text() for t in axis.get_ticklabels()]
+    assert labels[
+        0
+    ] == "10\N{SUPERSCRIPT MINUS}\N{SUPERSCRIPT ONE}\N{SUPERSCRIPT SEVEN}" and "$" not in "".join(labels)
+    assert len(labels) == 9 and len(axis.get_minorticklocs()) == 0
+    plt.close(fig)

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Sequence
+from typing import Any
 
 import matplotlib
 
 matplotlib.use("Agg")  # no screen needed; figures are written to files
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
@@ -16,6 +17,15 @@ from ..balancing.registry import DEVICES  # noqa: E402
 from .pareto import ParetoFront  # noqa: E402
 from .robustness import Robustness  # noqa: E402
 from .scenarios import COLUMNS, ScenarioRow  # noqa: E402
+
+
+def _new_figure(**kwargs: Any) -> Figure:
+    """A new figure: pyplot's where pyplot is in use (a notebook, a script), else a plain one.
+
+    As :func:`rr4rr_pin.paper.plots.new_figure`: the report does not import ``matplotlib.pyplot``.
+    """
+    pyplot = sys.modules.get("matplotlib.pyplot")
+    return pyplot.figure(**kwargs) if pyplot is not None else Figure(**kwargs)
 
 
 def _margins(
@@ -37,7 +47,8 @@ def _color(column: str) -> str:
 
 def pareto_figure(front: ParetoFront, title: str = "TS: ICE vs tau3,max") -> Figure:
     """The front of the optimal torsional springs, the grid's non-dominated points, WB and EB."""
-    fig, ax = plt.subplots(figsize=(6, 4.2))
+    fig = _new_figure(figsize=(6, 4.2))
+    ax = fig.subplots()
     ax.plot(front.grid_tau3_max, front.grid_ice, "s", color="0.7", ms=4, label="grid, non-dominated")
     ax.plot(front.tau3_max, front.ice, "o-", color=DEVICES["TS"].color, label="optimal TS (weighted sums)")
     for w, x, y in zip(front.weights, front.tau3_max, front.ice, strict=True):
@@ -54,7 +65,8 @@ def pareto_figure(front: ParetoFront, title: str = "TS: ICE vs tau3,max") -> Fig
 
 def robustness_figure(r: Robustness, title: str = "over the payload distribution") -> Figure:
     """The spring's and EB's objective against the payload samples."""
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig = _new_figure(figsize=(6, 4))
+    ax = fig.subplots()
     order = np.argsort(r.payloads)
     ax.plot(
         r.payloads[order], r.spring[order], ".-", label=f"spring (beats EB in {100 * r.p_beats_eb:.0f} %)"
@@ -71,7 +83,8 @@ def robustness_figure(r: Robustness, title: str = "over the payload distribution
 def scenarios_figure(rows: Sequence[ScenarioRow]) -> Figure:
     """Beyond the paper: each device's objective as % of WB, scenario by scenario (grouped bars)."""
     columns = [c for c in COLUMNS if c != "WB"]
-    fig, ax = plt.subplots(figsize=(12, 4.5))
+    fig = _new_figure(figsize=(12, 4.5))
+    ax = fig.subplots()
     width = 0.8 / len(columns)
     x = np.arange(len(rows))
     for j, column in enumerate(columns):

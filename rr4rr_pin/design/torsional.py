@@ -34,7 +34,7 @@ from ..balancing.base import stiffness_for_period
 from ..balancing.torsional import TorsionalSpring
 from ..checks import expects, pair, table
 from ..errors import ParameterError
-from ..jit import preferred, worth_compiling
+from ..jit import choice, preferred
 from ..robot.model import Robot
 from ..robot.params import RobotParams
 from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix, tuned_spring
@@ -50,7 +50,8 @@ THETA3N_BOUNDS = (-2.0 * math.pi, 2.0 * math.pi)
 GRID = (41, 81)
 #: Passes over the mix's samples a TS design costs, about: two local searches (~250 evaluations of one
 #: candidate) and the certificate grid (:data:`GRID`, one vector pass); numba repays its start-up from
-#: :data:`rr4rr_pin.jit.STARTUP_SAMPLES` sample-passes on (a mix of about 3 tasks), numpy below.
+#: :data:`rr4rr_pin.jit.STARTUP_SAMPLES` sample-passes on (a mix of about 3 tasks), numpy below, unless
+#: the caller chose for its whole job (:func:`rr4rr_pin.jit.preferred`, e.g. ``rr4rr reproduce``).
 TS_PASSES = 300
 #: Largest stiffness bound [N m/rad] and preload bound [rad] of a design box: any real spring is inside.
 MAX_STIFFNESS = 1e8
@@ -151,7 +152,7 @@ def optimize_ts(
         return float(values(np.asarray(x))[0])
 
     samples = sum(len(d.base.t) for d in dynamics)
-    with preferred(worth_compiling(TS_PASSES * samples)):  # one choice of kernels for the whole search
+    with preferred(choice(TS_PASSES * samples)):  # one choice of kernels for the whole search
         c0 = least_squares(dynamics, bases)
         x0 = np.clip(np.array([c0[0], -c0[1] / c0[0] if c0[0] > 0 else 0.0]), low, high)
         start = f(x0)

@@ -11,7 +11,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..tasks.runs import MixRun
-from .plots import COLORS, plt, styled
+from .plots import COLORS, new_figure, styled
 
 #: The colour of the design's own spring.
 OWN_COLOR = "tab:purple"
@@ -24,7 +24,8 @@ def design_figure(runs: Mapping[str, MixRun], name: str = "the design") -> Figur
     first = runs[columns[0]]
     labels = [r.spec.label for r in first.runs] + (["weighted mean"] if len(first.runs) > 1 else [])
     # constrained, not fixed margins: the slanted task labels are the design file's, of any length
-    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.2), layout="constrained")
+    fig = new_figure(figsize=(11.0, 4.2), layout="constrained")
+    axes = fig.subplots(1, 2)
     width = 0.8 / len(columns)
     x = np.arange(len(labels))
     wb = runs.get("WB")

@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 from ..drives.drivetrain import Drivetrain
 from ..drives.energy import DriveCycle
 from ..scara.compare import Comparison
-from .plots import COLORS, IDENTITY_LABEL, fixed_layout, plain_log_labels, plt, styled, sub
+from .plots import COLORS, IDENTITY_LABEL, fixed_layout, new_figure, plain_log_labels, styled, sub
 
 _STYLES = {0.0: "-", 0.2: "--"}
 
@@ -23,7 +23,8 @@ _STYLES = {0.0: "-", 0.2: "--"}
 @styled
 def energy_thresholds(ds: xr.Dataset, indexes: Sequence[str] = ("E_cu", "E_bus")) -> Figure:
     """Fig. 18 for energy metrics: the T_n [s] where TS/LS equal EB, versus T_vert [s], per index."""
-    fig, axes = plt.subplots(1, len(indexes), figsize=(5.5 * len(indexes), 4.6), sharey=True, squeeze=False)
+    fig = new_figure(figsize=(5.5 * len(indexes), 4.6))
+    axes = fig.subplots(1, len(indexes), sharey=True, squeeze=False)
     tv = ds["T_vert"].values
     for ax, index in zip(axes[0], indexes, strict=True):
         for traj in ds["trajectory"].values:
@@ -48,7 +49,8 @@ _ROBOT_STYLES = {"SCARA": "k-", "SCARA CB": "k--", "SCARA NB": "k:"}
 @styled
 def energy_vs_t_vert(comparison: Comparison, title: str = "SCARA vs RR-4R-R, illustrative drives") -> Figure:
     """Energy per cycle [J] vs T_vert [s]: SCARA (three springs), RR-4R-R (EB, TS, LS, optimal TS)."""
-    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    fig = new_figure(figsize=(6.4, 4.6))
+    ax = fig.subplots()
     for label, values in comparison.supply.items():
         style = _ROBOT_STYLES.get(label)
         if style is None:
@@ -58,9 +60,9 @@ def energy_vs_t_vert(comparison: Comparison, title: str = "SCARA vs RR-4R-R, ill
         else:
             ax.plot(comparison.T_vert, values, style, marker="s", label=label)
     ax.set(xlabel=f"T{sub('vert')} [s]", ylabel="energy from the supply per cycle [J]", yscale="log")
-    plain_log_labels(ax.yaxis)
+    plain_log_labels(ax.yaxis, subs=(1.0, 2.0, 3.0, 4.0, 6.0))  # the labels matplotlib shows on a decade
     ax.set_title(title, fontsize=10)
-    ax.grid(alpha=0.3, which="both")
+    ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     fixed_layout(fig)
     return fig
@@ -69,7 +71,8 @@ def energy_vs_t_vert(comparison: Comparison, title: str = "SCARA vs RR-4R-R, ill
 @styled
 def screw_sensitivity(leads: Sequence[float], efficiencies: Sequence[float], energy: np.ndarray) -> Figure:
     """The SCARA's energy per cycle [J] versus screw lead [mm], one curve per efficiency."""
-    fig, ax = plt.subplots(figsize=(6.0, 4.4))
+    fig = new_figure(figsize=(6.0, 4.4))
+    ax = fig.subplots()
     for j, eff in enumerate(efficiencies):
         ax.plot(1e3 * np.asarray(leads), energy[:, j], "o-", label=f"η = {eff:g}")
     ax.set(xlabel="screw lead [mm]", ylabel="energy from the supply per cycle [J]")
@@ -83,7 +86,8 @@ def screw_sensitivity(leads: Sequence[float], efficiencies: Sequence[float], ene
 @styled
 def assumptions_table(rows: Sequence[tuple[str, str, str]]) -> Figure:
     """The assumptions of the SCARA comparison as a table: quantity, value, source."""
-    fig, ax = plt.subplots(figsize=(12, 0.32 * len(rows) + 0.8))
+    fig = new_figure(figsize=(12, 0.32 * len(rows) + 0.8))
+    ax = fig.subplots()
     ax.axis("off")
     table = ax.table(
         cellText=[list(r) for r in rows],
@@ -103,7 +107,8 @@ def assumptions_table(rows: Sequence[tuple[str, str, str]]) -> Figure:
 def operating_points(cycles: dict[str, DriveCycle], drivetrain: Drivetrain, axis: int) -> Figure:
     """Speed-torque operating points of one axis [rad/s, N m] against its motor's envelope and ratings."""
     motor = drivetrain.drives[axis].motor
-    fig, ax = plt.subplots(figsize=(6.0, 4.4))
+    fig = new_figure(figsize=(6.0, 4.4))
+    ax = fig.subplots()
     for label, cycle in cycles.items():
         ax.plot(
             np.abs(cycle.motor_speed[:, axis]), np.abs(cycle.motor_torque[:, axis]), ".", ms=2, label=label

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import functools
 import re
+import sys
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, Literal, ParamSpec
 
@@ -15,13 +16,19 @@ import matplotlib
 
 matplotlib.use("Agg")  # no screen needed; figures are written to files
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
+from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.axis import Axis  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
-from matplotlib.ticker import LogFormatterSciNotation  # noqa: E402
+from matplotlib.ticker import (  # noqa: E402
+    AutoLocator,
+    LogFormatterSciNotation,
+    LogLocator,
+    MaxNLocator,
+    NullLocator,
+)
 
 from ..balancing.natural_motion import FreeResponse  # noqa: E402
 from ..balancing.registry import DEVICES  # noqa: E402
@@ -57,14 +64,98 @@ P = ParamSpec("P")
 
 
 def styled(func: Callable[P, Figure]) -> Callable[P, Figure]:
-    """A figure function that builds its figure with :data:`STYLE`."""
+    """A figure function that builds its figure with :data:`STYLE`, then trims it by :func:`lean_ticks`."""
 
     @functools.wraps(func)
     def build(*args: P.args, **kwargs: P.kwargs) -> Figure:
-        with plt.rc_context(STYLE):
-            return func(*args, **kwargs)
+        with matplotlib.rc_context(STYLE):
+            fig = func(*args, **kwargs)
+        lean_ticks(fig)
+        return fig
 
     return build
+
+
+def new_figure(**kwargs: Any) -> Figure:
+    """A new figure (``figsize``, ``layout``...): pyplot's where pyplot is in use, else a plain one.
+
+    The report never imports ``matplotlib.pyplot`` (~0.7 s) and needs no figure manager: it saves
+    its figures and drops them (``Figure.savefig`` picks the Agg canvas for a PNG). Where pyplot is
+    imported already (a notebook, a script), the figure is pyplot's as before: it shows inline and
+    ``plt.close`` closes it.
+    """
+    pyplot = sys.modules.get("matplotlib.pyplot")
+    if pyplot is not None:
+        return pyplot.figure(**kwargs)
+    return Figure(**kwargs)
+
+
+def close_figure(fig: Figure) -> None:
+    """Release ``fig`` from pyplot if pyplot holds it; a plain :class:`Figure` holds nothing to release."""
+    pyplot = sys.modules.get("matplotlib.pyplot")
+    if pyplot is not None:
+        pyplot.close(fig)
+
+
+class InViewLocator(MaxNLocator):
+    """matplotlib's default ticks of a linear axis (its ``AutoLocator``), minus those outside the view.
+
+    The default also places a tick beyond each end of the axis, which matplotlib makes (a
+    :class:`matplotlib.axis.Tick`: two tick lines, a grid line and two labels, ~2 ms) and then does
+    not draw. ``nbins`` caps the number of intervals, as for :class:`MaxNLocator`.
+    """
+
+    def __init__(self, nbins: int | Literal["auto"] = "auto") -> None:
+        super().__init__(nbins=nbins, steps=[1, 2, 2.5, 5, 10])
+
+    def __call__(self) -> Any:
+        """The tick locations inside the view interval."""
+        assert self.axis is not None
+        vmin, vmax = self.axis.get_view_interval()
+        return _in_view(self.tick_values(vmin, vmax), vmin, vmax)
+
+
+class InViewLogLocator(LogLocator):
+    """:class:`LogLocator`, minus the ticks outside the view (matplotlib's adds a decade at each end)."""
+
+    def __call__(self) -> Any:
+        """The tick locations inside the view interval."""
+        assert self.axis is not None
+        vmin, vmax = self.axis.get_view_interval()
+        return _in_view(self.tick_values(vmin, vmax), vmin, vmax)
+
+
+def _in_view(locs: Any, vmin: float, vmax: float) -> np.ndarray:
+    """The ``locs`` within ``[vmin, vmax]`` (either order), up to a relative 1e-9 (matplotlib's is 1e-10)."""
+    locs = np.asarray(locs)
+    lo, hi = min(vmin, vmax), max(vmin, vmax)
+    if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+        return locs
+    if lo > 0 and locs.size and locs.min() > 0:  # a log axis, or a positive one: relative to each end
+        keep = (locs >= lo * (1 - 1e-9)) & (locs <= hi * (1 + 1e-9))
+    else:
+        margin = 1e-9 * (hi - lo)
+        keep = (locs >= lo - margin) & (locs <= hi + margin)
+    return locs[keep]
+
+
+#: The most intervals between ticks on a 3-D axis: its labels are slanted, and close together.
+TICKS_3D = 6
+
+
+def lean_ticks(fig: Figure) -> None:
+    """Fewer tick objects in ``fig``: none made outside the view, fewer on 3-D axes.
+
+    Each :class:`matplotlib.axis.Tick` costs ~2 ms to make, the largest part of a figure's cost.
+    Every axis with matplotlib's default linear ticks gets :class:`InViewLocator`: the same ticks,
+    minus the two beyond its ends that are made and never drawn; at most :data:`TICKS_3D`
+    intervals on a 3-D axis (matplotlib's are up to nine, their slanted labels touching).
+    """
+    for ax in fig.axes:
+        axes_3d = ax.name == "3d"
+        for axis in (ax.xaxis, ax.yaxis, *([ax.zaxis] if axes_3d else [])):  # type: ignore[attr-defined]
+            if type(axis.get_major_locator()) is AutoLocator:
+                axis.set_major_locator(InViewLocator(TICKS_3D if axes_3d else "auto"))
 
 
 def fixed_layout(
@@ -134,16 +225,27 @@ class PlainLogFormatter(LogFormatterSciNotation):
         return body.replace("-", "\N{MINUS SIGN}")
 
 
-def plain_log_labels(axis: Axis) -> None:
-    """Label the log-scaled ``axis`` with :class:`PlainLogFormatter`, major and minor ticks as matplotlib."""
-    axis.set_major_formatter(PlainLogFormatter())
-    axis.set_minor_formatter(PlainLogFormatter(labelOnlyBase=False))
+def plain_log_labels(axis: Axis, subs: Sequence[float] = (1.0,)) -> None:
+    """Major ticks only on the log-scaled ``axis``, at ``subs`` of each decade, labelled in plain text.
+
+    No minor ticks: matplotlib's are eight per decade, each a tick object to make (~2 ms), most of
+    them marks without a label. ``subs=(1.0,)`` ticks and labels the decades, as matplotlib's major
+    ticks do; more subs (``(1.0, 2.0, 3.0, 4.0, 6.0)``, the minor ticks matplotlib labels on an axis
+    of a decade or so) for a short axis, every one of them labelled.
+    """
+    axis.set_major_locator(InViewLogLocator(subs=subs))
+    if tuple(subs) == (1.0,):
+        axis.set_major_formatter(PlainLogFormatter())
+    else:
+        axis.set_major_formatter(PlainLogFormatter(labelOnlyBase=False, minor_thresholds=(np.inf, np.inf)))
+    axis.set_minor_locator(NullLocator())
 
 
 @styled
 def fig3_workspace(plan: Sequence[Workspace], section: Sequence[Workspace]) -> Figure:
     """Fig. 3: plan view and vertical section of the RR-4R-R and SCARA workspaces."""
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.8))
+    fig = new_figure(figsize=(11, 4.8))
+    ax1, ax2 = fig.subplots(1, 2)
     styles = [dict(color="tab:green", ls="-"), dict(color="tab:blue", ls="--")]
     for ws, style in zip(plan, styles, strict=False):
         for i, curve in enumerate(ws.boundaries()):
@@ -164,7 +266,8 @@ def fig3_workspace(plan: Sequence[Workspace], section: Sequence[Workspace]) -> F
 @styled
 def validation_residuals(residuals: Mapping[str, np.ndarray]) -> Figure:
     """Histogram of |closed form - Pinocchio| per actuator [N m] (log scale)."""
-    fig, ax = plt.subplots(figsize=(6, 3.6))
+    fig = new_figure(figsize=(6, 3.6))
+    ax = fig.subplots()
     floor = 1e-17
     bins = list(np.logspace(-17, -9, 41))
     for name, r in residuals.items():
@@ -183,7 +286,8 @@ def validation_residuals(residuals: Mapping[str, np.ndarray]) -> Figure:
 @styled
 def validation_energy(run: FreeResponse, title: str) -> Figure:
     """Relative energy drift [-] of a Pinocchio free vibration over time."""
-    fig, ax = plt.subplots(figsize=(6, 3.6))
+    fig = new_figure(figsize=(6, 3.6))
+    ax = fig.subplots()
     if run.energy is None or run.kinetic_peak is None:
         raise ValueError("the energy is recorded by the 'pinocchio' model only")
     ax.plot(run.t, (run.energy - run.energy[0]) / run.kinetic_peak, color="k")
@@ -201,7 +305,8 @@ def fig5_free_vibration(responses: Mapping[float, Mapping[str, FreeResponse]]) -
     Args:
         responses: ``{theta3_0_deg: {"TS": FreeResponse, "LS": ..., "lin": ...}}``.
     """
-    fig, axes = plt.subplots(1, len(responses), figsize=(4.2 * len(responses), 3.6))
+    fig = new_figure(figsize=(4.2 * len(responses), 3.6))
+    axes = fig.subplots(1, len(responses))
     for ax, (angle, runs) in zip(np.atleast_1d(axes), responses.items(), strict=True):
         for name, style in (("TS", "-"), ("LS", "--"), ("lin", ":")):
             r = runs[name]
@@ -218,7 +323,8 @@ def fig5_free_vibration(responses: Mapping[float, Mapping[str, FreeResponse]]) -
 @styled
 def fig6_period_vs_payload(payload: np.ndarray, period: np.ndarray, reference: float) -> Figure:
     """Fig. 6: natural period T_n [s] versus payload mass m_p [kg]."""
-    fig, ax = plt.subplots(figsize=(5.5, 3.6))
+    fig = new_figure(figsize=(5.5, 3.6))
+    ax = fig.subplots()
     ax.plot(payload, period, color="k")
     ax.axvline(reference, color="0.6", ls=":", label=f"tuning payload {reference:g} kg")
     ax.set(xlabel=f"m{sub('p')} [kg]", ylabel=f"T{sub('n')} [s]", title="Natural period vs payload (Eq. 41)")
@@ -239,7 +345,8 @@ def fig12_elastic_moments(
         gravity: gravity moment ``tau_3g`` [N m].
         moments: ``{T_n: {"TS": tau_3el_ts, "LS": tau_3el_ls}}``.
     """
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    fig = new_figure(figsize=(6.5, 4.2))
+    ax = fig.subplots()
     deg = np.degrees(theta3)
     ax.plot(deg, gravity, color="k", lw=2, label=f"τ{sub('3')}g (gravity)")
     for (tn, m), ls in zip(moments.items(), ("--", "-", "-."), strict=False):
@@ -264,7 +371,7 @@ def trajectory_figure(
         legend_locs: the corners of the legends of the external and internal coordinates (fixed:
             matplotlib's ``"best"`` search costs more than the rest of the figure).
     """
-    fig = plt.figure(figsize=(11, 8))  # 2 x 2: the 3-D panel's labels need room
+    fig = new_figure(figsize=(11, 8))  # 2 x 2: the 3-D panel's labels need room
     ax3 = fig.add_subplot(2, 2, 1, projection="3d")
     ax3.plot(tr.x[:, 0], tr.x[:, 1], tr.x[:, 2], color="k")
     ax3.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]", title="path")
@@ -291,7 +398,8 @@ def trajectory_figure(
 @styled
 def fig8_torques(results: Mapping[str, TaskResult], title: str) -> Figure:
     """Fig. 8: tau1..tau4 [N m] over the cycle; tau3 for every balancing case."""
-    fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex=True)
+    fig = new_figure(figsize=(11, 6))
+    axes = fig.subplots(2, 2, sharex=True)
     any_result = next(iter(results.values()))
     t = any_result.trajectory.t
     for j, ax in enumerate(axes.flat):
@@ -323,7 +431,8 @@ def tau3_comparison(
         title: the figure title.
         legend_loc: the legend's corner (fixed: the ``"best"`` search over thousands of samples is slow).
     """
-    fig, ax = plt.subplots(figsize=(9, 4))
+    fig = new_figure(figsize=(9, 4))
+    ax = fig.subplots()
     for legend, (t, tau3, color, style) in curves.items():
         ax.plot(t, tau3, style, color=color, label=legend, lw=1.3)
     ax.set(xlabel="t [s]", ylabel=f"τ{sub('3')} [N m]", title=title)
@@ -336,7 +445,7 @@ def tau3_comparison(
 @styled
 def design_map(ds: xr.Dataset, trajectory: str, stop_ratio: float) -> Figure:
     """Figs. 14-17: ICE and tau3,max [% of WB] over (T_n, T_vert) for TS (red), LS (blue), EB (green)."""
-    fig = plt.figure(figsize=(12, 5))
+    fig = new_figure(figsize=(12, 5))
     tn, tv = np.meshgrid(ds["T_n"].values, ds["T_vert"].values)
     for k, index in enumerate(ds["index"].values[:2]):
         ax = fig.add_subplot(1, 2, k + 1, projection="3d")
@@ -365,7 +474,7 @@ _SCENARIO_STYLES = {("S", 0.0): "-", ("S", 0.2): "--", ("R", 0.0): "-.", ("R", 0
 IDENTITY_LABEL = f"T{sub('n')} = T{sub('vert')}"
 
 
-def _scenario_curves(ax: plt.Axes, data: xr.DataArray, index: str, legend: str) -> None:
+def _scenario_curves(ax: Axes, data: xr.DataArray, index: str, legend: str) -> None:
     """One curve over T_vert per scenario and spring of ``data`` (a threshold or resonance array)."""
     tv = data["T_vert"].values
     for (traj, stop), style in _SCENARIO_STYLES.items():
@@ -384,7 +493,8 @@ def _scenario_curves(ax: plt.Axes, data: xr.DataArray, index: str, legend: str) 
 @styled
 def fig18_thresholds(ds: xr.Dataset) -> Figure:
     """Fig. 18: thresholds of convenience T_n(T_vert) between TS/LS and EB, for ICE and tau3,max."""
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6), sharey=True)
+    fig = new_figure(figsize=(11, 4.6))
+    axes = fig.subplots(1, 2, sharey=True)
     tv = ds["T_vert"].values
     for ax, index in zip(axes, ("ICE", "tau3_max"), strict=True):
         _scenario_curves(ax, ds["threshold"], index, "{spring}, {traj}, stop {stop:g} T_vert")
@@ -399,7 +509,8 @@ def fig18_thresholds(ds: xr.Dataset) -> Figure:
 @styled
 def fig19_resonance(ds: xr.Dataset) -> Figure:
     """Fig. 19: (TS - EB) and (LS - EB) at T_n = T_vert [percentage points of WB] versus T_vert."""
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    fig = new_figure(figsize=(11, 4.6))
+    axes = fig.subplots(1, 2)
     for ax, index in zip(axes, ("ICE", "tau3_max"), strict=True):
         _scenario_curves(ax, ds["resonance"], index, "{spring} - EB, {traj}, stop {stop:g} T_vert")
         ax.axhline(0, color="k", lw=0.8)

@@ -31,19 +31,20 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-import matplotlib.pyplot as plt
 from threadpoolctl import threadpool_limits
 from tqdm.auto import tqdm
 
 from .. import __version__
 from ..checks import integer
 from ..files import OutputFolder
+from ..jit import preferred
 from ..maps.sweep import encode, save
 from ..robot.model import Robot
 from ..robot.params import RobotParams, field_units
 from ..workers import process_pool, stop_pool, worker_count
 from .captions import caption, is_validation
 from .html import render
+from .plots import close_figure
 from .results import Entry, StudyResult, summary
 from .studies import STUDIES
 
@@ -171,7 +172,7 @@ def build_report(
                 fig.savefig(
                     folder / f"{fig_name}.png", dpi=FIGURE_DPI, pil_kwargs={"compress_level": PNG_COMPRESSION}
                 )
-                plt.close(fig)
+                close_figure(fig)
             item = (fig_name, f"{fig_name}.png", caption(fig_name))
             (val_figures if is_validation(fig_name) else figures).append(item)
         for data_name, dataset in result.data.items():
@@ -210,7 +211,7 @@ def render_figures(result: StudyResult) -> StudyResult:
     for name, fig in result.figures.items():
         buffer = io.BytesIO()
         fig.savefig(buffer, format="png", dpi=FIGURE_DPI, pil_kwargs={"compress_level": PNG_COMPRESSION})
-        plt.close(fig)
+        close_figure(fig)
         rendered[name] = buffer.getvalue()
     data = {name: encode(ds) for name, ds in result.data.items()}
     return replace(result, figures=rendered, data=data)
@@ -219,7 +220,7 @@ def render_figures(result: StudyResult) -> StudyResult:
 def _rendered_study(title: str, study: Study, params: RobotParams) -> tuple[str, StudyResult, float]:
     """One study and its figures, in a worker of the pool of :func:`run_rendered`."""
     t0 = time.perf_counter()
-    with threadpool_limits(1, user_api="blas"):
+    with threadpool_limits(1, user_api="blas"), preferred(None):  # a job of seconds: every kernel repays
         result = render_figures(study(Robot(params)))
     return title, result, time.perf_counter() - t0
 
@@ -280,7 +281,7 @@ def run_rendered(
             for i, (title, study) in enumerate(studies):
                 bar.set_postfix_str(title)
                 t0 = time.perf_counter()
-                with threadpool_limits(1, user_api="blas"):
+                with threadpool_limits(1, user_api="blas"), preferred(None):  # as in a worker
                     done[i] = (title, render_figures(study(robot)), time.perf_counter() - t0)
                 bar.update()
         return [done[i] for i in range(len(studies))]

@@ -13,7 +13,6 @@ from concurrent.futures import Executor
 from dataclasses import replace
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..balancing import (
     DEVICES,
@@ -182,6 +181,8 @@ def natural_motion_study(robot: Robot) -> StudyResult:
 
 
 def _payload_for_change(params: RobotParams, spring: LinearSpring, ref: float, change: float) -> float:
+    from scipy.optimize import brentq  # on first use: ~0.6 s to import
+
     return float(brentq(lambda m: period_vs_payload(params, spring, [m])[0] / ref - 1 - change, 0.0, 50.0))
 
 
