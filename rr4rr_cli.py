@@ -13,7 +13,8 @@ returns, for the interpreter's exit.
 
 Only the interpreter's own start-up (``site``, before this module is
 imported) is left to the signals' default actions, which no module can
-change: the shell reports 130 or 143 there too.
+change: the shell reports 130 or 143 there too. Once the command has ended,
+a signal while the interpreter exits is ignored: the command's status stands.
 """
 
 from __future__ import annotations
@@ -46,9 +47,22 @@ def main() -> int:
     for signum in _LINES:
         if signal.getsignal(signum) is not signal.SIG_IGN:  # ``rr4rr ... &`` in a script: stays ignored
             signal.signal(signum, _leave)
-    from rr4rr_pin.app.cli import main as run
+    try:
+        from rr4rr_pin.app.cli import main as run
 
-    return run()
+        return run()
+    finally:
+        _ended()
+
+
+def _ended() -> None:
+    """The command has ended: a Ctrl-C or SIGTERM while the interpreter exits is ignored.
+
+    Python gives the signals back their default actions as it finalizes (a SIGTERM there would
+    end a finished command with no line and status -15); ignored, the command's status stands.
+    """
+    for signum in _LINES:
+        signal.signal(signum, signal.SIG_IGN)
 
 
 if __name__ == "__main__":

@@ -270,6 +270,7 @@ MOMENTS = (0.02, 0.05, 0.1, 0.2, 0.4)  # [s] after Popen: the interpreter, the i
 @pytest.mark.parametrize("entry", list(ENTRIES))
 @pytest.mark.parametrize("argv", [["simulate"], ["map", "--out", "m.nc"]], ids=["simulate", "map"])
 def test_a_signal_during_start_up_ends_with_one_line_and_no_process(tmp_path, argv, entry, sig):
+    whole = None  # what the command prints when nothing stops it
     for moment in MOMENTS:
         run = launch(entry, *argv, cwd=tmp_path)
         try:
@@ -277,9 +278,15 @@ def test_a_signal_during_start_up_ends_with_one_line_and_no_process(tmp_path, ar
             wait_for_handlers(run)
             finished = run.poll() is not None  # only then may it have ended its own way
             run.send_signal(sig)
-            _, err = run.communicate(timeout=120)
+            out, err = run.communicate(timeout=120)
         finally:
             end(run)
+        if not finished and run.returncode == 0 and argv == ["simulate"]:
+            # a quick command may have ended before the signal came (in the interpreter's exit, where
+            # it is ignored): then it printed all of its output, as a run that nothing stops
+            if whole is None:
+                whole = subprocess.run([*ENTRIES[entry], *argv], capture_output=True, text=True, cwd=tmp_path)
+            finished = (out, err) == (whole.stdout, "")
         if finished:
             assert run.returncode in (0, 2) and "Traceback" not in err, (moment, err)
         else:
@@ -639,3 +646,26 @@ def test_main_ends_every_wrapper_of_an_interrupt_with_one_line(monkeypatch, caps
     monkeypatch.setattr(tune, "run", wrapped)
     assert cli.main(["tune", "--tn", "1.0"]) == 143
     assert capsys.readouterr().err == "rr4rr: terminated\n"
+
+
+@SIGNALS
+def test_a_signal_once_the_command_has_ended_leaves_its_status(tmp_path, sig):
+    # the interpreter's exit (atexit, then finalization, where Python resets the handlers): the command
+    # has printed and ended; a signal there must neither kill it (status -15) nor turn 0 into 130 or 143
+    code = f"""
+import atexit, os, sys
+atexit.register(lambda: os.kill(os.getpid(), {int(sig)}))
+sys.argv = ["rr4rr", "tune", "--tn", "1"]
+from rr4rr_cli import main
+sys.exit(main())
+"""
+    run = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+        preexec_fn=_deliverable_signals,
+    )
+    assert (run.returncode, run.stderr) == (0, ""), run.stderr
+    assert "k_ts" in run.stdout or "TS" in run.stdout, run.stdout

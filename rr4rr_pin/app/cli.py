@@ -137,4 +137,9 @@ def _interrupted(what: str, status: int, leave_now: bool) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        status = main()
+    finally:  # ended: a signal while the interpreter exits is ignored, as the console script does
+        for _signum in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(_signum, signal.SIG_IGN)
+    sys.exit(status)
