@@ -97,10 +97,9 @@ def thresholds(
 
     values = (base.indexes(spring, T_n, [index])[index] if grid_values is None else grid_values) - eb
     roots = []
-    finite = np.isfinite(values)
-    for i in range(len(values) - 1):
-        if not (finite[i] and finite[i + 1]) or np.sign(values[i]) * np.sign(values[i + 1]) > 0:
-            continue
+    finite, sign = np.isfinite(values), np.sign(values)
+    brackets = finite[:-1] & finite[1:] & ~(sign[:-1] * sign[1:] > 0)  # a sign change or a zero
+    for i in np.flatnonzero(brackets):
         if values[i] == 0.0:
             roots.append(float(T_n[i]))
         elif values[i + 1] != 0.0:
