@@ -123,23 +123,26 @@ def test_viewer_listens_on_loopback_only_and_stops_its_server():
     assert gone(server), "the meshcat server outlived the viewer"
 
 
-def test_listen_all_is_deliberate_and_warned(monkeypatch, capsys):
-    # not started for real: a test must not open a port to the network of a shared machine
+def test_the_viewer_cannot_be_opened_to_the_network(monkeypatch, capsys):
+    # not started for real: the server's command line is read instead
     from rr4rr_pin.app import meshcat_server
     from rr4rr_pin.app.cli import main
 
-    hosts = []
+    started = []
 
-    def fake_start(web_host="127.0.0.1"):
-        hosts.append(web_host)
+    def fake_popen(command, **kwargs):
+        started.append(command)
         raise OSError("not started in tests")
 
-    monkeypatch.setattr(meshcat_server, "start", fake_start)
+    monkeypatch.setattr(meshcat_server.subprocess, "Popen", fake_popen)
     assert main(["view", "--seconds", "1"]) == 2
-    assert main(["view", "--seconds", "1", "--listen-all"]) == 2
-    assert hosts == ["127.0.0.1", "0.0.0.0"]
-    err = capsys.readouterr().err
-    assert err.count("--listen-all serves the viewer to the whole network") == 1
+    assert started == [[sys.executable, "-u", "-m", "rr4rr_pin.app.meshcat_server"]]  # no address to give
+    with pytest.raises(SystemExit) as refused:  # the option does not exist
+        main(["view", "--seconds", "1", "--listen-all"])
+    assert refused.value.code == 2
+    assert "unrecognized arguments: --listen-all" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        meshcat_server.main(["--web-host", "0.0.0.0"])
 
 
 def test_static_html_starts_no_server(tmp_path):

@@ -4,10 +4,10 @@ meshcat 0.3.2's ``meshcat.servers.zmqserver`` binds its ZMQ socket to
 127.0.0.1 but starts its web server with tornado's ``app.listen(port)``,
 which listens on every interface (``0.0.0.0`` and ``[::]``): anyone on the
 network could watch. This module runs the same bridge with the web server
-bound to one address, 127.0.0.1 unless ``--web-host`` opens it deliberately.
-The ZMQ socket always stays on 127.0.0.1.
+bound to 127.0.0.1, as its ZMQ socket: the viewer is reachable from this
+machine only (an SSH tunnel serves another).
 
-Run as ``python -m rr4rr_pin.app.meshcat_server [--web-host HOST]``; it prints
+Run as ``python -m rr4rr_pin.app.meshcat_server``; it prints
 ``zmq_url=...`` and ``web_url=...`` like meshcat's server, and ends with its
 parent on Linux (so a killed viewer leaves no server behind).
 """
@@ -34,10 +34,8 @@ def _die_with_parent() -> None:
 
 
 def main(argv: list[str] | None = None) -> None:
-    """Serve meshcat with the web server on ``--web-host`` (default 127.0.0.1)."""
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--web-host", default=LOOPBACK)
-    args = parser.parse_args(argv)
+    """Serve meshcat with its web server and its ZMQ socket on 127.0.0.1."""
+    argparse.ArgumentParser(description=__doc__).parse_args(argv)
     _die_with_parent()
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
     from meshcat.servers.zmqserver import ZMQWebSocketBridge
@@ -46,7 +44,7 @@ def main(argv: list[str] | None = None) -> None:
         def make_app(self) -> Any:
             app = super().make_app()
             listen = app.listen
-            app.listen = lambda port, **kw: listen(port, address=args.web_host, **kw)
+            app.listen = lambda port, **kw: listen(port, address=LOOPBACK, **kw)
             return app
 
     bridge = LoopbackBridge(host=LOOPBACK)
@@ -58,14 +56,14 @@ def main(argv: list[str] | None = None) -> None:
         pass
 
 
-def start(web_host: str = LOOPBACK) -> tuple[subprocess.Popen[bytes], str, str]:
+def start() -> tuple[subprocess.Popen[bytes], str, str]:
     """Start the server as a child process; return it, its ZMQ URL and its web URL.
 
     Raises:
         RuntimeError: the server ended before printing its addresses.
     """
     proc = subprocess.Popen(
-        [sys.executable, "-u", "-m", "rr4rr_pin.app.meshcat_server", "--web-host", web_host],
+        [sys.executable, "-u", "-m", "rr4rr_pin.app.meshcat_server"],
         stdout=subprocess.PIPE,
         stderr=subprocess.DEVNULL,
     )

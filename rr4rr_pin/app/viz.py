@@ -9,7 +9,7 @@ self-contained HTML file that opens offline.
 
 The live viewer's server (:mod:`rr4rr_pin.app.meshcat_server`) listens on
 127.0.0.1 only, its web page included (meshcat's own server would serve the
-page on every interface); ``web_host`` opens it deliberately. A static page
+page on every interface). A static page
 is built without any server: the scene commands are recorded in this process
 by meshcat's own scene tree (:class:`_OfflineWindow`).
 """
@@ -106,9 +106,9 @@ class _OfflineWindow:
         return self._call([b"get_scene"]).decode("utf-8")
 
 
-def _served_window(web_host: str) -> tuple[Any, subprocess.Popen[bytes]]:
+def _served_window() -> tuple[Any, subprocess.Popen[bytes]]:
     """A meshcat window on a new loopback server (:mod:`rr4rr_pin.app.meshcat_server`)."""
-    proc, zmq_url, web_url = meshcat_server.start(web_host)
+    proc, zmq_url, web_url = meshcat_server.start()
     window = ViewerWindow.__new__(ViewerWindow)  # its __init__ would start meshcat's own server
     window.server_proc, window.zmq_url, window.web_url = proc, zmq_url, web_url
     window.connect_zmq()
@@ -124,8 +124,6 @@ class RobotViewer:
         zmq_url: an existing meshcat server; ``None`` starts one (``serve``) or none.
         serve: start a server on loopback; ``False`` builds the scene in this process only
             (for :meth:`static_html`; nothing listens).
-        web_host: the address the web page is served on; the default 127.0.0.1 is reachable
-            from this machine only, ``"0.0.0.0"`` opens it to the network.
     """
 
     def __init__(
@@ -134,7 +132,6 @@ class RobotViewer:
         spring: Balancing | None = None,
         zmq_url: str | None = None,
         serve: bool = True,
-        web_host: str = meshcat_server.LOOPBACK,
     ):
         self.robot = robot if robot is not None else Robot()
         self.spring = spring if isinstance(spring, LinearSpring) else None
@@ -145,7 +142,7 @@ class RobotViewer:
             with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its URL; self.url tells it
                 self.viewer = meshcat.Visualizer(zmq_url=zmq_url)
         elif serve:
-            window, self._server = _served_window(web_host)
+            window, self._server = _served_window()
             atexit.register(self.close)  # never leave a server behind
             self.viewer = meshcat.Visualizer(window=window)
         else:

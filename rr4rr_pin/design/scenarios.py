@@ -23,14 +23,15 @@ import numpy as np
 from ..balancing.linear import LinearSpring
 from ..robot.model import Robot
 from ..robot.params import RobotParams
+from ..tasks.registry import NAMED
 from ..workers import process_pool, worker_count
 from .linear import optimize_ls
 from .mix import TaskMix, TaskSpec, robot_for
 from .packaging import LSBounds, all_constraints
 from .torsional import optimize_ts
 
-#: The scenarios of the study: (trajectory, stop ratio, T_vert [s]).
-SCENARIOS = tuple((t, s, v) for t in ("S", "R") for s in (0.0, 0.2) for v in (0.4, 0.7, 1.0))
+#: The scenarios of the study: (trajectory, stop ratio, T_vert [s]): the registry's named tasks (S, R).
+SCENARIOS = tuple((t, s, v) for t in NAMED for s in (0.0, 0.2) for v in (0.4, 0.7, 1.0))
 #: Time step of the study [s]: half the cost of 1 ms; ICE moves by < 1e-4 relative (3e-5 measured,
 #: S at 0.4 s).
 STUDY_DT = 2e-3

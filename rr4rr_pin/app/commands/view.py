@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
@@ -26,11 +25,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--html", type=Path, help="write a self-contained HTML animation instead of serving")
     p.add_argument(
         "--seconds", type=number("--seconds", 0.0, 1e7, True, "s"), help="serve for this long, then stop"
-    )
-    p.add_argument(
-        "--listen-all",
-        action="store_true",
-        help="serve the viewer on every network interface (default: 127.0.0.1 only; a warning is printed)",
     )
 
 
@@ -56,10 +50,7 @@ def run(args: argparse.Namespace) -> int:
             write_html(tmp, tr, robot, spring, atomic=False)
             print_now(f"wrote {args.html}")
         return 0
-    host = "0.0.0.0" if args.listen_all else "127.0.0.1"
-    if args.listen_all:
-        print("rr4rr: warning: --listen-all serves the viewer to the whole network", file=sys.stderr)
-    viewer = RobotViewer(robot, spring, web_host=host)
+    viewer = RobotViewer(robot, spring)  # served on 127.0.0.1 only
     try:
         viewer.animate(tr)
         print(f"meshcat viewer: {viewer.url} (Ctrl-C to stop)", flush=True)
