@@ -57,7 +57,8 @@ def test_every_value_outside_tolerance_has_its_reason(reproduced):
     off = [e for e in data["entries"] if e["ok"] is False]
     assert off and all(e["note"] for e in off), [e["id"] for e in off if not e["note"]]
     counts = data["summary"]
-    assert counts["compared"] == counts["ok"] + counts["explained"] + counts["unexplained"]
+    assert counts["compared"] == sum(counts[k] for k in ("ok", "explained", "investigated", "unexplained"))
+    assert counts["unexplained"] == 0  # every value off print carries an account (issue 23)
     assert counts["ok"] + len(off) == counts["compared"]
 
 

@@ -55,7 +55,14 @@ def test_results_json_has_version_date_parameters_and_a_summary(paper_run):
     _, _, data = paper_run
     assert data["package"] == "rr4rr_pin" and data["version"] and data["date"].endswith("+00:00")
     assert data["robot"] == "paper" and data["parameters"] == RobotParams().to_dict()
-    assert data["summary"] == {"compared": 3, "ok": 1, "explained": 1, "unexplained": 1, "reference": 3}
+    assert data["summary"] == {
+        "compared": 3,
+        "ok": 1,
+        "explained": 1,
+        "investigated": 0,
+        "unexplained": 1,
+        "reference": 3,
+    }
     by_id = {e["id"]: e for e in data["entries"]}
     assert by_id["sec5.k_ls"]["ok"] is True and by_id["sec5.k_ls"]["tolerance"] > 0
     assert by_id["fig20b.ls_vs_eb_pct"]["status"] == "unexplained"

@@ -27,7 +27,13 @@ def test_compared_takes_the_printed_value_and_its_tolerance():
     assert inside.ok is True and inside.status == "ok"
     assert outside.ok is False and outside.status == "unexplained"
     assert compared("sec5.k_ls", outside.computed, "see the errata").status == "explained"
-    assert compared("sec5.k_ls", outside.computed, "checked x, y", explained=False).status == "unexplained"
+    checked = compared("sec5.k_ls", outside.computed, "checked x, y", account="unexplained")
+    assert checked.status == "unexplained"
+    computed = compared("sec5.k_ls", outside.computed, "met at T_vert = 0.47 s", account="investigated")
+    assert computed.status == "investigated"
+    assert compared("sec5.k_ls", outside.computed, account="investigated").status == "unexplained"  # no note
+    with pytest.raises(ValueError, match="account must be one of"):
+        compared("sec5.k_ls", 1.0, "x", account="solved")
 
 
 def test_percentages_compare_in_points():
@@ -63,4 +69,11 @@ def test_summary_counts_by_status():
         compared("sec5.k_ls", 2 * printed),
         Entry("other", "q", "-", 1.0),
     ]
-    assert summary(entries) == {"compared": 3, "ok": 1, "explained": 1, "unexplained": 1, "reference": 1}
+    assert summary(entries) == {
+        "compared": 3,
+        "ok": 1,
+        "explained": 1,
+        "investigated": 0,
+        "unexplained": 1,
+        "reference": 1,
+    }

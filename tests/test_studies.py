@@ -113,11 +113,11 @@ def test_fig20_variable_payload(payload):
         # printed to 0.1 point: agreement within 0.1 point (the report's rule, results.tolerance)
         assert payload[key].computed == pytest.approx(paper_value(key), abs=0.1), key
         assert payload[key].ok, key
-    # fig20b LS: 0.13 point below print (-66.47 vs -66.6), investigated, cause unknown: pinned to
-    # 0.01 point so that a change of the model shows here, and reported as unexplained
+    # fig20b LS: 0.13 point below print (-66.47 vs -66.6), pinned to 0.01 point so that a change of
+    # the model shows here; explained by the printed (rounded) springs: tests/test_section10.py
     ls = payload["fig20b.ls_vs_eb_pct"]
     assert ls.computed == pytest.approx(-66.47, abs=0.01)
-    assert ls.status == "unexplained" and "cause not found" in ls.note
+    assert ls.status == "explained" and "which prints -66.6" in ls.note
     assert payload["fig20a.T_vert"].computed == pytest.approx(paper_value("fig20a.T_vert"), abs=5e-5)
     assert payload["fig20a.cycle"].computed == pytest.approx(paper_value("fig20a.cycle"), abs=5e-4)
     assert payload["fig20b.cycle"].computed == pytest.approx(

@@ -64,8 +64,16 @@ CAPTIONS: dict[str, str] = {
     ),
     "fig19": (
         "Fig. 19: TS - EB and LS - EB at resonance (T_n = T_vert), in % of WB, for ICE and tau3,max. "
-        "Here: the same sections; the values quoted at T_vert = 0.4 s are entries fig19.* (not "
-        "reproduced, see the errata, Section 9)."
+        "Here: the same sections; the hollow diamonds are the values Section 9 quotes at T_vert = 0.4 s, "
+        "on the curve each belongs to (entries fig19.*, status investigated: the section 'Fig. 19 at "
+        "the fastest motion' and the errata, Section 9, give where the model meets each)."
+    ),
+    "fig19_readings": (
+        "The readings of Section 9 (rows) on the four values it quotes at T_vert = 0.4 s (panels): "
+        "each dot is the value the model gives under that reading, at T_n = T_vert = 0.4 s; the grey "
+        "band is the printed value within half its last digit; a larger dot meets it. Colours: the "
+        "kind of reading (black this package, green tuning, blue task, purple model, orange index, "
+        "red normalization). No row meets all four: table fig19_readings."
     ),
     "fig20a": (
         "Fig. 20a: tau3 on S with a payload of 1 kg on A2A3 and A4A1 only, springs tuned for T_n = 1 s "
@@ -99,7 +107,7 @@ def caption(name: str) -> str:
     """The caption of figure ``name``; the name itself when none is written."""
     if name in VALIDATION_CAPTIONS:
         return VALIDATION_CAPTIONS[name]
-    return CAPTIONS.get(name.split("_")[0]) or name
+    return CAPTIONS.get(name) or CAPTIONS.get(name.split("_")[0]) or name
 
 
 def is_validation(name: str) -> bool:

@@ -112,29 +112,82 @@ ERRATA: list[Erratum] = [
         test="tests/test_studies.py::test_fig6_payload_range",
     ),
     Erratum(
-        where="Section 9 and Fig. 19, benefits at T_vert = 0.4 s (not reproduced)",
+        where="Section 9 and Fig. 19, benefits at T_vert = 0.4 s (investigated)",
         printed=(
             "ICE: about -51 % (R, no stops, TS and LS) to about -3 % (S, stops); "
             "tau3,max: about -37 % (LS, no stops) to about -0.5 % (R, stops)"
         ),
         corrected=(
             "computed at T_n = T_vert = 0.4 s: ICE R no stops -61.2 % (TS), -60.7 % (LS); S stops "
-            "-5.3 % (TS), -12.9 % (LS); tau3,max LS no stops -60.2 % (S), -61.6 % (R); R stops -0.9 % (TS), -9.1 % (LS)"
+            "-5.3 % (TS), -12.9 % (LS); tau3,max LS no stops -60.2 % (S), -61.6 % (R); R stops -0.9 % (TS), "
+            "-9.1 % (LS). No single reading of the paper gives the four printed values: on the resonance "
+            "diagonal T_n = T_vert they are met at T_vert = 0.467, 0.550, 0.721 and 0.497 s"
         ),
         evidence=(
-            "The small quoted values are matched by TS (-5.3 vs -3, -0.9 vs -0.5); the large ones are not "
-            "(-61 vs -51, -60 vs -37). Checked and ruled out: the time step (1 ms and 0.1 ms give the same "
-            "numbers to 0.1 point), ICE over J3 only (-72 %), ICE without the sign switch sigma (-61 %), the "
-            "grid (the sections are evaluated exactly at T_n = T_vert), the trajectory (S and R agree). The "
-            "dynamics is Pinocchio's and matches the closed form to 1e-12 N m; with EB the crank torque at "
-            "0.4 s is inertial (93 N m peak) and resonance cancels all but 8-15 N m of it, so a -37 % "
-            "reduction (LS peak near 46 N m) would need a residual torque three times larger than the "
-            "coupling of J1, J2 and the nonlinearity of theta3(t) produce. The cause in the paper's Simscape model is "
-            "unknown; every qualitative statement of Section 9 holds (tests/test_sweep.py). Also found: with "
-            "stop phases the minima over T_n move from T_n = T_vert to softer springs (up to +0.65 s), "
-            "because the stops reward a smaller static spring torque."
+            "The study 'Fig. 19 at the fastest motion' of rr4rr reproduce (rr4rr_pin.paper.resonance_study; "
+            "tables fig19_crossings and fig19_readings of results.json) computes where the model meets "
+            "each printed value, one change at a time. On the resonance diagonal: T_vert = 0.467 s (ICE, R, "
+            "no stops, -51 %), 0.550 s (ICE, S, stops, -3 %), 0.721 s (tau3,max, LS, no stops, -37 %), "
+            "0.497 s (tau3,max, R, stops, -0.5 %). At T_vert = 0.4 s the rise h_t would have to be 0.158, "
+            "0.116, 0.056 and 0.217 m (not 0.2 m), or g 13.34, 18.52, 31.84 and 15.17 m/s^2: four settings "
+            "for four values. It evaluates 20 other readings on the four values and on what each moves "
+            "elsewhere (Sections 5.3 and 10, Fig. 20, Section 9's statements on Fig. 18): springs tuned "
+            "without payload or with 1 kg (-11.7 and +2.4 % on S with stops; they break Section 5.3's "
+            "k_ls = 799.7 N/m), the nonlinear period (breaks Section 10's k_ls and Fig. 20), ICE over J3 "
+            "only (-72.3 % on R), sigma = 1 only for P > 0 (-44.2 % on S with stops; breaks Fig. 18's "
+            "statements), no gating, one gating for a shared bus, positive work, percent of EB, T_stop = "
+            "0.2 s (+44.7 %), R out and back within one T_vert (-35.0 and -22.4 %), a square of half side "
+            "0.1 m or centred at x = 0.6 m and a sinusoidal theta3(t) (each moves Fig. 20 out of "
+            "tolerance), the other elbow, Eq. (29) as printed (-58.3 % on R): none meets any of the four. "
+            "Readings that touch only the normalization, and so break no other printed number, meet "
+            "some: the J1/J2 share of ICE weighted by 2.29 (fitted to -51 %) gives -3.6 % on S with stops; "
+            "sqrt(ICE) gives -48.2 and -3.0 %; dividing by WB + EB gives -2.97 and -0.53 % for the two "
+            "with stops but -34.6 and -35.1 % for the two without. An LS that can only pull (at T_n = 0.4 "
+            "s it pushes over part of the stroke) gives -34.1 % for tau3,max, near the printed -37 %, and "
+            "changes nothing else. The dynamics is Pinocchio's and matches the closed form to 1e-12 N m; "
+            "every qualitative statement of Section 9 holds (tests/test_sweep.py). Also found: with stop "
+            "phases the minima over T_n move from T_n = T_vert to softer springs (up to +0.65 s), because "
+            "the stops reward a smaller static spring torque."
         ),
-        test="tests/test_sweep.py::test_quoted_values_at_the_fastest_motion",
+        test="tests/test_resonance_study.py::test_the_account_in_the_errata_is_the_computed_one",
+    ),
+    Erratum(
+        where="Section 10 and Fig. 20b, peak tau3 of LS vs EB",
+        printed="-66.6 % for LS (T_vert by phase)",
+        corrected=(
+            "-66.47 % with the tuned l_und = 0.287954 m; the printed -66.6 % is the model's -66.55 % "
+            "with the printed, rounded l_und = 0.2880 m (and k_ls = 1081.4 N/m)"
+        ),
+        evidence=(
+            "The LS peak is the torque at rest at the end of a move, which the residual static moment of "
+            "the spring sets: rounding l_und up by 0.05 mm lowers it. With the springs at their printed "
+            "digits (k_ts 77.31 N m/rad, theta3n -0.5393 rad, k_ls 1081.4 N/m, l_und 0.2880 m) the "
+            "model gives -66.554 %, which prints -66.6 %; l_und alone gives -66.561 %, k_ls alone -66.466 "
+            "%. The other readings do not: the printed T_n0 = 0.9340 s gives -66.471 %, a 0.1 ms step the "
+            "same -66.473 % (the peak is a sample at a move's end), an LS that can only pull the same (it "
+            "never pushes here); printing -66.6 % from the exact springs would need T_n0 = 0.93368 s, "
+            "0.3 ms shorter than computed and printed. The same printed springs give -62.75 % for Fig. "
+            "20a LS and -52.59 % for Fig. 20b TS, both printing the paper's -62.7 and -52.6 %."
+        ),
+        test="tests/test_section10.py::test_fig20b_ls_is_the_value_of_the_printed_springs",
+    ),
+    Erratum(
+        where="Table 1 and Fig. 20a, last digits of percentages",
+        printed=(
+            "Table 1: +2.16, -2.32, -8.75 % (peaks), 0.03, 0.09, 0.74 % (periods); Fig. 20a: -49.3 % (TS)"
+        ),
+        corrected=(
+            "from the unrounded values: +2.153, -2.312, -8.755, 0.043, 0.085, 0.725 %; Fig. 20a TS "
+            "-49.37 % (within the 0.1-point tolerance, all of them)"
+        ),
+        evidence=(
+            "The printed Table 1 percentages are those of the printed, rounded peaks and periods: "
+            "100 (5.108 / 5 - 1) = 2.160, 100 (1.1565 / 1.1561 - 1) = 0.035, and so on "
+            "(rr4rr_pin.paper.roundings; each entry's note shows it). Fig. 20a's -49.3 % for TS is not "
+            "reached by rounding the springs (-49.38 %) or T_n0; it needs T_vert = 0.96708 s, 0.03 ms "
+            "above what the printed 0.9670 s allows."
+        ),
+        test="tests/test_roundings.py::test_every_percentage_within_tolerance_that_prints_otherwise_has_an_account",
     ),
     Erratum(
         where="Section 6, joint angles of the square centre C",

@@ -6,7 +6,7 @@ import html
 from typing import TYPE_CHECKING
 
 from .errata import ERRATA
-from .results import POINTS_TOLERANCE, RELATIVE_TOLERANCE, Entry, summary
+from .results import POINTS_TOLERANCE, RELATIVE_TOLERANCE, Entry, Table, summary
 
 if TYPE_CHECKING:
     from .report import Report, Section
@@ -17,6 +17,7 @@ table { border-collapse: collapse; font-size: 0.88em; margin: 0.5em 0 1em; }
 td, th { border: 1px solid #ccc; padding: 3px 6px; vertical-align: top; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 tr.ok td.status { background: #dfd; } tr.explained td.status { background: #fec; }
+tr.investigated td.status { background: #fde7c8; }
 tr.unexplained td.status { background: #fdd; font-weight: bold; }
 figure { margin: 1em 0 2em; } figure img { width: 100%; height: auto; border: 1px solid #eee; }
 figcaption { font-size: 0.9em; color: #333; } .summary td { font-size: 1.1em; }
@@ -60,6 +61,33 @@ def _table(entries: list[Entry], compare: bool) -> str:
     return f"<table><tr>{head}</tr>{rows}</table>"
 
 
+def _cell(value: object) -> str:
+    if isinstance(value, bool) or value is None:
+        return f"<td>{html.escape(str(value))}</td>"
+    if isinstance(value, int | float):
+        return f"<td class='num'>{_fmt(float(value)) if value == value else '&ndash;'}</td>"
+    if isinstance(value, list | tuple):
+        return f"<td>{html.escape(', '.join(str(v) for v in value)) or '&ndash;'}</td>"
+    return f"<td>{html.escape(str(value))}</td>"
+
+
+def _unit(unit: str) -> str:
+    return "" if unit == "-" else f" [{html.escape(unit)}]"
+
+
+def _tables(tables: dict[str, Table]) -> str:
+    """Each table of a section: its title, its columns with their units, its note."""
+    out = []
+    for name, t in tables.items():
+        head = "".join(f"<th>{html.escape(h)}{_unit(t.units.get(k, '-'))}</th>" for k, h in t.columns)
+        rows = "".join("<tr>" + "".join(_cell(row.get(k)) for k, _ in t.columns) + "</tr>" for row in t.rows)
+        out.append(
+            f"<h3 id='{html.escape(name)}'>{html.escape(t.title)} (<code>{html.escape(name)}</code>)</h3>"
+            f"<p>{html.escape(t.note)}</p><table><tr>{head}</tr>{rows}</table>"
+        )
+    return "".join(out)
+
+
 def _figures(section: Section) -> str:
     return "".join(
         f"<figure id='{html.escape(name)}'><img src='{html.escape(src)}' alt='{html.escape(name)}'>"
@@ -79,6 +107,7 @@ def _summary(report: Report) -> str:
         ("compared", "printed values compared"),
         ("ok", "within tolerance"),
         ("explained", "outside tolerance, explained (note or errata)"),
+        ("investigated", "outside tolerance, investigated (a computed account, no single cause)"),
         ("unexplained", "outside tolerance, unexplained"),
     ]
     rows = "".join(f"<tr><td>{text}</td><td class='num'>{counts[key]}</td></tr>" for key, text in labels)
@@ -113,7 +142,8 @@ def render(report: Report) -> str:
     for i, s in enumerate(report.all_sections, 1):
         toc.append(f"<li><a href='#s{i}'>{html.escape(s.title)}</a></li>")
         body.append(
-            f"<h2 id='s{i}'>{i}. {html.escape(s.title)}</h2>{_table(s.entries, compare)}{_figures(s)}"
+            f"<h2 id='s{i}'>{i}. {html.escape(s.title)}</h2>{_table(s.entries, compare)}"
+            f"{_tables(s.tables)}{_figures(s)}"
         )
     errata = "".join(
         f"<li><b>{html.escape(x.where)}</b><br>printed: <code>{html.escape(x.printed)}</code><br>"

@@ -507,12 +507,28 @@ def fig18_thresholds(ds: xr.Dataset) -> Figure:
 
 
 @styled
-def fig19_resonance(ds: xr.Dataset) -> Figure:
-    """Fig. 19: (TS - EB) and (LS - EB) at T_n = T_vert [percentage points of WB] versus T_vert."""
+def fig19_resonance(ds: xr.Dataset, printed: Sequence[tuple[str, float, str, str, float]] = ()) -> Figure:
+    """Fig. 19: (TS - EB) and (LS - EB) at T_n = T_vert [percentage points of WB] versus T_vert.
+
+    ``printed``: the values Section 9 quotes, ``(trajectory, stop ratio, spring, index, value)``
+    at the fastest motion, drawn as hollow diamonds on the curve they belong to.
+    """
     fig = new_figure(figsize=(11, 4.6))
     axes = fig.subplots(1, 2)
+    fastest = float(ds["T_vert"].values[0])
     for ax, index in zip(axes, ("ICE", "tau3_max"), strict=True):
         _scenario_curves(ax, ds["resonance"], index, "{spring} - EB, {traj}, stop {stop:g} T_vert")
+        for traj, stop, spring, quoted, value in printed:
+            if quoted == index:
+                ax.plot([fastest], [value], "D", mfc="none", color=COLORS[spring], ms=7, ls="none")
+                ax.annotate(
+                    f"printed {value:g} ({traj}, stop {stop:g})",
+                    (fastest, value),
+                    fontsize=6,
+                    xytext=(6, 0),
+                    textcoords="offset points",
+                    va="center",
+                )
         ax.axhline(0, color="k", lw=0.8)
         ax.set(xlabel=f"T{sub('vert')} [s]", ylabel="difference [% of WB]", title=f"{index} at resonance")
     axes[1].legend(fontsize=6, ncol=2, loc="lower right")

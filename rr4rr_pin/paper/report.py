@@ -27,7 +27,7 @@ import pickle
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import as_completed
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -45,7 +45,7 @@ from ..workers import process_pool, stop_pool, worker_count
 from .captions import caption, is_validation
 from .html import render
 from .plots import close_figure
-from .results import Entry, StudyResult, summary
+from .results import Entry, StudyResult, Table, summary
 from .studies import STUDIES
 
 #: Title of the report of the paper's robot.
@@ -63,6 +63,7 @@ class Section:
     entries: list[Entry]
     figures: list[tuple[str, str, str]]
     seconds: float
+    tables: dict[str, Table] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -93,10 +94,16 @@ class Report:
             "parameters": self.params.to_dict(),
             "summary": summary(self.entries),
             "entries": [e.to_dict() | {"section": s.title} for s in self.all_sections for e in s.entries],
+            "tables": {
+                name: table.to_dict() | {"section": s.title}
+                for s in self.all_sections
+                for name, table in s.tables.items()
+            },
             "units": {
                 "parameters": field_units(),
                 "entries": "each entry's own 'unit' (paper, computed, diff, tolerance); rel_diff: -",
                 "summary": "- (counts of entries)",
+                "tables": "each table's own 'units', by column key",
             },
         }
 
@@ -185,8 +192,8 @@ def build_report(
             for k, v in result.validation.items()
         ]
         entries = result.entries if paper_robot else [e.as_reference() for e in result.entries]
-        if entries or figures:
-            sections.append(Section(title, entries, figures, seconds))
+        if entries or figures or result.tables:
+            sections.append(Section(title, entries, figures, seconds, dict(result.tables)))
         else:
             val_seconds += seconds
     title = PAPER_TITLE if paper_robot else f"rr4rr_pin report: {name or 'a custom RR-4R-R robot'}"
@@ -242,11 +249,12 @@ STUDY_SECONDS = {
     "maps_study": 5.6,
     "drives_study": 4.0,
     "springs_beyond_study": 3.9,
+    "resonance_study": 2.2,
     "tasks_study": 1.9,
     "natural_motion_study": 1.6,
     "kinematics_study": 0.6,
     "validation_study": 0.4,
-    "payload_study": 0.3,
+    "payload_study": 0.4,
 }
 
 

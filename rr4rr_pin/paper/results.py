@@ -7,6 +7,7 @@ report's table and ``results.json`` both read :attr:`Entry.tolerance` and
 
 from __future__ import annotations
 
+import math
 from collections import Counter
 from dataclasses import dataclass, field, replace
 from typing import Any
@@ -22,7 +23,10 @@ RELATIVE_TOLERANCE = 5e-3
 POINTS_TOLERANCE = 0.1
 
 #: The statuses of an entry, in the order of the report's summary.
-STATUSES = ("ok", "explained", "unexplained", "reference")
+STATUSES = ("ok", "explained", "investigated", "unexplained", "reference")
+#: What the note of an entry outside its tolerance gives: an explanation (an erratum, a rounding),
+#: a computed account that finds no single cause (``investigated``), or only what was checked.
+ACCOUNTS = ("explained", "investigated", "unexplained")
 
 
 def tolerance(printed: PaperValue) -> float:
@@ -50,8 +54,10 @@ class Entry:
         note: why the two differ, when they do (an erratum reference), or what was checked.
         tolerance: the largest ``|computed - paper|`` that counts as agreement [unit];
             ``None`` when the printed value is shown for reference only (another robot).
-        explained: whether the note explains a difference beyond the tolerance
-            (``False``: investigated, cause unknown).
+        account: what the note gives for a difference beyond the tolerance (:data:`ACCOUNTS`):
+            ``"explained"`` (its cause), ``"investigated"`` (a computed account: where the model
+            meets the printed value, and which readings were computed, with no single cause),
+            ``"unexplained"`` (what was checked).
     """
 
     id: str
@@ -61,7 +67,11 @@ class Entry:
     paper: float | None = None
     note: str = ""
     tolerance: float | None = None
-    explained: bool = True
+    account: str = "explained"
+
+    def __post_init__(self) -> None:
+        if self.account not in ACCOUNTS:
+            raise ValueError(f"account must be one of {ACCOUNTS}, got {self.account!r}")
 
     @property
     def rel_diff(self) -> float | None:
@@ -84,16 +94,16 @@ class Entry:
 
     @property
     def status(self) -> str:
-        """``ok``, ``explained`` (off, with a note that explains it), ``unexplained`` or ``reference``."""
+        """``ok``; beyond tolerance its :attr:`account` (``unexplained`` without a note); ``reference``."""
         if self.ok is None:
             return "reference"
         if self.ok:
             return "ok"
-        return "explained" if self.note and self.explained else "unexplained"
+        return self.account if self.note else "unexplained"
 
     def as_reference(self) -> Entry:
         """The entry for another robot: the paper's value kept for reference, not compared, no note."""
-        return replace(self, note="", tolerance=None, explained=True)
+        return replace(self, note="", tolerance=None, account="explained")
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON form: the fields, ``rel_diff``, ``diff``, ``ok`` and ``status``."""
@@ -112,25 +122,66 @@ class Entry:
         }
 
 
-def compared(key: str, computed: float, note: str = "", explained: bool = True) -> Entry:
+def compared(key: str, computed: float, note: str = "", account: str = "explained") -> Entry:
     """An :class:`Entry` for a printed quantity: labelled from the paper table, with its :func:`tolerance`."""
     printed = PAPER[key]
     tol = tolerance(printed)
-    return Entry(key, printed.quantity, printed.unit, float(computed), printed.value, note, tol, explained)
+    return Entry(key, printed.quantity, printed.unit, float(computed), printed.value, note, tol, account)
 
 
 def summary(entries: list[Entry]) -> dict[str, int]:
     """Counts of the entries by status, and ``compared``: those with a tolerance."""
     counts = Counter(e.status for e in entries)
-    out = {"compared": sum(counts[s] for s in ("ok", "explained", "unexplained"))}
+    out = {"compared": sum(counts[s] for s in ("ok", *ACCOUNTS))}
     return out | {s: counts[s] for s in STATUSES}
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table of a study beyond its entries (e.g. readings x values), for the report and ``results.json``.
+
+    Attributes:
+        title: what it shows.
+        columns: ``(key, heading)`` of each column; every row has a value for each key.
+        rows: the rows: numbers, text, or lists of them.
+        units: the unit of each column key (``-`` for text).
+        note: how to read it.
+    """
+
+    title: str
+    columns: tuple[tuple[str, str], ...]
+    rows: tuple[dict[str, Any], ...]
+    units: dict[str, str]
+    note: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON form: title, note, column keys and headings, rows (NaN as ``null``), units."""
+        return {
+            "title": self.title,
+            "note": self.note,
+            "columns": [{"key": k, "heading": h} for k, h in self.columns],
+            "rows": [_json_safe(row) for row in self.rows],
+            "units": dict(self.units),
+        }
+
+
+def _json_safe(value: Any) -> Any:
+    """``value`` with every non-finite float as ``None`` (``results.json`` is strict JSON)."""
+    if isinstance(value, dict):
+        return {k: _json_safe(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_json_safe(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
 
 
 @dataclass
 class StudyResult:
-    """What one study produces: entries, figure data and validation numbers."""
+    """What one study produces: entries, figure data, validation numbers, data sets and tables."""
 
     entries: list[Entry] = field(default_factory=list)
     figures: dict[str, Any] = field(default_factory=dict)
     validation: dict[str, float] = field(default_factory=dict)
     data: dict[str, Any] = field(default_factory=dict)
+    tables: dict[str, Table] = field(default_factory=dict)

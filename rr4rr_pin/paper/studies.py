@@ -36,7 +36,12 @@ from ..tasks.trajectories import Trajectory, radial_task, sample, square_task
 from . import plots
 from .drives_study import drives_study
 from .plots import COLORS
+from .readings import QUOTES
+from .resonance_study import resonance_study
 from .results import Entry, StudyResult, compared
+from .roundings import decimals, derived_note, prints_as
+from .section10 import SEC10_PAYLOAD, SEC10_SCHEDULE, SEC10_TN, fig20_account
+from .values import PAPER
 
 #: Number of random states of the closed-form vs Pinocchio validation.
 VALIDATION_SAMPLES = 5000
@@ -131,13 +136,15 @@ def natural_motion_study(robot: Robot) -> StudyResult:
             peak, pct = math.degrees(r.peak), 100 * (r.peak / theta0 - 1)
             period_pct = 100 * (r.period / tn - 1)
             note = "see docs/errata.md, Table 1" if angle == 1.0 else ""
+            peak_id, period_id = f"table1.{key}.peak_deg.{a}", f"table1.{key}.period_s.{a}"
             out.entries += [
-                compared(f"table1.{key}.peak_deg.{a}", peak, note if key == "ls" else ""),
-                compared(f"table1.{key}.peak_pct.{a}", pct, note),
-                compared(f"table1.{key}.period_s.{a}", r.period, "see docs/errata.md, natural period"),
+                compared(peak_id, peak, note if key == "ls" else ""),
+                derived_note(compared(f"table1.{key}.peak_pct.{a}", pct, note), peak_id, angle, "peak"),
+                compared(period_id, r.period, "see docs/errata.md, natural period"),
             ]
             if angle != 1.0:
-                out.entries.append(compared(f"table1.{key}.period_pct.{a}", period_pct))
+                period_entry = compared(f"table1.{key}.period_pct.{a}", period_pct)
+                out.entries.append(derived_note(period_entry, period_id, "sec5.T_n", "periods"))
     long_run = free_vibration(robot, ls, math.radians(20.0), periods=10)
     drifts.append(long_run.energy_drift or 0.0)
     out.figures["validation_energy_drift"] = plots.validation_energy(
@@ -283,10 +290,6 @@ def _springs(params: RobotParams, tn: float) -> dict[str, Balancing]:
     return {label: make_device(label, params, tn) for label in SPRINGS}
 
 
-#: Section 10: tuning payload [kg] and natural period [s]; the payload per phase of S [kg].
-SEC10_PAYLOAD, SEC10_TN, SEC10_SCHEDULE = 1.0, 1.0, (0.0, 1.0, 0.0, 1.0)
-
-
 def payload_study(robot: Robot) -> StudyResult:
     """Section 10 and Fig. 20: springs tuned with a 1 kg payload, S with a variable payload."""
     loaded = robot.params.with_payload(SEC10_PAYLOAD)
@@ -310,8 +313,8 @@ def payload_study(robot: Robot) -> StudyResult:
         res = {d.label: simulate(robot, tr, d) for d in (ExactBalancing(), ts, ls)}
         eb = res["EB"].tau3_max
         out.entries += [
-            compared(f"{name}.ts_vs_eb_pct", change_pct(res["TS"].tau3_max, eb)),
-            _ls_vs_eb(f"{name}.ls_vs_eb_pct", tr, res["LS"], eb),
+            _fig20_entry(f"{name}.ts_vs_eb_pct", change_pct(res["TS"].tau3_max, eb)),
+            _fig20_entry(f"{name}.ls_vs_eb_pct", change_pct(res["LS"].tau3_max, eb)),
         ]
         if name == "fig20a":
             out.entries += [compared("fig20a.T_vert", t_mean), compared("fig20a.cycle", tr.duration)]
@@ -325,20 +328,37 @@ def payload_study(robot: Robot) -> StudyResult:
     return out
 
 
-def _ls_vs_eb(key: str, tr: Trajectory, ls: TaskResult, eb: float) -> Entry:
-    """Fig. 20: the LS peak vs EB, with what was checked when it differs from print."""
-    entry = compared(key, change_pct(ls.tau3_max, eb))
-    if entry.ok:
+def _fig20_entry(key: str, computed: float) -> Entry:
+    """A Fig. 20 percentage, with the computed account of its last digit when it prints otherwise.
+
+    :func:`~rr4rr_pin.paper.section10.fig20_account` computes what the paper's value takes: the
+    printed (rounded) springs, the printed T_n0, a finer step, an LS that can only pull, and the
+    period that would print it.
+    """
+    entry = compared(key, computed)
+    if entry.ok and prints_as(entry.computed, entry.paper or 0.0):
         return entry
-    i = int(np.argmax(np.abs(ls.tau[:, 2])))
-    note = (
-        f"investigated, cause not found: the LS peak ({ls.tau3_max:.4f} N m, EB {eb:.4f} N m) is the torque "
-        f"at the end of move {int(tr.phase[i]) + 1} (t = {tr.t[i]:.4f} s, at rest before the payload is "
-        "grasped), a flat maximum that a finer time step does not move (1 ms and 0.1 ms agree); rounding "
-        "T_n0 to its printed digits moves the percentage by less than 0.01 point; TS agrees within "
-        "tolerance. The gap would need T_n0 about 0.5 ms shorter than printed."
-    )
-    return replace(entry, note=note, explained=False)
+    readings = {a.key: a for a in fig20_account(key)}
+    digits = decimals(entry.paper or 0.0)
+    springs = readings["printed_springs"]
+    period = next(a for a in readings.values() if a.key.endswith("_rounded"))
+    parts = [
+        f"with the springs at their printed digits (k_ts {PAPER['sec10.k_ts'].value:g}, theta3n "
+        f"{PAPER['sec10.theta3n'].value:g}, k_ls {PAPER['sec10.k_ls'].value:g}, l_und "
+        f"{PAPER['sec10.l_und'].value:g}) the model gives {springs.value:.{digits + 2}f}"
+        + (f", which prints {entry.paper:g}" if prints_as(springs.value, entry.paper or 0.0) else ""),
+        f"the printed T_n0 gives {readings['printed_T_n0'].value:.{digits + 2}f}",
+        f"a 0.1 ms step {readings['step_0.1ms'].value:.{digits + 2}f}",
+        f"an LS that can only pull {readings['pull_only'].value:.{digits + 2}f}",
+        f"{period.label.removeprefix('the ')} is {period.setting:.5f} s",
+    ]
+    explained = prints_as(springs.value, entry.paper or 0.0)
+    if entry.ok:
+        lead = f"prints {entry.computed:.{digits}f}, not {entry.paper:g}: "
+    else:
+        lead = "explained by rounding: " if explained else "investigated: "
+    note = lead + "; ".join(parts) + " (docs/errata.md, Section 10)"
+    return replace(entry, note=note, account="explained" if explained else "investigated")
 
 
 def maps_study(robot: Robot, executor: Executor | str = "process") -> StudyResult:
@@ -351,30 +371,9 @@ def maps_study(robot: Robot, executor: Executor | str = "process") -> StudyResul
     ):
         out.figures[f"fig{fig}_map_{traj}_stop_{stop:g}"] = plots.design_map(ds, traj, stop)
     out.figures["fig18_thresholds"] = plots.fig18_thresholds(ds)
-    out.figures["fig19_resonance"] = plots.fig19_resonance(ds)
+    printed = [(q.trajectory, q.stop_ratio, q.spring, q.index, PAPER[q.key].value) for q in QUOTES]
+    out.figures["fig19_resonance"] = plots.fig19_resonance(ds, printed)
 
-    def at(traj: str, stop: float, spring: str, index: str) -> float:
-        return float(
-            ds["resonance"].sel(trajectory=traj, stop_ratio=stop, spring=spring, index=index, T_vert=0.4)
-        )
-
-    note = "not reproduced, cause unknown; what was checked: docs/errata.md, Section 9"
-    for key, traj, stop, index in (
-        ("fig19.ice.R.nostop.0.4", "R", 0.0, "ICE"),
-        ("fig19.ice.S.stop.0.4", "S", 0.2, "ICE"),
-        ("fig19.tau3_max.R.stop.0.4", "R", 0.2, "tau3_max"),
-    ):
-        ts, ls = at(traj, stop, "TS", index), at(traj, stop, "LS", index)
-        out.entries.append(compared(key, ts, f"TS; LS gives {ls:.2f}. {note}", explained=False))
-    ls_s, ls_r = at("S", 0.0, "LS", "tau3_max"), at("R", 0.0, "LS", "tau3_max")
-    out.entries.append(
-        compared(
-            "fig19.tau3_max.ls.nostop.0.4",
-            ls_s,
-            f"trajectory S; R gives {ls_r:.2f}. {note}",
-            explained=False,
-        )
-    )
     resonance = ds["resonance"].sel(index="tau3_max")
     out.entries += [
         Entry(
@@ -426,6 +425,7 @@ STUDIES: list[tuple[str, Callable[[Robot], StudyResult]]] = [
     ("Natural motion (Section 5)", natural_motion_study),
     ("Pick-and-place torques (Sections 6-8)", tasks_study),
     ("Design maps (Section 9)", maps_study),
+    ("Fig. 19 at the fastest motion: readings of Section 9", resonance_study),
     ("Variable payload (Section 10)", payload_study),
     ("Drives, joules and the SCARA (beyond the paper)", drives_study),
     ("Beyond the paper: task-optimal springs", springs_beyond_study),

@@ -52,7 +52,8 @@ def run(args: argparse.Namespace) -> int:
     def announce(report: Path, counts: dict[str, int]) -> None:
         print_now(
             f"wrote {report}: {counts['compared']} printed values compared, {counts['ok']} within "
-            f"tolerance, {counts['explained']} explained, {counts['unexplained']} unexplained"
+            f"tolerance, {counts['explained']} explained, {counts['investigated']} investigated, "
+            f"{counts['unexplained']} unexplained"
             + (f"; {counts['reference']} for reference only" if counts["reference"] else "")
         )
 
