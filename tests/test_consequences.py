@@ -5,6 +5,7 @@ import pytest
 
 from rr4rr_pin import Robot
 from rr4rr_pin.maps.cell import base_dynamics, thresholds
+from rr4rr_pin.paper.alternatives import of_eb
 from rr4rr_pin.paper.consequences import (
     FIG18_T_VERT,
     fig18,
@@ -12,7 +13,7 @@ from rr4rr_pin.paper.consequences import (
     tunings,
     what_consequences_read,
 )
-from rr4rr_pin.paper.readings import Setting, of_eb
+from rr4rr_pin.paper.readings import Setting
 from rr4rr_pin.paper.values import PAPER
 
 

@@ -10,22 +10,17 @@ from test_closed_form import printed_tau1, random_states
 from rr4rr_pin.balancing import LinearSpring
 from rr4rr_pin.balancing.natural_motion import free_vibration
 from rr4rr_pin.maps.sweep import sweep
+from rr4rr_pin.paper.alternatives import bus_gated, eq48, positive_work, strict_power, ungated, weighted_eq48
 from rr4rr_pin.paper.readings import (
     QUOTED_T_VERT,
     QUOTES,
     READINGS,
     Setting,
-    bus_gated,
     crank_moment,
     eq29_as_printed_offset,
-    eq48,
-    positive_work,
     quote_value,
     scenario,
-    strict_power,
     tuned_spring,
-    ungated,
-    weighted_eq48,
 )
 from rr4rr_pin.paper.values import PAPER
 from rr4rr_pin.robot.closed_form import torques

@@ -8,7 +8,7 @@ import pytest
 from rr4rr_pin import Robot, RobotParams
 from rr4rr_pin.paper.captions import CAPTIONS
 from rr4rr_pin.paper.report import PAPER_TITLE, VALIDATION_TITLE, build_report, reproduce
-from rr4rr_pin.paper.results import Entry, StudyResult, compared
+from rr4rr_pin.paper.results import Entry, StudyResult, Table, compared
 from rr4rr_pin.paper.values import PAPER
 
 
@@ -27,7 +27,18 @@ def _study(robot):
         compared("sec5.T_n", 2 * PAPER["sec5.T_n"].value, "written for the paper's robot"),
         compared("fig20b.ls_vs_eb_pct", PAPER["fig20b.ls_vs_eb_pct"].value + 1.0),
         Entry("extra.mass", "a mass", "kg", robot.params.m1),
+        compared("fig19.ice.S.stop.0.4", 5.0, "met at T_vert = 0.55 s", account="investigated"),
     ]
+    out.tables["crossings"] = Table(
+        "Where it is met",
+        (("value", "value"), ("T_vert", "T_vert"), ("found", "found")),
+        (
+            {"value": "fig19.x", "T_vert": 0.55, "found": ["a", "b"]},
+            {"value": "fig19.y", "T_vert": float("nan")},
+        ),
+        {"value": "-", "T_vert": "s", "found": "-"},
+        "one change at a time",
+    )
     out.figures["fig05_free_vibration"] = _figure()
     out.figures["validation_energy_drift"] = _figure()
     out.validation["energy_drift_max"] = 1e-9
@@ -56,13 +67,18 @@ def test_results_json_has_version_date_parameters_and_a_summary(paper_run):
     assert data["package"] == "rr4rr_pin" and data["version"] and data["date"].endswith("+00:00")
     assert data["robot"] == "paper" and data["parameters"] == RobotParams().to_dict()
     assert data["summary"] == {
-        "compared": 3,
+        "compared": 4,
         "ok": 1,
         "explained": 1,
-        "investigated": 0,
+        "investigated": 1,
         "unexplained": 1,
         "reference": 3,
     }
+    table = data["tables"]["crossings"]
+    assert table["section"] == "Natural motion (Section 5)" and table["units"]["T_vert"] == "s"
+    assert table["rows"][1]["T_vert"] is None  # NaN: not found, strict JSON
+    assert [c["key"] for c in table["columns"]] == ["value", "T_vert", "found"]
+    assert "tables" in data["units"]
     by_id = {e["id"]: e for e in data["entries"]}
     assert by_id["sec5.k_ls"]["ok"] is True and by_id["sec5.k_ls"]["tolerance"] > 0
     assert by_id["fig20b.ls_vs_eb_pct"]["status"] == "unexplained"
@@ -74,7 +90,8 @@ def test_report_has_summary_sections_and_captioned_full_width_figures(paper_run)
     out, page, _ = paper_run
     assert PAPER_TITLE in page
     summary = page[page.index("<h2>Summary</h2>") : page.index("<h2 id='s1'>")]
-    assert "printed values compared</td><td class='num'>3<" in summary
+    assert "printed values compared</td><td class='num'>4<" in summary
+    assert "investigated (a computed account, no single cause)</td><td class='num'>1<" in summary
     assert "unexplained</td><td class='num'>1<" in summary
     assert (
         "<code>fig20b.ls_vs_eb_pct</code>: paper -66.6" in summary
@@ -88,6 +105,9 @@ def test_report_has_summary_sections_and_captioned_full_width_figures(paper_run)
     assert "validation_closed_form.png" in validation and "validation_energy_drift.png" in validation
     assert "figure img { width: 100%" in page
     assert "<tr class='unexplained'>" in page and "<tr class='explained'>" in page
+    assert "<tr class='investigated'>" in page
+    assert "Where it is met (<code>crossings</code>)" in page and "<th>T_vert [s]</th>" in page
+    assert "<td>a, b</td>" in page and "one change at a time" in page
     assert "id='params'" in page and "<code>m1</code>" in page
     for png in ("fig05_free_vibration", "validation_closed_form", "validation_energy_drift"):
         assert (out / f"{png}.png").read_bytes()[:4] == b"\x89PNG"

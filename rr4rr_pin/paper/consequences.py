@@ -18,7 +18,8 @@ import numpy as np
 
 from ..balancing.linear import LinearSpring
 from ..balancing.torsional import TorsionalSpring
-from .readings import Setting, eq48, of_wb, period_of, scenario, tuning_params
+from .alternatives import eq48, of_wb
+from .readings import Setting, period_of, scenario, tuning_params
 from .roots import first_root
 from .section10 import fig20, section10_springs
 
