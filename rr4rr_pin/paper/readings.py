@@ -193,7 +193,7 @@ def period_of(setting: Setting, label: str, T_lin: float, amplitude: float) -> f
 
     spring = linear_spring_period(setting, label, T_lin)
     response = free_vibration(
-        tuning_params(setting), spring, amplitude, periods=1.3, model="nonlinear", samples=2
+        tuning_params(setting), spring, amplitude, periods=1.3, model="nonlinear", rtol=1e-9, samples=2
     )
     return response.period
 
@@ -211,7 +211,7 @@ def linear_period(setting: Setting, label: str, T_n: float, amplitude: float) ->
     lo, hi = 0.98 * T_n, 1.02 * T_n  # the nonlinear period is within 1.3 % of the linear up to 20 deg
     if gap(lo) * gap(hi) > 0:
         lo, hi = 0.5 * T_n, 1.5 * T_n
-    return float(brentq(gap, lo, hi, xtol=1e-9))
+    return float(brentq(gap, lo, hi, xtol=1e-8))
 
 
 def tuned_spring(setting: Setting, label: str, T_n: float, amplitude: float) -> Balancing:
