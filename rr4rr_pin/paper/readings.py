@@ -384,62 +384,73 @@ def _fitted_j12_weight(params: RobotParams) -> tuple[Setting, str]:
     return Setting(params=params, ice=weighted_eq48(weight)), f"fitted weight {weight:.3f}"
 
 
-#: The readings of the hypothesis table, this package's first.
-READINGS: tuple[Reading, ...] = (
-    Reading("package", "this package: Eq. (48), % of WB, T_n = T_vert by Eq. (41)", "package", _plain()),
-    Reading(
+#: The plain readings: ``(key, label, kind, changes of Setting, partial)``, this package's first.
+_PLAIN: tuple[tuple[str, str, str, dict[str, object], bool], ...] = (
+    ("package", "this package: Eq. (48), % of WB, T_n = T_vert by Eq. (41)", "package", {}, False),
+    (
         "tuned_empty",
         "springs tuned without payload (m_p = 0 kg), task with 0.5 kg",
         "tuning",
-        _plain(tuning_payload=0.0),
+        {"tuning_payload": 0.0},
+        False,
     ),
-    Reading(
-        "tuned_1kg", "springs tuned with m_p = 1 kg, task with 0.5 kg", "tuning", _plain(tuning_payload=1.0)
+    (
+        "tuned_1kg",
+        "springs tuned with m_p = 1 kg, task with 0.5 kg",
+        "tuning",
+        {"tuning_payload": 1.0},
+        False,
     ),
-    Reading(
+    (
         "nonlinear_period",
         "T_n the nonlinear period from the task's largest |theta3|",
         "tuning",
-        _plain(nonlinear_period=True),
+        {"nonlinear_period": True},
+        False,
     ),
-    Reading("ice_j3", "ICE over J3 only", "index", _plain(ice=j3_only)),
-    Reading(
+    ("ice_j3", "ICE over J3 only", "index", {"ice": j3_only}, False),
+    (
         "sigma_strict",
         "sigma = 1 only where P > 0 (holding at rest is free)",
         "index",
-        _plain(ice=strict_power),
+        {"ice": strict_power},
+        False,
     ),
-    Reading("ungated", "no gating: sigma = 1 (braking costs)", "index", _plain(ice=ungated)),
-    Reading(
-        "bus_gated", "one sigma from the sum of the powers (a shared DC bus)", "index", _plain(ice=bus_gated)
+    ("ungated", "no gating: sigma = 1 (braking costs)", "index", {"ice": ungated}, False),
+    (
+        "bus_gated",
+        "one sigma from the sum of the powers (a shared DC bus)",
+        "index",
+        {"ice": bus_gated},
+        False,
     ),
-    Reading("positive_work", "positive mechanical work instead of ICE", "index", _plain(ice=positive_work)),
-    Reading("of_eb", "percentage of EB instead of WB", "normalization", _plain(normalization=of_eb)),
-    Reading("stop_0.2s", "T_stop = 0.2 s instead of 0.2 T_vert", "task", _plain(stop=0.2)),
-    Reading(
-        "radial_one_period", "R: each C B_i C within one T_vert", "task", _plain(radial_in_one_period=True)
+    ("positive_work", "positive mechanical work instead of ICE", "index", {"ice": positive_work}, False),
+    ("of_eb", "percentage of EB instead of WB", "normalization", {"normalization": of_eb}, False),
+    ("stop_0.2s", "T_stop = 0.2 s instead of 0.2 T_vert", "task", {"stop": 0.2}, False),
+    ("radial_one_period", "R: each C B_i C within one T_vert", "task", {"radial_in_one_period": True}, False),
+    ("size_0.1", "square and star of half side / radius 0.1 m", "task", {"size": 0.1}, False),
+    ("centre_0.6", "centre C at x = 0.6 m", "task", {"centre": (0.6, 0.0, 0.3)}, False),
+    ("sine_theta3", "a sinusoidal theta3(t) law", "task", {"sine_theta3": True}, False),
+    ("other_elbow", "the other elbow (Eq. 2, theta2 < 0)", "task", {"elbow": -1}, False),
+    ("printed_eq29", "tau1 by Eq. (29) as printed", "model", {"printed_eq29": True}, False),
+    ("sqrt_ice", "sqrt(ICE) instead of ICE", "index", {"ice": root_of_eq48}, True),
+    (
+        "of_wb_plus_eb",
+        "divided by WB + EB instead of WB",
+        "normalization",
+        {"normalization": of_wb_plus_eb},
+        True,
     ),
-    Reading("size_0.1", "square and star of half side / radius 0.1 m", "task", _plain(size=0.1)),
-    Reading("centre_0.6", "centre C at x = 0.6 m", "task", _plain(centre=(0.6, 0.0, 0.3))),
-    Reading("sine_theta3", "a sinusoidal theta3(t) law", "task", _plain(sine_theta3=True)),
-    Reading("other_elbow", "the other elbow (Eq. 2, theta2 < 0)", "task", _plain(elbow=-1)),
-    Reading("printed_eq29", "tau1 by Eq. (29) as printed", "model", _plain(printed_eq29=True)),
+    ("pull_only", "an LS that can only pull (slack instead of pushing)", "model", {"pull_only": True}, False),
+)
+#: The readings of the hypothesis table, this package's first, the fitted one last.
+READINGS: tuple[Reading, ...] = (
+    *(Reading(k, label, kind, _plain(**changes), partial) for k, label, kind, changes, partial in _PLAIN),
     Reading(
         "j12_weight",
         "the J1/J2 share of ICE weighted (fitted to the R value)",
         "index",
         _fitted_j12_weight,
-        partial=True,
-    ),
-    Reading("sqrt_ice", "sqrt(ICE) instead of ICE", "index", _plain(ice=root_of_eq48), partial=True),
-    Reading(
-        "of_wb_plus_eb",
-        "divided by WB + EB instead of WB",
-        "normalization",
-        _plain(normalization=of_wb_plus_eb),
-        partial=True,
-    ),
-    Reading(
-        "pull_only", "an LS that can only pull (slack instead of pushing)", "model", _plain(pull_only=True)
+        True,
     ),
 )
