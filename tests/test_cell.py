@@ -44,3 +44,25 @@ def test_thresholds_are_roots(base):
             at = base.indexes(spring, [root - 1e-6, root, root + 1e-6])[index] - eb
             assert abs(at[1]) < 1e-6 * eb  # both sides equal at the root (Brent's xtol is 1e-10 s)
             assert at[0] * at[2] < 0  # and the difference changes sign within 1e-6 s
+
+
+def test_one_period_of_the_grid_is_the_grids_tuning_and_others_are_not_memoized(robot):
+    """A root search's single periods: the grid's own device and coefficients on the grid, a fresh tuning
+    off it, and neither kept in the process memo (the same values as before, with no objects held)."""
+    from rr4rr_pin.tasks.dynamics import _tune_grid, _tuned_grid
+
+    fresh = base_dynamics(robot, "S", 0.2, 0.9)
+    grid = [0.8, 0.9, 20.0, 1.4]
+    devices, reasons, coefficients = fresh._tunings("LS", grid)
+    held = _tuned_grid.cache_info().currsize
+    for j, tn in enumerate([*grid, 1.234567]):
+        one = fresh._tunings("LS", [tn])
+        alone = _tune_grid("LS", fresh.params, (tn,), {})
+        assert one[1] == alone[1]
+        if alone[2] is None:
+            assert one[0] == (None,) and one[2] is None
+        else:
+            assert one[0] == alone[0] and np.array_equal(one[2], alone[2])
+            if j < len(grid):
+                assert one[0][0] is devices[j] and np.array_equal(one[2][:, 0], coefficients[:, j])
+    assert _tuned_grid.cache_info().currsize == held

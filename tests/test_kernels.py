@@ -199,3 +199,28 @@ def test_the_shared_pass_is_keyed_by_values_and_hands_out_copies(robot):
         peak.evaluate_moments(crank, basis, coefficients), fresh(base.t, base.tau, base.theta_d, basis)[1]
     )
     assert np.array_equal(ice.evaluate_moments(state, basis, coefficients), first)
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 31, 300, 301])
+def test_the_pair_kernel_gives_the_bits_of_one_candidate_at_a_time(n):
+    """Two samples a pass (any count, odd or even), NaN and infinite torques, zero and signed-zero speeds:
+    the ICE and the peak of each candidate are those of the per-candidate loops, bit for bit."""
+    from rr4rr_pin.tasks import _compiled
+
+    t, tau3_wb, theta_d3, basis, coefficients, _ = synthetic(n=max(n, 20), k=2 * _compiled.VECTOR_MIN + 3)
+    t, tau3_wb, theta_d3 = t[:n], tau3_wb[:n].copy(), theta_d3[:n].copy()
+    basis = np.ascontiguousarray(basis[:n, :2])
+    coefficients = np.ascontiguousarray(coefficients[:2])
+    theta_d3[::7] = -0.0
+    coefficients[0, 1] = np.nan  # a NaN torque at every sample
+    coefficients[1, 2] = np.inf  # an infinite one
+    tau3_wb[n // 2] = np.nan  # one sample NaN for every candidate
+    for wb in (tau3_wb, np.nan_to_num(tau3_wb)):
+        ice, peak = _compiled.crank(t, wb, theta_d3, basis, coefficients)
+        for got, ref in (
+            (ice, _compiled._ice_by_candidate(t, wb, theta_d3, basis, coefficients)),
+            (peak, _compiled._peak_by_candidate(wb, basis, coefficients)),
+        ):
+            number = ~np.isnan(ref)  # a NaN's sign and payload are the compiler's
+            assert np.array_equal(np.isnan(got), ~number)
+            assert np.array_equal(got[number].view(np.int64), ref[number].view(np.int64))  # -0.0 too

@@ -92,8 +92,8 @@ def thresholds(
     """
     eb = float(base.indexes("EB", [1.0], [index])[index][0])
 
-    def gap(tn: float) -> float:
-        return float(base.indexes(spring, [tn], [index])[index][0]) - eb
+    def gap(tn: float, task: BaseDynamics) -> float:
+        return float(task.indexes(spring, [tn], [index])[index][0]) - eb
 
     values = (base.indexes(spring, T_n, [index])[index] if grid_values is None else grid_values) - eb
     roots = []
@@ -105,5 +105,7 @@ def thresholds(
         elif values[i + 1] != 0.0:
             from scipy.optimize import brentq  # on first use: ~0.6 s to import
 
-            roots.append(float(brentq(gap, T_n[i], T_n[i + 1], xtol=THRESHOLD_XTOL)))
+            # the task as an argument, not in gap's closure: scipy wraps gap in a reference cycle, which
+            # would keep every cell's dynamics alive until the next garbage collection
+            roots.append(float(brentq(gap, T_n[i], T_n[i + 1], args=(base,), xtol=THRESHOLD_XTOL)))
     return sorted(set(roots))

@@ -147,14 +147,22 @@ def _crank_pair(
     """:func:`crank` for a basis of two columns (every device of the paper): no buffers in the vector loop.
 
     The moment is ``(0 + b0 c0) + b1 c1`` as in :func:`_torque`, written ``b0 c0 + b1 c1`` (adding
-    zero first changes no bit); the previous sample's torque is recomputed, with the same operations,
-    only where a power sign changed.
+    zero first changes no bit). The per-candidate state is all float, so that the vector loop over
+    the candidates compiles to plain vector loads and stores (no packing of booleans):
+
+    - ``best``, the peak so far: ``max`` (a NaN never replaces it) plus ``0.0``, which changes no
+      bit (the peak is >= +0) and keeps the compiler from a masked store (slow on some processors);
+    - ``magnitude``, a sum of ``|tau|``: NaN exactly where a torque is (its terms are >= 0, so no
+      ``inf - inf``), for the NaN peak ``np.max`` gives;
+    - ``power``, the last sample's power, whose sign (``>= 0``) is the last ``sigma``.
+
+    The rare samples where a power sign changed (counted in the vector loop) recompute the previous
+    torque, with the same operations, only where it did.
     """
     n, k = len(t), coefficients.shape[1]
     c0, c1 = coefficients[0], coefficients[1]
     total, correction, best = np.zeros(k), np.zeros(k), np.zeros(k)
-    nan = np.zeros(k, dtype=np.bool_)
-    sigma = np.zeros(k, dtype=np.bool_)  # the power sign of the last sample, >= 0
+    magnitude, power = np.zeros(k), np.zeros(k)
     for i in range(n):
         weight = 0.0  # the trapezoid weights: half of each neighbouring step
         if i > 0:
@@ -162,30 +170,31 @@ def _crank_pair(
         if i < n - 1:
             weight += 0.5 * (t[i + 1] - t[i])
         wb, speed, b0, b1 = tau3_wb[i], theta_d3[i], basis[i, 0], basis[i, 1]
-        changed = False
+        changes = 0
         for c in range(k):
             x = wb + (b0 * c0[c] + b1 * c1[c])
             a = abs(x)
-            best[c] = a if a > best[c] else best[c]
-            nan[c] |= a != a
-            s = x * speed >= 0.0
+            best[c] = max(best[c], a) + 0.0
+            magnitude[c] += a
+            p = x * speed
+            s = p >= 0.0
             total[c] += weight * (x * x if s else 0.0)
-            changed |= s != sigma[c]
-            sigma[c] = s
-        if i > 0 and changed:
+            changes += s != (power[c] >= 0.0)
+            power[c] = p
+        if i > 0 and changes:
             h, speed0 = t[i] - t[i - 1], theta_d3[i - 1]
             wb0, a0, a1 = tau3_wb[i - 1], basis[i - 1, 0], basis[i - 1, 1]
             for c in range(k):
                 x0 = wb0 + (a0 * c0[c] + a1 * c1[c])
                 p0 = x0 * speed0
                 s0 = p0 >= 0.0
-                if s0 != sigma[c]:
+                if s0 != (power[c] >= 0.0):
                     x = wb + (b0 * c0[c] + b1 * c1[c])
                     correction[c] += _crossing(h, x0, x, p0, x * speed, s0)
     ice = np.empty(k)
     for c in range(k):
         ice[c] = total[c] + correction[c]
-        if nan[c]:
+        if magnitude[c] != magnitude[c]:
             best[c] = np.nan
     return ice, best
 

@@ -37,6 +37,10 @@ from ..robot.params import RobotParams
 from .metrics import metric
 from .spec import TaskSpec
 
+#: Devices (``None`` where infeasible), reasons ('' where feasible) and coefficients (m, K) of a grid
+#: (``None`` where no tuning exists).
+Tunings = tuple[tuple[Balancing | None, ...], tuple[str, ...], np.ndarray | None]
+
 
 @dataclass(frozen=True)
 class DeviceColumns:
@@ -76,6 +80,9 @@ class BaseDynamics:
     options: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
     _bases: dict[str, np.ndarray] = field(default_factory=dict, init=False, repr=False, compare=False)
     _prepared: dict[str, Any] = field(default_factory=dict, init=False, repr=False, compare=False)
+    _grids: dict[str, tuple[dict[float | None, int], Tunings]] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
 
     def devices(
         self, label: str, T_n: Sequence[float] | np.ndarray
@@ -84,19 +91,36 @@ class BaseDynamics:
         devices, reasons, _ = self._tunings(label, T_n)
         return list(devices), list(reasons)
 
-    def _tunings(
-        self, label: str, T_n: Sequence[float] | np.ndarray
-    ) -> tuple[tuple[Balancing | None, ...], tuple[str, ...], np.ndarray | None]:
-        """Devices, reasons and coefficients (m, K) of ``label`` on a grid, memoized per process."""
+    def _tunings(self, label: str, T_n: Sequence[float] | np.ndarray) -> Tunings:
+        """Devices, reasons and coefficients (m, K) of ``label`` on a grid, memoized per process.
+
+        A single period (a root search's) is not memoized: one on the last grid of ``label`` asked of
+        this task is that grid's tuning (the same device and coefficients: each period is tuned
+        alone), another one is tuned afresh. The memo then holds the grids of a map, not the one-off
+        periods of its root searches (thousands of objects: a full garbage collection of the process).
+        """
         e = entry(label)
         options = dict(self.options.get(label, {}))
         grid = tuple(float(x) for x in np.atleast_1d(np.asarray(T_n, dtype=float))) if e.tuned else (None,)
+        if e.tuned and len(grid) == 1:
+            known = self._grids.get(label)
+            j = None if known is None else known[0].get(grid[0])
+            if known is None or j is None:
+                return _tune_grid(label, self.params, grid, options)
+            devices, reasons, coefficients = known[1]
+            if devices[j] is None or coefficients is None:  # as _tune_grid: no coefficients without a device
+                return (None,), (reasons[j],), None
+            return (devices[j],), (reasons[j],), coefficients[:, j : j + 1]
         key = (label, self.params, tuple(sorted(options.items())))
         try:
             hash(key)
         except TypeError:  # options that cannot be hashed: tune afresh
-            return _tune_grid(label, self.params, grid, options)
-        return _tuned_grid(key, grid)
+            found = _tune_grid(label, self.params, grid, options)
+        else:
+            found = _tuned_grid(key, grid)
+        if e.tuned:
+            self._grids[label] = ({tn: j for j, tn in enumerate(grid)}, found)
+        return found
 
     def moments(
         self, label: str, T_n: Sequence[float] | np.ndarray
