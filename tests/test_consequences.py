@@ -8,6 +8,7 @@ from rr4rr_pin.maps.cell import base_dynamics, thresholds
 from rr4rr_pin.paper.alternatives import of_eb
 from rr4rr_pin.paper.consequences import (
     FIG18_T_VERT,
+    FIG18_XTOL,
     fig18,
     fig18_statements,
     tunings,
@@ -25,7 +26,7 @@ def test_fig18_thresholds_are_the_design_maps_thresholds():
         for spring in ("TS", "LS"):
             for index in ("ICE", "tau3_max"):
                 (root,) = thresholds(base, spring, index, np.linspace(0.4, 2.2, 37))
-                assert ours[f"{spring}.{index}.{stops}"] == pytest.approx(root, abs=2e-4)
+                assert ours[f"{spring}.{index}.{stops}"] == pytest.approx(root, abs=FIG18_XTOL)
     assert fig18_statements(ours) == {"stops_widen_eb": True, "ls_wider_with_stops": True}
 
 

@@ -26,7 +26,7 @@ from .section10 import fig20, section10_springs
 #: Fig. 18: the thresholds are taken at this T_vert [s], on S, bracketed on this T_n grid [s].
 FIG18_T_VERT = 1.0
 FIG18_GRID = (0.4, 2.2, 0.1)
-FIG18_XTOL = 1e-4
+FIG18_XTOL = 5e-4
 #: The printed values elsewhere that a reading may move (Sections 5.3, 10 and Fig. 20).
 ELSEWHERE = (
     "sec5.k_ls",

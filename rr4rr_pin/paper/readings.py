@@ -200,18 +200,26 @@ def period_of(setting: Setting, label: str, T_lin: float, amplitude: float) -> f
 
 @lru_cache(maxsize=256)
 def linear_period(setting: Setting, label: str, T_n: float, amplitude: float) -> float:
-    """The linearized period [s] of the spring the setting tunes to ``T_n`` [s] (Brent on period_of)."""
+    """The linearized period [s] of the spring the setting tunes to ``T_n`` [s].
+
+    With a nonlinear period rule, ``T_lin <- T_lin T_n / period_of(T_lin)`` from ``T_lin = T_n``:
+    the period is nearly proportional to ``T_lin`` (the nonlinearity is a slowly varying factor),
+    so a few steps reach ``|period - T_n| < 1e-10 s``; Brent's method on a bracket otherwise.
+    """
     if not setting.nonlinear_period:
         return T_n
+    T_lin = T_n
+    for _ in range(8):
+        period = period_of(setting, label, T_lin, amplitude)
+        if abs(period - T_n) < 1e-10:
+            return T_lin
+        T_lin *= T_n / period
     from scipy.optimize import brentq  # on first use
 
-    def gap(T_lin: float) -> float:
-        return period_of(setting, label, T_lin, amplitude) - T_n
+    def gap(x: float) -> float:
+        return period_of(setting, label, x, amplitude) - T_n
 
-    lo, hi = 0.98 * T_n, 1.02 * T_n  # the nonlinear period is within 1.3 % of the linear up to 20 deg
-    if gap(lo) * gap(hi) > 0:
-        lo, hi = 0.5 * T_n, 1.5 * T_n
-    return float(brentq(gap, lo, hi, xtol=1e-8))
+    return float(brentq(gap, 0.5 * T_n, 1.5 * T_n, xtol=1e-12))
 
 
 def tuned_spring(setting: Setting, label: str, T_n: float, amplitude: float) -> Balancing:
