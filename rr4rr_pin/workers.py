@@ -15,6 +15,7 @@ from __future__ import annotations
 import os
 import signal
 from concurrent.futures import ProcessPoolExecutor
+from typing import Any
 
 from threadpoolctl import threadpool_limits
 
@@ -22,6 +23,8 @@ from .errors import ParameterError
 
 #: The environment variable that caps the processes rr4rr starts.
 WORKERS_ENV = "RR4RR_WORKERS"
+#: A barrier shared by the workers of this process's pool (:func:`process_pool`), or ``None``.
+_BARRIER: Any = None
 
 
 def worker_count() -> int:
@@ -55,21 +58,36 @@ def single_threaded_blas() -> None:
     threadpool_limits(1, user_api="blas")
 
 
-def worker_init() -> None:
+def worker_init(barrier: Any = None) -> None:
     """In a pool worker: Ctrl-C to the parent, SIGTERM ends it, BLAS on one thread, no nested pool.
 
     A forked worker inherits the parent's handlers (the CLI turns SIGTERM into an
     exception); restoring the default makes a terminated worker end without a traceback.
+    ``barrier``: the pool's barrier (:func:`pool_barrier`), handed over as the worker starts (the
+    only way a process shares one).
     """
+    global _BARRIER
+    _BARRIER = barrier
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     os.environ[WORKERS_ENV] = "1"
     single_threaded_blas()
 
 
-def process_pool(max_workers: int | None = None) -> ProcessPoolExecutor:
-    """A pool of ``max_workers`` processes (default :func:`worker_count`), started by :func:`worker_init`."""
-    return ProcessPoolExecutor(max_workers=max_workers or worker_count(), initializer=worker_init)
+def process_pool(max_workers: int | None = None, barrier: Any = None) -> ProcessPoolExecutor:
+    """A pool of ``max_workers`` processes (default :func:`worker_count`), started by :func:`worker_init`.
+
+    ``barrier``: a ``multiprocessing.Barrier`` its workers share (:func:`pool_barrier`), e.g. for the
+    first run's warm-up (:mod:`rr4rr_pin.warmup`).
+    """
+    return ProcessPoolExecutor(
+        max_workers=max_workers or worker_count(), initializer=worker_init, initargs=(barrier,)
+    )
+
+
+def pool_barrier() -> Any:
+    """The barrier of the pool this worker belongs to (:func:`process_pool`), or ``None``."""
+    return _BARRIER
 
 
 def stop_pool(pool: ProcessPoolExecutor) -> None:

@@ -19,7 +19,8 @@ REL = 1e-12
 
 
 def mixed_model() -> pin.Model:
-    """A tree with every supported joint kind: RZ, unaligned revolute, PY, unaligned prismatic, a branch."""
+    """A tree with every supported joint kind: RZ, unaligned revolute, PY, unaligned prismatic, a branch,
+    continuous (unbounded revolute, nq = 2, nv = 1) about y and x."""
     model = pin.Model()
     rng = np.random.default_rng(5)
     joints = [
@@ -33,6 +34,8 @@ def mixed_model() -> pin.Model:
             ),
         ),
         (2, pin.JointModelRX()),
+        (5, pin.JointModelRUBY()),
+        (6, pin.JointModelRUBX()),
     ]
     for k, (parent, joint) in enumerate(joints):
         placement = pin.SE3(pin.exp3(rng.normal(size=3)), rng.normal(size=3))
@@ -53,6 +56,11 @@ def test_placements_and_generalized_forces_equal_pinocchio():
     rng = np.random.default_rng(1)
     n = 20
     q = rng.uniform(-2, 2, (n, model.nq))
+    for j in range(1, model.njoints):
+        if model.nqs[j] == 2:  # a continuous joint: (cos, sin) of an angle
+            q[:, model.idx_qs[j] : model.idx_qs[j] + 2] = np.column_stack(
+                (np.cos(q[:, model.idx_qs[j]]), np.sin(q[:, model.idx_qs[j]]))
+            )
     v, a = rng.normal(size=(n, model.nv)), rng.normal(size=(n, model.nv))
     f = rng.normal(size=(n, model.njoints, 6))
     rot, pos = tree.placements(q)

@@ -136,7 +136,9 @@ def test_studies_side_by_side_give_what_one_after_another_gives(tmp_path, monkey
 
     pools = []
     real_pool = report.process_pool
-    monkeypatch.setattr(report, "process_pool", lambda jobs: pools.append(jobs) or real_pool(jobs))
+    monkeypatch.setattr(
+        report, "process_pool", lambda jobs, barrier=None: pools.append(jobs) or real_pool(jobs, barrier)
+    )
     studies = [("Kinematics", kinematics_study), *STUDIES, ("Variable payload", payload_study)]
     runs = {}
     for jobs in (1, 2):

@@ -1,9 +1,11 @@
 r"""Batched kinematics and generalized forces of a tree of 1-DoF joints: no Python loop over samples.
 
 Pinocchio's Python API works one configuration at a time. For models whose
-joints are all 1-DoF revolute or prismatic (any axis; the RR-4R-R and most
-closed chains), :class:`BatchedTree` computes the joint placements of N
-configurations at once in numpy, with the same recursion Pinocchio runs,
+joints are all 1-DoF revolute (bounded, or continuous: a URDF ``continuous``
+joint is Pinocchio's unbounded revolute, nq = 2, nv = 1, ``q = (cos, sin)``) or
+prismatic (any axis; the RR-4R-R, most closed chains and most serial arms),
+:class:`BatchedTree` computes the joint placements of N configurations at once
+in numpy, with the same recursion Pinocchio runs,
 
 .. math::
 
@@ -21,7 +23,7 @@ where :math:`(f^{(k)}, n^{(k)})` is the world wrench (at the world origin) of
 all forces on the subtree of joint :math:`k`, :math:`a_k` its world axis and
 :math:`o_k` its world origin. Pinocchio's ``rnea(q, v, a, fext)`` equals
 ``rnea(q, v, a) - Q``; ``tests/test_batched.py`` checks both against
-Pinocchio to 1e-12.
+Pinocchio to 1e-12, ``tests/test_robot_data.py`` on the arms of ``example-robot-data``.
 """
 
 from __future__ import annotations
@@ -30,9 +32,11 @@ import numpy as np
 import pinocchio as pin
 
 
-def _rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Rotations (N, 3, 3) about a unit ``axis`` by ``angle`` [rad] (Rodrigues)."""
-    c, s = np.cos(angle), np.sin(angle)
+def _rotation(axis: np.ndarray, c: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Rotations (N, 3, 3) about a unit ``axis`` by the angles of cosines ``c`` and sines ``s`` (Rodrigues).
+
+    ``c`` and ``s`` are used as given, as Pinocchio uses an unbounded joint's ``q = (cos, sin)``.
+    """
     x, y, z = axis
     k = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
     return np.eye(3) + s[:, None, None] * k + (1.0 - c)[:, None, None] * (k @ k)
@@ -46,7 +50,8 @@ class BatchedTree:
             are 1-DoF revolute or prismatic (else the batched paths must not be used).
 
     Attributes:
-        supported: every joint is 1-DoF (nq = nv = 1) revolute or prismatic.
+        supported: every joint is 1-DoF: revolute or prismatic with nq = nv = 1, or
+            unbounded revolute (continuous) with nq = 2, nv = 1.
     """
 
     def __init__(self, model: pin.Model) -> None:
@@ -59,11 +64,14 @@ class BatchedTree:
         self.placement_pos = [np.array(m.translation) for m in model.jointPlacements]
         self.axes: list[np.ndarray] = [np.zeros(3)]
         self.revolute: list[bool] = [False]
+        self.unbounded: list[bool] = [False]
         self.supported = True
         data = model.createData()
         pin.forwardKinematics(model, data, pin.neutral(model))
         for j in range(1, self.njoints):
-            if model.nqs[j] != 1 or model.nvs[j] != 1:
+            unbounded = model.nqs[j] == 2
+            self.unbounded.append(unbounded)
+            if model.nvs[j] != 1 or model.nqs[j] not in (1, 2):
                 self.supported = False
                 self.axes.append(np.zeros(3))
                 self.revolute.append(False)
@@ -72,7 +80,7 @@ class BatchedTree:
             lin, ang = s[:3], s[3:]
             is_rev = bool(np.linalg.norm(ang) > 0.5 and np.linalg.norm(lin) < 1e-14)
             is_pri = bool(np.linalg.norm(lin) > 0.5 and np.linalg.norm(ang) < 1e-14)
-            self.supported &= is_rev or is_pri
+            self.supported &= is_rev or (is_pri and not unbounded)  # nq = 2: cos and sin of an angle
             self.axes.append(ang if is_rev else lin)
             self.revolute.append(is_rev)
 
@@ -99,8 +107,11 @@ class BatchedTree:
             r0 = rot[p] @ self.placement_rot[j]  # parent * joint placement
             p0 = pos[p] + rotate(rot[p], self.placement_pos[j])
             qj = q[:, self.idx_q[j]]
-            if self.revolute[j]:
-                rot[j] = r0 @ _rotation(self.axes[j], qj)
+            if self.unbounded[j]:
+                rot[j] = r0 @ _rotation(self.axes[j], qj, q[:, self.idx_q[j] + 1])
+                pos[j] = p0
+            elif self.revolute[j]:
+                rot[j] = r0 @ _rotation(self.axes[j], np.cos(qj), np.sin(qj))
                 pos[j] = p0
             else:
                 rot[j] = r0

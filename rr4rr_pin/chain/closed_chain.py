@@ -466,8 +466,8 @@ class ClosedChain:
         (N, njoints, 6), local joint frames, enter linearly: ``rnea(q, v, a, f) =
         rnea(q, v, a) - sum_j J_j^T f_j``, the sum computed for all samples at
         once by :class:`~rr4rr_pin.chain.batched.BatchedTree` (a model with
-        other than 1-DoF revolute or prismatic joints falls back to ``pin.rnea``
-        with ``fext`` sample by sample).
+        other than 1-DoF revolute, continuous or prismatic joints falls back to
+        ``pin.rnea`` with ``fext`` sample by sample).
 
         Args:
             q: tree configurations (N, nq).

@@ -48,12 +48,28 @@ _CONTACT = {"point": pin.ContactType.CONTACT_3D, "weld": pin.ContactType.CONTACT
 
 
 def frame_id(model: pin.Model, name: str, what: str = "frame") -> int:
-    """The id of frame ``name`` in ``model``; a :class:`ParameterError` naming both if absent."""
+    """The id of frame ``name`` in ``model``; a :class:`ParameterError` naming both if absent.
+
+    A URDF may give a link and a joint one name (the Unitree Z1's ``gripperStator`` in
+    ``example-robot-data``): Pinocchio then holds a ``BODY`` and a ``FIXED_JOINT`` frame of that name,
+    and the link's ``BODY`` frame is taken (``model.getFrameId`` would refuse the name). A name that
+    still matches several frames is refused, with their types.
+    """
     if not model.existFrame(name):
         known = sorted({f.name for f in model.frames})
         shown = ", ".join(known[:30]) + (", ..." if len(known) > 30 else "")
         raise ParameterError(f"{what} {name!r} is not a frame of model {model.name!r}; its frames: {shown}")
-    return int(model.getFrameId(name))
+    ids = [i for i, frame in enumerate(model.frames) if frame.name == name]
+    if len(ids) > 1:
+        bodies = [i for i in ids if model.frames[i].type == pin.FrameType.BODY]
+        if len(bodies) != 1:
+            types = ", ".join(str(model.frames[i].type).rsplit(".", 1)[-1] for i in ids)
+            raise ParameterError(
+                f"{what} {name!r} names {len(ids)} frames of model {model.name!r} ({types}), "
+                "not one BODY frame: rename them in the URDF"
+            )
+        return bodies[0]
+    return ids[0]
 
 
 class LoopClosure:

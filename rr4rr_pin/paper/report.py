@@ -23,6 +23,7 @@ from __future__ import annotations
 import datetime
 import io
 import json
+import multiprocessing
 import pickle
 import time
 from collections.abc import Callable, Sequence
@@ -41,6 +42,7 @@ from ..jit import preferred
 from ..maps.sweep import encode, save
 from ..robot.model import Robot
 from ..robot.params import RobotParams, field_units
+from ..warmup import WARMUPS, cold, warm
 from ..workers import process_pool, stop_pool, worker_count
 from .captions import caption, is_validation
 from .html import render
@@ -277,6 +279,8 @@ def run_rendered(
     a :class:`Robot` subclass, or studies that cannot be pickled (closures),
     they run here one after another: the same computation, the same bytes
     (``tests/test_report.py``). Results come back in the order of ``studies``.
+    On a first run (numba's cache empty, :func:`rr4rr_pin.warmup.cold`) the pool's
+    first two tasks compile the shared kernels, half in each worker (:mod:`rr4rr_pin.warmup`).
     """
     if jobs is not None:
         integer(jobs, "jobs", 1)
@@ -293,8 +297,12 @@ def run_rendered(
                     done[i] = (title, render_figures(study(robot)), time.perf_counter() - t0)
                 bar.update()
         return [done[i] for i in range(len(studies))]
-    pool = process_pool(jobs)
+    warmups = len(WARMUPS) if cold() else 0  # a first run: the shared kernels compiled once, half each
+    barrier = multiprocessing.Barrier(warmups) if warmups else None
+    pool = process_pool(jobs, barrier)
     try:
+        for part in range(warmups):  # the pool's first tasks: one per worker (each waits at the barrier)
+            pool.submit(warm, part)
         order = sorted(range(len(studies)), key=lambda i: -STUDY_SECONDS.get(_name(studies[i][1]), 0.0))
         futures = {  # submitted (the workers forked) before the progress bar starts its thread
             pool.submit(_rendered_study, *studies[i], robot.params): i for i in order
