@@ -110,3 +110,21 @@ def test_natural_period_of_degenerate_springs(robot, attachment, tn):
     assert natural_period(P, spring) == pytest.approx(tn, rel=1e-9)  # the tuning's own root at theta3 = 0
     # the Pinocchio path: its 6th-order difference on a k_ls ~ 1e10 N/m spring loses ~1e-10 to round-off
     assert LockedFourBar(robot, spring).natural_period() == pytest.approx(tn, rel=1e-9)
+
+
+@pytest.mark.parametrize("deg", [1.0, 5.0, 11.5, 20.0, -15.0])
+def test_the_nonlinear_period_by_quadrature_is_the_free_vibration_s(deg):
+    """The energy quadrature equals the integrated return time (Eqs. 35/39) for TS, LS and a stiff TS."""
+    from rr4rr_pin.balancing.natural_motion import nonlinear_period
+
+    p = RobotParams()
+    theta0 = math.radians(deg)
+    for spring in (
+        TorsionalSpring.tuned(p, 0.4),
+        LinearSpring.tuned(p, 1.0),
+        LinearSpring.from_length_ratio(p, 0.6),
+    ):
+        ode = free_vibration(p, spring, theta0, periods=1.3, model="nonlinear", samples=2).period
+        assert nonlinear_period(p, spring, theta0) == pytest.approx(ode, rel=1e-9)
+    with pytest.raises(ParameterError, match="static equilibrium"):
+        nonlinear_period(p, TorsionalSpring.tuned(p, 1.0), 0.0)

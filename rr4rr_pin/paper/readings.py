@@ -183,19 +183,16 @@ def linear_spring_period(setting: Setting, label: str, T_lin: float) -> Balancin
 def period_of(setting: Setting, label: str, T_lin: float, amplitude: float) -> float:
     """The natural period [s] the setting gives the spring of linearized period ``T_lin`` [s].
 
-    ``T_lin`` itself, or with ``nonlinear_period`` the time the nonlinear free vibration
-    (Eqs. 35/39, :func:`~rr4rr_pin.balancing.natural_motion.free_vibration`) released at rest
-    from ``amplitude`` [rad] takes to return.
+    ``T_lin`` itself, or with ``nonlinear_period`` the period of the nonlinear free vibration
+    (Eqs. 35/39) released at rest at ``amplitude`` [rad]:
+    :func:`~rr4rr_pin.balancing.natural_motion.nonlinear_period`, equal to the return time of
+    :func:`~rr4rr_pin.balancing.natural_motion.free_vibration` to 1e-9.
     """
     if not setting.nonlinear_period:
         return T_lin
-    from ..balancing.natural_motion import free_vibration
+    from ..balancing.natural_motion import nonlinear_period
 
-    spring = linear_spring_period(setting, label, T_lin)
-    response = free_vibration(
-        tuning_params(setting), spring, amplitude, periods=1.3, model="nonlinear", rtol=1e-9, samples=2
-    )
-    return response.period
+    return nonlinear_period(tuning_params(setting), linear_spring_period(setting, label, T_lin), amplitude)
 
 
 @lru_cache(maxsize=256)

@@ -251,7 +251,7 @@ STUDY_SECONDS = {
     "maps_study": 5.6,
     "drives_study": 4.0,
     "springs_beyond_study": 3.9,
-    "resonance_study": 2.2,
+    "resonance_study": 1.9,
     "tasks_study": 1.9,
     "natural_motion_study": 1.6,
     "kinematics_study": 0.6,
