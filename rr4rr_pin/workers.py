@@ -14,12 +14,17 @@ from __future__ import annotations
 
 import os
 import signal
-from concurrent.futures import ProcessPoolExecutor
-from typing import Any
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from typing import Any, Literal, TypeVar
 
 from threadpoolctl import threadpool_limits
 
 from .errors import ParameterError
+
+T = TypeVar("T")
+#: Where :func:`dispatch` runs its calls: here, on a pool of its own, or on any executor.
+ExecutorLike = Executor | Literal["serial", "process"]
 
 #: The environment variable that caps the processes rr4rr starts.
 WORKERS_ENV = "RR4RR_WORKERS"
@@ -106,3 +111,84 @@ def stop_pool(pool: ProcessPoolExecutor) -> None:
         if worker.is_alive():  # pragma: no cover - a worker that ignores SIGTERM
             worker.kill()
             worker.join(timeout=5)
+
+
+def dispatch(
+    fn: Callable[..., T],
+    calls: Sequence[tuple[Any, ...]],
+    executor: ExecutorLike = "serial",
+    first_here: bool = False,
+    progress: bool | None = False,
+    desc: str = "rr4rr",
+    unit: str = "task",
+) -> list[T]:
+    """``[fn(*args) for args in calls]``, in the order of ``calls``, on ``executor``: the one dispatch.
+
+    The design maps' cells, the designer's scenarios and the Pareto fronts all go through here, so
+    a serial run, a process pool and a cluster give the same list (``fn`` is deterministic: the same
+    bits, ``tests/test_workers.py``) and stop alike:
+
+    * ``"serial"``: here, one call after another;
+    * ``"process"``: a pool of :func:`worker_count` processes of its own (one worker: here). On an
+      error, Ctrl-C or SIGTERM its workers are ended at once (:func:`stop_pool`), not after their
+      calls; with ``first_here`` the first call runs here before the workers fork, so they start
+      with its modules and compiled kernels loaded;
+    * any ``concurrent.futures.Executor`` (a ``ProcessPoolExecutor``, a ``ThreadPoolExecutor``, a
+      ``dask.distributed`` client's ``get_executor()``): its workers, which belong to its owner;
+      on an error the calls not yet started are cancelled.
+
+    Args:
+        fn: a function of the arguments of one call (picklable for a process pool or a cluster).
+        calls: the arguments of each call.
+        executor: where to run them.
+        first_here: with a pool of its own, run ``calls[0]`` in this process first.
+        progress: a progress bar (``None``: only on a terminal).
+        desc: the bar's label.
+        unit: what one call is, for the bar.
+
+    Raises:
+        ParameterError: an ``executor`` that is none of these.
+        Exception: the first error of a call (the remaining calls cancelled).
+    """
+    from tqdm.auto import tqdm  # the bar, on first use
+
+    if not (executor in ("serial", "process") or isinstance(executor, Executor)):
+        raise ParameterError(
+            f"executor must be 'process', 'serial' or a concurrent.futures.Executor, got {executor!r}"
+        )
+    own = executor == "process" and worker_count() > 1 and len(calls) > 1
+    hide = None if progress is None else not progress
+    results: dict[int, T] = {}
+    if not own and not isinstance(executor, Executor):
+        with tqdm(total=len(calls), desc=desc, unit=unit, disable=hide) as bar:
+            for i, args in enumerate(calls):
+                results[i] = fn(*args)
+                bar.update()
+        return [results[i] for i in range(len(calls))]
+    start = 0
+    if own and first_here:
+        results[0] = fn(*calls[0])
+        start = 1
+    pool: Executor = process_pool() if own else executor  # type: ignore[assignment]
+    futures: dict[Future[T], int] = {}
+    bar = None
+    try:
+        futures = {pool.submit(fn, *calls[i]): i for i in range(start, len(calls))}
+        # the bar after the submits: the workers fork before its monitor thread starts
+        bar = tqdm(total=len(calls), initial=start, desc=desc, unit=unit, disable=hide)
+        for future in as_completed(futures):
+            results[futures[future]] = future.result()
+            bar.update()
+    except BaseException:  # an error, Ctrl-C or SIGTERM: nothing more is started
+        if own and isinstance(pool, ProcessPoolExecutor):
+            stop_pool(pool)
+            own = False
+        for future in futures:
+            future.cancel()
+        raise
+    finally:
+        if bar is not None:
+            bar.close()
+        if own:
+            pool.shutdown(cancel_futures=True)
+    return [results[i] for i in range(len(calls))]

@@ -37,9 +37,16 @@ def test_non_dominated():
 
 
 def test_any_executor_gives_the_same_front_bitwise(robot, front):
+    from dask.distributed import Client, LocalCluster
+
     with ThreadPoolExecutor(2) as pool:
         other = pareto_ts(TASK, robot=robot, weights=(0.5,), executor=pool)
     assert other.ice[0] == front.ice[1] and other.tau3_max[0] == front.tau3_max[1]
+    # a dask.distributed cluster through the same dispatch (issue 19: one dispatch for maps and fronts)
+    with LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None) as cluster:
+        with Client(cluster) as client:
+            remote = pareto_ts(TASK, robot=robot, weights=(1.0, 0.5, 0.0), executor=client.get_executor())
+    assert remote.ice.tolist() == front.ice.tolist() and remote.tau3_max.tolist() == front.tau3_max.tolist()
 
 
 def test_the_dynamics_is_affine_in_the_payload(robot):

@@ -29,7 +29,7 @@ import numpy as np
 
 from ..robot.model import Robot
 from ..robot.params import RobotParams
-from ..workers import process_pool, worker_count
+from ..workers import dispatch
 from .mix import TaskMix, TaskSpec, as_mix, robot_for
 from .objectives import MixEvaluator, Objective
 from .search import combine
@@ -117,13 +117,7 @@ def pareto_ts(
     robot = robot if robot is not None else Robot()
     params = robot.params
     args = [(params, mix.tasks, mix.dt, float(w), bounds) for w in weights]
-    if executor == "serial" or (executor == "process" and worker_count() == 1):
-        points = [_point(*a) for a in args]
-    elif executor == "process":
-        with process_pool() as pool:
-            points = list(pool.map(_point, *zip(*args, strict=True)))
-    else:
-        points = list(executor.map(_point, *zip(*args, strict=True)))
+    points = dispatch(_point, args, executor, unit="weight")
     ice, peak, k, t = (np.array(v) for v in zip(*points, strict=True))
     grid_ice, grid_peak = _grid_front(mix, robot, bounds)
     dyn = mix.dynamics(robot)

@@ -24,7 +24,7 @@ from ..balancing.linear import LinearSpring
 from ..robot.model import Robot
 from ..robot.params import RobotParams
 from ..tasks.registry import NAMED
-from ..workers import process_pool, worker_count
+from ..workers import dispatch
 from .linear import optimize_ls
 from .mix import TaskMix, TaskSpec, robot_for
 from .packaging import LSBounds, all_constraints
@@ -99,12 +99,6 @@ def compare_scenarios(
     goal: str = "ice",
     executor: Executor | Literal["process", "serial"] = "serial",
 ) -> list[ScenarioRow]:
-    """Every scenario's row, on an executor (``"serial"``, ``"process"`` or any executor)."""
+    """Every scenario's row, on an executor (``"serial"``, ``"process"``, any executor: ``dispatch``)."""
     params = (robot if robot is not None else Robot()).params
-    args = [(params, s, goal) for s in scenarios]
-    if executor == "serial" or (executor == "process" and worker_count() == 1):
-        return [scenario_row(*a) for a in args]
-    if executor == "process":
-        with process_pool() as pool:
-            return list(pool.map(scenario_row, *zip(*args, strict=True)))
-    return list(executor.map(scenario_row, *zip(*args, strict=True)))
+    return dispatch(scenario_row, [(params, s, goal) for s in scenarios], executor, unit="scenario")

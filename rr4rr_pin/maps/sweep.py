@@ -30,7 +30,7 @@ import json
 import math
 import threading
 from collections.abc import Mapping, Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -38,7 +38,6 @@ from typing import Any, Literal
 import numpy as np
 import xarray as xr
 from threadpoolctl import threadpool_limits
-from tqdm.auto import tqdm
 
 from ..balancing.registry import LABELS, SPRINGS
 from ..checks import expects, real
@@ -48,7 +47,7 @@ from ..jit import preferred
 from ..robot.model import Robot
 from ..robot.params import RobotParams
 from ..tasks.registry import check_named
-from ..workers import process_pool, stop_pool, worker_count
+from ..workers import dispatch
 from .cell import METHODS, TRAJECTORIES, BaseDynamics, Method, base_dynamics, scenario, thresholds
 
 #: The default grid of T_n and T_vert [s] (Figs. 14-17): 0.4 to 2.2 s by 0.05 s.
@@ -230,51 +229,11 @@ def sweep(
     jobs = [(tr, float(sr), float(t)) for tr in trajectories for sr in stop_ratios for t in tv]
     jobs.sort(key=lambda j: -scenario(*j).duration)  # the longest tasks first
 
-    own_pool = executor == "process" and worker_count() > 1
-    pool: Executor | None
-    if executor in ("serial", "process") and not own_pool:
-        pool = None
-    elif own_pool:
-        pool = process_pool()
-    elif isinstance(executor, Executor):
-        pool = executor
-    else:
-        raise ParameterError(
-            f"executor must be 'process', 'serial' or a concurrent.futures.Executor, got {executor!r}"
+    calls = [(p, *job, tn, dt, method, labels, names, opts) for job in jobs]
+    with threadpool_limits(1, user_api="blas"):  # the cells that run here (a worker's BLAS is already so)
+        results = dispatch(
+            _task, calls, executor, first_here=True, progress=progress, desc="rr4rr sweep", unit="map cell"
         )
-    results = []
-    bar = None
-    hide = None if progress is None else not progress
-    try:
-        if pool is None:
-            bar = tqdm(total=len(jobs), desc="rr4rr sweep", unit="map cell", disable=hide)
-            with threadpool_limits(1, user_api="blas"):
-                for job in jobs:
-                    results.append(_task(p, *job, tn, dt, method, labels, names, opts))
-                    bar.update()
-        else:
-            done = 0
-            if own_pool:  # the first cell here: the workers fork with its kernels and modules loaded
-                with threadpool_limits(1, user_api="blas"):
-                    results.append(_task(p, *jobs[0], tn, dt, method, labels, names, opts))
-                done = 1
-            rest = jobs[done:]
-            futures = [pool.submit(_task, p, *job, tn, dt, method, labels, names, opts) for job in rest]
-            # the workers fork on submit, before the bar starts its monitor thread
-            bar = tqdm(total=len(jobs), initial=done, desc="rr4rr sweep", unit="map cell", disable=hide)
-            for future in as_completed(futures):
-                results.append(future.result())
-                bar.update()
-    except BaseException:  # an error, Ctrl-C or SIGTERM: end the pool's workers now, not after their tasks
-        if own_pool and isinstance(pool, ProcessPoolExecutor):
-            stop_pool(pool)
-            own_pool = False  # stopped: do not wait for it below
-        raise
-    finally:
-        if bar is not None:
-            bar.close()
-        if own_pool and pool is not None:
-            pool.shutdown(cancel_futures=True)
     ok, why = feasibility(p, tn, labels, opts)
     axes = _Grid(list(trajectories), [float(s) for s in stop_ratios], tv, tn, labels, names)
     return _assemble(results, axes, ok, why, p, dt, method, __version__)
