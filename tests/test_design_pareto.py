@@ -85,3 +85,41 @@ def test_robustness_refuses_payload_schedules(robot):
         )
     with pytest.raises(ParameterError, match="payload range must satisfy"):
         payload_samples(1.0, 0.0)
+
+
+def test_a_robustness_run_and_a_large_mix_spread_over_executors_give_the_same_bits(robot, monkeypatch):
+    """Issue 19: a robustness run and a mix's dynamics through the one dispatch, serial = pool = cluster."""
+    from dask.distributed import Client, LocalCluster
+
+    from rr4rr_pin.workers import WORKERS_ENV
+
+    design = optimize_ts(TASK, "ice", robot=robot)
+    samples = payload_samples(0.0, 1.5, 60, seed=4)
+    serial = robustness(design.device, TASK, samples, "ice", robot=robot)
+    monkeypatch.setenv(WORKERS_ENV, "2")
+    pooled = robustness(design.device, TASK, samples, "ice", robot=robot, executor="process")
+    assert pooled.spring.tolist() == serial.spring.tolist() and pooled.eb.tolist() == serial.eb.tolist()
+    tasks = tuple(TaskSpec(tr, tv, 0.2 * tv, 0.5) for tr in ("S", "R") for tv in (0.6, 0.9, 1.2))
+    here = TaskMix(tasks).dynamics(robot)
+    with LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None) as cluster:
+        with Client(cluster) as client:
+            remote = robustness(
+                design.device, TASK, samples, "ice", robot=robot, executor=client.get_executor()
+            )
+            spread = TaskMix(tasks).dynamics(robot, client.get_executor())
+    assert remote.spring.tolist() == serial.spring.tolist() and remote.p_beats_eb == serial.p_beats_eb
+    pooled_mix = TaskMix(tasks).dynamics(robot, "process")
+    for a, b, c in zip(here, spread, pooled_mix, strict=True):
+        assert np.array_equal(a.base.tau, b.base.tau) and np.array_equal(a.base.tau, c.base.tau)
+        assert np.array_equal(a.gravity, b.gravity) and a.spec == c.spec
+
+
+def test_a_design_whose_mix_dynamics_ran_on_a_pool_is_the_serial_one(robot, monkeypatch):
+    from rr4rr_pin.design import design_spring
+    from rr4rr_pin.workers import WORKERS_ENV
+
+    tasks = [TaskSpec("S", 0.7, 0.14, 0.5), TaskSpec("R", 0.9, 0.0, 0.5)]
+    serial = design_spring(tasks, "ts", robot=robot)
+    monkeypatch.setenv(WORKERS_ENV, "2")
+    pooled = design_spring(tasks, "ts", robot=robot, executor="process")
+    assert pooled.objective == serial.objective and pooled.parameters == serial.parameters

@@ -24,9 +24,10 @@ from ..checks import expects, table
 from ..errors import ParameterError
 from ..robot.model import Robot
 from ..tables import read_table
+from ..workers import ExecutorLike
 from .linear import optimize_ls
 from .materials import Material
-from .mix import TaskMix, TaskSpec
+from .mix import TaskMix, TaskSpec, as_mix
 from .objectives import Objective
 from .order import order_spring
 from .packaging import LSBounds
@@ -67,6 +68,7 @@ def design_spring(
     material: str | Material | None = "music_wire",
     progress: bool = False,
     attachment: Attachment = PAPER_ATTACHMENT,
+    executor: ExecutorLike = "serial",
 ) -> SpringDesign:
     """The optimal spring of kind ``spring`` for a task mix.
 
@@ -80,6 +82,8 @@ def design_spring(
             (in ``extra["coil"]``); ``None`` skips the sizing.
         progress: show a progress bar on the LS search.
         attachment: where the "tuned" reference LS is attached (a design file's ``[spring]``).
+        executor: where the tasks' dynamics are computed (:meth:`TaskMix.dynamics`: a large mix
+            over a process pool or a cluster); the search then runs here on them.
 
     Raises:
         ParameterError: an unknown spring kind, or bounds of the other kind.
@@ -88,13 +92,16 @@ def design_spring(
     if kind not in SPRINGS:
         raise ParameterError(f"spring must be one of {list(SPRINGS)}, got {spring!r}")
     robot = robot if robot is not None else Robot()
-    if kind == "ts":
-        if bounds is not None and not isinstance(bounds, TSBounds):
-            raise ParameterError(f"a TS design takes TSBounds, got {type(bounds).__name__}")
-        return optimize_ts(tasks, goal, robot=robot, bounds=bounds)
-    if bounds is not None and not isinstance(bounds, LSBounds):
+    if kind == "ts" and bounds is not None and not isinstance(bounds, TSBounds):
+        raise ParameterError(f"a TS design takes TSBounds, got {type(bounds).__name__}")
+    if kind == "ls" and bounds is not None and not isinstance(bounds, LSBounds):
         raise ParameterError(f"an LS design takes LSBounds, got {type(bounds).__name__}")
-    design = optimize_ls(tasks, goal, robot=robot, bounds=bounds, progress=progress, attachment=attachment)
+    tasks = as_mix(tasks)
+    tasks.dynamics(robot, executor)  # once, where asked; the designers below reuse them
+    if kind == "ts":
+        return optimize_ts(tasks, goal, robot=robot, bounds=bounds if isinstance(bounds, TSBounds) else None)
+    ls_bounds = bounds if isinstance(bounds, LSBounds) else None
+    design = optimize_ls(tasks, goal, robot=robot, bounds=ls_bounds, progress=progress, attachment=attachment)
     if material is None:
         return design
     sizing = order_spring(design, tasks, robot, material)

@@ -25,6 +25,7 @@ import numpy as np
 from ..balancing.base import Balancing
 from ..errors import ParameterError
 from ..robot.model import Robot
+from ..workers import ExecutorLike, dispatch
 from .mix import TaskDynamics, TaskMix, TaskSpec, as_mix
 from .objectives import MixEvaluator, Objective, objective
 
@@ -74,12 +75,30 @@ def _at(light: TaskDynamics, heavy: TaskDynamics, m: float) -> TaskDynamics:
     return replace(light, spec=replace(light.spec, payload=m), base=base, gravity=gravity, params=params)
 
 
+#: Payload samples per call of a robustness run on an executor.
+CHUNK = 25
+
+
+def _chunk(
+    pairs: list[tuple[TaskDynamics, TaskDynamics]], spring: Balancing, goal: Objective, masses: np.ndarray
+) -> tuple[list[float], list[float]]:
+    """The spring's and EB's objective at each payload of ``masses`` [kg] (one call of the dispatch)."""
+    values, eb = [], []
+    for m in masses:
+        dyn = tuple(_at(a, b, float(m)) for a, b in pairs)
+        ev = MixEvaluator(dyn, goal)
+        values.append(ev.of_device(lambda i, d: spring.torque(d.params, d.base.theta3)))
+        eb.append(ev.reference("EB"))
+    return values, eb
+
+
 def robustness(
     spring: Balancing,
     tasks: TaskMix | TaskSpec | Sequence[TaskSpec],
     payloads: Sequence[float] | np.ndarray,
     goal: str | Objective = "ice",
     robot: Robot | None = None,
+    executor: ExecutorLike = "serial",
 ) -> Robustness:
     """The objective of ``spring`` and of EB on the mix, every task carrying each payload sample.
 
@@ -89,18 +108,19 @@ def robustness(
         payloads: payload samples [kg], e.g. :func:`payload_samples`.
         goal: the objective.
         robot: the robot (default: the paper's).
+        executor: where the samples run, :data:`CHUNK` per call (:func:`~rr4rr_pin.workers.dispatch`:
+            ``"serial"``, ``"process"`` or any executor, a ``dask.distributed`` client's included):
+            each sample is computed alone, so the result is the same on every executor.
     """
     mix = as_mix(tasks)
     robot = robot if robot is not None else Robot()
     pairs = [_affine(robot, t, mix.dt) for t in mix.tasks]
     goal_ = objective(goal)
-    values, eb = [], []
-    for m in np.asarray(payloads, dtype=float):
-        dyn = tuple(_at(a, b, float(m)) for a, b in pairs)
-        ev = MixEvaluator(dyn, goal_)
-        values.append(ev.of_device(lambda i, d: spring.torque(d.params, d.base.theta3)))
-        eb.append(ev.reference("EB"))
-    s, e = np.array(values), np.array(eb)
+    masses = np.asarray(payloads, dtype=float)
+    calls = [(pairs, spring, goal_, masses[i : i + CHUNK]) for i in range(0, len(masses), CHUNK)]
+    parts = dispatch(_chunk, calls, executor, unit="payload chunk")
+    s = np.array([v for values, _ in parts for v in values])
+    e = np.array([v for _, eb in parts for v in eb])
     pct = {
         "spring": {p: float(np.percentile(s, p)) for p in PERCENTILES},
         "EB": {p: float(np.percentile(e, p)) for p in PERCENTILES},

@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import json
 import math
-import threading
 from collections.abc import Mapping, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass
@@ -44,7 +43,7 @@ from ..checks import expects, real
 from ..checks import path as file_path
 from ..errors import ParameterError
 from ..jit import preferred
-from ..robot.model import Robot
+from ..robot.model import shared_robot
 from ..robot.params import RobotParams
 from ..tasks.registry import check_named
 from ..workers import dispatch
@@ -63,20 +62,6 @@ MAX_GRID_POINTS = 10_000
 MAX_PERIOD = 100.0
 #: Largest stop of a map scenario, as a fraction of T_vert [-].
 MAX_STOP_RATIO = 10.0
-
-_LOCAL = threading.local()
-
-
-def _robot(params: RobotParams) -> Robot:
-    """One Robot per parameter set and thread: a worker builds its own once.
-
-    Per thread, because a Pinocchio ``Data`` is scratch memory that two threads
-    must not share (thread executors such as dask's run cells concurrently).
-    """
-    robots: dict[RobotParams, Robot] = _LOCAL.__dict__.setdefault("robots", {})
-    if params not in robots:
-        robots[params] = Robot(params)
-    return robots[params]
 
 
 def _task(
@@ -98,7 +83,7 @@ def _task(
     fight the pool's processes for the cores.
     """
     with preferred(None):  # a cell runs the compiled crank kernels anyway: its samples too
-        base = base_dynamics(_robot(params), trajectory, stop_ratio, T_vert, dt, method, options)
+        base = base_dynamics(shared_robot(params), trajectory, stop_ratio, T_vert, dt, method, options)
     springs = tuple(d for d in devices if d in SPRINGS)
     values = np.full((len(devices), len(indexes), len(T_n)), np.nan)
     for b, label in enumerate(devices):

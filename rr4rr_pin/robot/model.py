@@ -18,6 +18,7 @@ inertias (``params.armature``) are Pinocchio's ``model.armature`` of J1..J4.
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
@@ -152,3 +153,18 @@ class Robot(ClosedChain):
         for element in self.balancing_elements(balancing):
             total += element.wrenches(self.model, self.data, q)
         return total
+
+
+_LOCAL = threading.local()
+
+
+def shared_robot(params: RobotParams) -> Robot:
+    """One :class:`Robot` per parameter set and thread: a pool worker builds its own once.
+
+    Per thread, because a Pinocchio ``Data`` is scratch memory that two threads must not share
+    (thread executors such as dask's run calls concurrently).
+    """
+    robots: dict[RobotParams, Robot] = _LOCAL.__dict__.setdefault("robots", {})
+    if params not in robots:
+        robots[params] = Robot(params)
+    return robots[params]

@@ -38,9 +38,10 @@ import numpy as np
 from ..checks import path as file_path
 from ..checks import real, shown, table
 from ..errors import ArgumentError, ParameterError, UnreachableError
-from ..robot.model import Robot
+from ..robot.model import Robot, shared_robot
 from ..robot.params import RobotParams
 from ..tables import read_table
+from ..workers import ExecutorLike, dispatch
 from .dynamics import TaskDynamics, task_dynamics
 from .spec import TaskSpec
 from .trajectories import MAX_SAMPLES, check_reachable, check_step, sample_count
@@ -212,12 +213,27 @@ class TaskMix:
         """The ``task`` list and ``dt`` of a mix file (:meth:`from_dict` gives the same mix back)."""
         return {"dt": self.dt, "task": [t.to_dict() for t in self.tasks]}
 
-    def dynamics(self, robot: Robot) -> tuple[TaskDynamics, ...]:
-        """The WB dynamics of every task, computed once per robot."""
+    def dynamics(self, robot: Robot, executor: ExecutorLike = "serial") -> tuple[TaskDynamics, ...]:
+        """The WB dynamics of every task, computed once per robot.
+
+        ``executor``: where the tasks' Pinocchio runs go (:func:`~rr4rr_pin.workers.dispatch`: a
+        process pool, a ``dask.distributed`` client's executor): a large mix spreads over them, one
+        task per call, with the same result. A :class:`Robot` subclass (a robot of its own URDF,
+        which its parameters do not rebuild) runs here.
+        """
         key = robot.params
         if key not in self._cache:
-            self._cache[key] = tuple(task_dynamics(robot, t, self.dt) for t in self.tasks)
+            if executor != "serial" and type(robot) is Robot and len(self.tasks) > 1:
+                calls = [(robot.params, t, self.dt) for t in self.tasks]
+                self._cache[key] = tuple(dispatch(_dynamics_of, calls, executor, unit="task"))
+            else:
+                self._cache[key] = tuple(task_dynamics(robot, t, self.dt) for t in self.tasks)
         return self._cache[key]
+
+
+def _dynamics_of(params: RobotParams, spec: TaskSpec, dt: float) -> TaskDynamics:
+    """One task's dynamics on the robot of ``params`` (a call of :meth:`TaskMix.dynamics`'s dispatch)."""
+    return task_dynamics(shared_robot(params), spec, dt)
 
 
 def load_mix(path: str | Path) -> TaskMix:
