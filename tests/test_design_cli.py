@@ -89,7 +89,11 @@ def test_a_box_that_excludes_the_better_springs_is_reported(tmp_path, capsys):
         "worse than EB (exact balancing)",
         "worse than the TS tuned to resonance",
     ]
-    assert all("the box binds it (" in note for note in out["notes"])
+    assert all("the box binds it (" in note for note in out["notes"][:2])
+    # the tuned TS is judged by the same box: outside it, by its margin (issue 19, honest comparisons)
+    assert "it is outside the box (theta3n >= 2 by " in out["notes"][2]
+    (margin,) = out["reference_breaks"]["tuned"].values()
+    assert margin < -2.0 and out["units"]["reference_breaks"]
     assert main(argv) == 0
     text = capsys.readouterr().out
     assert text.count("  note: worse than") == 3

@@ -22,6 +22,7 @@ def test_optimal_springs_are_no_worse_than_tuned_ones_within_the_same_bounds(row
     assert row.values["TS optimal"] < row.values["EB"]
     # the paper's LS breaks the default packaging bounds the optimal LS obeys: no ordering is implied
     assert row.tuned_ls_breaks == ("never slack over the stroke",)
+    assert row.breaks["LS tuned"]["never slack over the stroke"] < 0  # with its margin
     assert all(math.isfinite(v) for v in row.values.values())
 
 
@@ -36,7 +37,7 @@ def test_the_study_is_registered_and_reports_every_column(robot, monkeypatch, ro
         f"beyond.S.stop0.2.T0.7.{c.replace(' ', '_')}" for c in COLUMNS[1:]
     ]
     tuned_ls = out.entries[COLUMNS[1:].index("LS tuned")]
-    assert "breaks the default packaging bounds" in tuned_ls.note
+    assert "outside the designer's default box: never slack over the stroke by" in tuned_ls.note
     assert out.figures["beyond_springs_ice"].axes[0].get_ylabel() == "ICE [% of WB]"
 
 

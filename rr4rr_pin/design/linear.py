@@ -58,6 +58,7 @@ from .packaging import (
     attachment_of,
     length_range,
     length_range_gradient,
+    violations,
 )
 from .result import SpringDesign
 from .search import one_blas_thread, square_integral
@@ -396,6 +397,12 @@ def _design(
     moments = [device.torque(d.params, d.base.theta3)[:, None] for d in dynamics]
     value = float(evaluator(moments)[0])
     tuned = tuned_spring("LS", robot_params, dynamics, attachment=reference)
+    breaks = {}
+    if tuned is not None:  # the reference on the design's constraint set
+        t = tuned.attachment  # type: ignore[attr-defined]
+        coords = np.array([t.xS2, t.zS2, t.xS4, t.zS4])
+        tuned_slack = all_constraints(coords, tuned.k_ls, tuned.l_und, bounds, params)  # type: ignore[attr-defined]
+        breaks = {"tuned": violations(tuned_slack)} if violations(tuned_slack) else {}
     slack = all_constraints(a, k_ls, l_und, bounds, params)
     active = tuple(n for n, v in slack.items() if v <= ACTIVE_TOL * _scale(n, bounds))
     d_min, d_max = length_range(a, params.theta3_range)
@@ -424,6 +431,7 @@ def _design(
             "force_range": [k_ls * (d_min - l_und), k_ls * (d_max - l_und)],
             "slack": slack,
         },
+        reference_breaks=breaks,
     )
 
 

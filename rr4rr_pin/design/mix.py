@@ -8,13 +8,11 @@ and keeps what only the designer needs.
 
 from __future__ import annotations
 
-import threading
 from collections.abc import Sequence
 from typing import Any
 
 from ..balancing.registry import entry
 from ..errors import ParameterError
-from ..robot.model import Robot
 from ..robot.params import RobotParams
 from ..tasks.dynamics import TaskDynamics, task_dynamics
 from ..tasks.mix import TaskMix, as_mix, load_mix, resonant_period, single
@@ -27,25 +25,10 @@ __all__ = [
     "as_mix",
     "load_mix",
     "mean_T_vert",
-    "robot_for",
     "single",
     "task_dynamics",
     "tuned_spring",
 ]
-
-
-_LOCAL = threading.local()
-
-
-def robot_for(params: RobotParams) -> Robot:
-    """One :class:`Robot` per parameter set and thread (a Pinocchio ``Data`` is not shared by threads).
-
-    Workers of an executor build their robot once and reuse it.
-    """
-    robots: dict[RobotParams, Robot] = _LOCAL.__dict__.setdefault("robots", {})
-    if params not in robots:
-        robots[params] = Robot(params)
-    return robots[params]
 
 
 def mean_T_vert(dynamics: Sequence[TaskDynamics]) -> float:

@@ -243,6 +243,20 @@ def all_constraints(
     return {**box, **attachment_constraints(a, bounds, params), **spring}
 
 
+#: The units of the slacks of :func:`all_constraints` that are not lengths [m].
+_SLACK_UNITS = {"C > 0 (lifts the arm)": "m^2", "k_ls >= low": "N/m", "k_ls <= high": "N/m", "max force": "N"}
+
+
+def slack_unit(name: str) -> str:
+    """The unit of the slack of constraint ``name`` of :func:`all_constraints` (lengths: m)."""
+    return _SLACK_UNITS.get(name, "m")
+
+
+def violations(slacks: dict[str, float]) -> dict[str, float]:
+    """The constraints of ``slacks`` that are violated (slack < 0), with their slack."""
+    return {name: v for name, v in slacks.items() if v < 0}
+
+
 def attachment_of(a: np.ndarray) -> Attachment:
     """The :class:`Attachment` of coordinates ``(xS2, zS2, xS4, zS4)`` [m]."""
     return Attachment(*(float(v) for v in a))

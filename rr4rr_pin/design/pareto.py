@@ -27,10 +27,10 @@ from typing import Literal
 
 import numpy as np
 
-from ..robot.model import Robot
+from ..robot.model import Robot, shared_robot
 from ..robot.params import RobotParams
 from ..workers import dispatch
-from .mix import TaskMix, TaskSpec, as_mix, robot_for
+from .mix import TaskMix, TaskSpec, as_mix
 from .objectives import MixEvaluator, Objective
 from .search import combine
 from .torsional import GRID, TSBounds, coefficients, optimize_ts, ts_bases
@@ -78,7 +78,7 @@ def _point(
     """One point of the front: (ICE, tau3_max, k_ts, theta3n) of the optimum at ``weight``."""
     mixes: dict[tuple[tuple[TaskSpec, ...], float], TaskMix] = _LOCAL.__dict__.setdefault("mixes", {})
     mix = mixes.setdefault((tasks, dt), TaskMix(tasks, dt))
-    robot = robot_for(params)
+    robot = shared_robot(params)
     d = optimize_ts(mix, _goal(weight), robot=robot, bounds=bounds)
     dyn = mix.dynamics(robot)
     moments = [d.device.torque(t.params, t.base.theta3)[:, None] for t in dyn]

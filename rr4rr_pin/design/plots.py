@@ -81,23 +81,28 @@ def robustness_figure(r: Robustness, title: str = "over the payload distribution
 
 
 def scenarios_figure(rows: Sequence[ScenarioRow]) -> Figure:
-    """Beyond the paper: each device's objective as % of WB, scenario by scenario (grouped bars)."""
+    """Beyond the paper: each device's objective as % of WB, scenario by scenario (grouped bars).
+
+    A tuned spring outside its designer's box (``ScenarioRow.breaks``) is marked with a cross: the
+    optimal spring obeys that box, so it may be worse than such a reference.
+    """
     columns = [c for c in COLUMNS if c != "WB"]
     fig = _new_figure(figsize=(12, 4.5))
     ax = fig.subplots()
     width = 0.8 / len(columns)
     x = np.arange(len(rows))
+    outside = False
     for j, column in enumerate(columns):
         values = [100 * r.values[column] / r.values["WB"] for r in rows]
         hatch = "//" if column.endswith("optimal") else None
-        ax.bar(
-            x + (j - (len(columns) - 1) / 2) * width,
-            values,
-            width,
-            color=_color(column),
-            hatch=hatch,
-            label=column,
-        )
+        at = x + (j - (len(columns) - 1) / 2) * width
+        ax.bar(at, values, width, color=_color(column), hatch=hatch, label=column)
+        out = [i for i, r in enumerate(rows) if r.breaks.get(column)]  # a reference outside the box
+        if out:
+            outside = True
+            ax.plot(at[out], [values[i] for i in out], "kx", ms=7, mew=1.5, ls="none")
+    if outside:
+        ax.plot([], [], "kx", ms=7, mew=1.5, ls="none", label="outside the design box")
     ax.set_xticks(x, [f"{r.trajectory} {r.stop_ratio:g}\n{r.T_vert:g} s" for r in rows], fontsize=8)
     objective = rows[0].objective if rows else ""
     ax.set(ylabel=f"{objective} [% of WB]")

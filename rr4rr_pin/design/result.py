@@ -38,6 +38,10 @@ class SpringDesign:
         active: the constraints and bounds active at the design (names).
         evaluations: objective evaluations (candidates) spent.
         seconds: wall time [s].
+        extra: the LS's length and force ranges and slacks, the coil sized for it.
+        reference_breaks: for a reference spring outside the design's box (the tuned one), each
+            constraint it violates and its slack (< 0; units of :func:`breaks_text`): the
+            references are evaluated on the same robot, mix and constraint set as the design.
     """
 
     device: Balancing
@@ -54,6 +58,7 @@ class SpringDesign:
     evaluations: int = 0
     seconds: float = 0.0
     extra: dict[str, Any] = field(default_factory=dict)
+    reference_breaks: dict[str, dict[str, float]] = field(default_factory=dict)
 
     @property
     def vs_eb(self) -> float:
@@ -81,12 +86,19 @@ class SpringDesign:
             if self.active
             else f"no {self.device.label} in the box reaches it"
         )
-        return tuple(
-            f"worse than {what.get(name, f'the {self.device.label} tuned to resonance')}: "
-            f"{ref:.6g} {self.unit} < {self.value:.6g} {self.unit}; {why}"
-            for name, ref in self.references.items()
-            if np.isfinite(ref) and ref < self.value - NOTE_MARGIN * abs(self.value)
-        )
+        out = []
+        for name, ref in self.references.items():
+            if not (np.isfinite(ref) and ref < self.value - NOTE_MARGIN * abs(self.value)):
+                continue
+            breaks = self.reference_breaks.get(name, {})
+            reason = f"it is outside the box ({breaks_text(breaks)})" if breaks else why
+            if name == "tuned" and not breaks:
+                reason = "a spring inside the box beats the optimum: the search missed it"
+            out.append(
+                f"worse than {what.get(name, f'the {self.device.label} tuned to resonance')}: "
+                f"{ref:.6g} {self.unit} < {self.value:.6g} {self.unit}; {reason}"
+            )
+        return tuple(out)
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready summary: ``balancing`` (the spring, as every command prints a device), the rest.
@@ -108,6 +120,7 @@ class SpringDesign:
             "objective": self.value,
             "objective_name": self.objective,
             "references": dict(self.references),
+            "reference_breaks": {k: dict(v) for k, v in self.reference_breaks.items()},
             "metrics": dict(self.metrics),
             "vs_EB": self.vs_eb,
             "start": self.start,
@@ -125,8 +138,27 @@ class SpringDesign:
         from .sizing import UNITS
 
         own = {k: self.unit for k in ("objective", "references", "start", "grid_best")}
+        own["reference_breaks"] = SLACK_UNIT
         own |= {"length_range": "m", "force_range": "N", "slack": SLACK_UNIT}
         return own | (UNITS if "coil" in self.extra else {})
+
+
+def breaks_text(breaks: dict[str, float]) -> str:
+    """``"never slack over the stroke by 0.0118 m, max force by 45.6 N"``: each violation and its margin.
+
+    An LS's constraints have the units of :func:`~rr4rr_pin.design.packaging.slack_unit`; a TS's
+    box bounds are on ``k_ts`` [N m/rad] and ``theta3n`` [rad].
+    """
+    from .packaging import slack_unit
+
+    def unit(name: str) -> str:
+        if name.startswith("k_ts"):
+            return "N m/rad"
+        if name.startswith("theta3n"):
+            return "rad"
+        return slack_unit(name)
+
+    return ", ".join(f"{name} by {-v:.4g} {unit(name)}" for name, v in breaks.items())
 
 
 def _plain(value: Any) -> Any:

@@ -15,19 +15,15 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from concurrent.futures import Executor
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
-import numpy as np
-
-from ..balancing.linear import LinearSpring
-from ..robot.model import Robot
+from ..robot.model import Robot, shared_robot
 from ..robot.params import RobotParams
 from ..tasks.registry import NAMED
 from ..workers import dispatch
 from .linear import optimize_ls
-from .mix import TaskMix, TaskSpec, robot_for
-from .packaging import LSBounds, all_constraints
+from .mix import TaskMix, TaskSpec
 from .torsional import optimize_ts
 
 #: The scenarios of the study: (trajectory, stop ratio, T_vert [s]): the registry's named tasks (S, R).
@@ -48,8 +44,10 @@ class ScenarioRow:
         objective: the objective's name.
         values: the objective of each column of :data:`COLUMNS`.
         parameters: ``{"TS": {...}, "LS": {...}}`` of the optimal springs, SI units.
-        tuned_ls_breaks: the packaging constraints (default :class:`LSBounds`) the tuned LS
-            violates; the optimal LS obeys them all, so it can be worse than the tuned one.
+        breaks: for each tuned column (``"TS tuned"``, ``"LS tuned"``) outside its designer's
+            default box, each constraint it violates and its slack (< 0,
+            :func:`~rr4rr_pin.design.result.breaks_text`): the optimal spring obeys them all, so it
+            can be worse than the tuned one.
     """
 
     trajectory: str
@@ -58,7 +56,12 @@ class ScenarioRow:
     objective: str
     values: dict[str, float]
     parameters: dict[str, dict[str, float]]
-    tuned_ls_breaks: tuple[str, ...] = ()
+    breaks: dict[str, dict[str, float]] = field(default_factory=dict)
+
+    @property
+    def tuned_ls_breaks(self) -> tuple[str, ...]:
+        """The names of the constraints the tuned LS violates."""
+        return tuple(self.breaks.get("LS tuned", {}))
 
     @property
     def label(self) -> str:
@@ -75,21 +78,20 @@ def scenario_row(
     dt: float = STUDY_DT,
 ) -> ScenarioRow:
     """One scenario's row (module docstring); the robot is built once per worker."""
-    robot = robot_for(params)
+    robot = shared_robot(params)
     trajectory, ratio, t_vert = scenario
     mix = TaskMix((TaskSpec(trajectory, t_vert, ratio * t_vert),), dt)
     ts = optimize_ts(mix, goal, robot=robot, grid=ts_grid)
     ls = optimize_ls(mix, goal, robot=robot, starts=ls_starts, refined=1)
     columns = (ts.references["WB"], ts.references["EB"], ts.references["tuned"], ls.references["tuned"])
     values = dict(zip(COLUMNS, (*columns, ts.value, ls.value), strict=True))
-    tuned = LinearSpring.tuned(params, t_vert)
-    a = tuned.attachment
-    slack = all_constraints(
-        np.array([a.xS2, a.zS2, a.xS4, a.zS4]), tuned.k_ls, tuned.l_und, LSBounds(), params
-    )
-    broken = tuple(name for name, v in slack.items() if v < 0)
+    breaks = {
+        f"{label} tuned": design.reference_breaks["tuned"]
+        for label, design in (("TS", ts), ("LS", ls))
+        if design.reference_breaks.get("tuned")
+    }
     return ScenarioRow(
-        trajectory, ratio, t_vert, ts.objective, values, {"TS": ts.parameters, "LS": ls.parameters}, broken
+        trajectory, ratio, t_vert, ts.objective, values, {"TS": ts.parameters, "LS": ls.parameters}, breaks
     )
 
 

@@ -198,6 +198,13 @@ def _design(
         else evaluator.of_device(lambda i, d: tuned.torque(d.params, d.base.theta3)),
     }
     names = ("k_ts", "theta3n")
+    breaks = {}
+    if tuned is not None:  # the reference on the design's box
+        values = (tuned.k_ts, tuned.theta3n)  # type: ignore[attr-defined]
+        slack = {f"{n} >= {lo:.6g}": v - lo for n, v, lo in zip(names, values, low, strict=True)}
+        slack |= {f"{n} <= {hi:.6g}": hi - v for n, v, hi in zip(names, values, high, strict=True)}
+        breaks = {"tuned": {k: float(v) for k, v in slack.items() if v < 0}}
+        breaks = {k: v for k, v in breaks.items() if v}
     span = high - low
     active = tuple(
         [f"{n} >= {lo:.6g}" for n, v, lo, s in zip(names, x, low, span, strict=True) if v - lo <= 1e-6 * s]
@@ -217,4 +224,5 @@ def _design(
         active=active,
         evaluations=count,
         seconds=time.perf_counter() - start_time,
+        reference_breaks=breaks,
     )

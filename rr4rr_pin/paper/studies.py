@@ -395,6 +395,7 @@ def maps_study(robot: Robot, executor: Executor | str = "process") -> StudyResul
 def springs_beyond_study(robot: Robot, executor: Executor | str = "process") -> StudyResult:
     """Beyond the paper: EB vs springs tuned to T_n = T_vert vs task-optimal springs (ICE)."""
     from ..design.plots import scenarios_figure
+    from ..design.result import breaks_text
     from ..design.scenarios import COLUMNS, compare_scenarios
 
     rows = compare_scenarios(robot, executor=executor)  # type: ignore[arg-type]
@@ -403,8 +404,8 @@ def springs_beyond_study(robot: Robot, executor: Executor | str = "process") -> 
         key = f"beyond.{row.trajectory}.stop{row.stop_ratio:g}.T{row.T_vert:g}"
         for column in COLUMNS[1:]:
             note = ""
-            if column == "LS tuned" and row.tuned_ls_breaks:
-                note = "breaks the default packaging bounds: " + ", ".join(row.tuned_ls_breaks)
+            if row.breaks.get(column):
+                note = "outside the designer's default box: " + breaks_text(row.breaks[column])
             out.entries.append(
                 Entry(
                     f"{key}.{column.replace(' ', '_')}",

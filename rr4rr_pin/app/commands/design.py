@@ -106,6 +106,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _lines(result: Any, mix: Any) -> list[str]:
+    from ...design.result import breaks_text
     from ...tasks.mix import resonant_period
     from ...units import unit as unit_of
 
@@ -115,6 +116,8 @@ def _lines(result: Any, mix: Any) -> list[str]:
         shares = f"{min(mix.shares):.3g} to {max(mix.shares):.3g}"
     period = f"T_n = {resonant_period(mix.tasks):.4g} s (resonance, the tasks' mean T_vert)"
     tuned = "no tuning exists" if math.isnan(ref["tuned"]) else f"{ref['tuned']:.6g} {unit}"
+    if result.reference_breaks.get("tuned"):
+        tuned += f", outside the box: {breaks_text(result.reference_breaks['tuned'])}"
     from ...tasks.metrics import METRICS
 
     what = "; ".join(f"{n}: {METRICS[n].title}" for n in result.metrics if n in METRICS)
