@@ -672,3 +672,20 @@ sys.exit(main())
     )
     assert (run.returncode, run.stderr) == (0, ""), run.stderr
     assert "k_ts" in run.stdout or "TS" in run.stdout, run.stdout
+
+
+def test_a_signal_in_a_child_forked_before_its_handlers_were_reset_is_a_worker_s():
+    """The race of a fork: the command's handler runs in the child (before ``_forked``) as a worker's."""
+    code = """
+import os, signal, sys
+from rr4rr_pin.app import signals
+catching = signals.Signals()
+catching.pid = -1  # as in a child forked a moment ago
+handler = signal.getsignal(signal.SIGINT)
+handler(signal.SIGINT, None)  # left to the command: nothing happens, nothing is raised
+print("SIGINT ignored", flush=True)
+signal.getsignal(signal.SIGTERM)(signal.SIGTERM, None)  # the child ends at once, no traceback
+print("not reached")
+"""
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert run.returncode == signals.EXIT_SIGTERM and run.stdout == "SIGINT ignored\n" and run.stderr == ""

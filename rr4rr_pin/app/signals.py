@@ -104,6 +104,9 @@ class Signals:
         """The handler of a signal: ``kind`` raised now and again, unless an interrupt is being handled."""
 
         def handler(signum: int, frame: Any) -> None:
+            if os.getpid() != self.pid:  # a child forked a moment ago, before _forked gave it its own
+                _as_a_worker(signum)
+                return
             if _ending():  # a second Ctrl-C does not cut short the first one's cleanups
                 return
             self.pending = kind
@@ -120,7 +123,7 @@ class Signals:
 
     def _again(self, signum: int, frame: Any) -> None:
         """SIGALRM: the pending interrupt raised again, if no code is handling it (it was swallowed)."""
-        if self.pending is not None and not _ending():
+        if self.pending is not None and not _ending() and os.getpid() == self.pid:
             raise self.pending
 
     def _swallowed(self, unraisable: Any) -> None:
@@ -181,6 +184,17 @@ def _forked() -> None:
         if signal.SIGALRM in catching.previous:
             signal.signal(signal.SIGALRM, catching.previous[signal.SIGALRM])
     _end_with(parent)
+
+
+def _as_a_worker(signum: int) -> None:
+    """A signal in a child forked while a command runs, before :func:`_forked` ran: as a worker's.
+
+    Ctrl-C is left to the command (ignored here), SIGTERM ends the child at once, without a
+    traceback (the handler would otherwise raise the command's exception inside the fork's hook:
+    "Exception ignored in _forked").
+    """
+    if signum == signal.SIGTERM:
+        os._exit(EXIT_SIGTERM)
 
 
 def _end_with(parent: int) -> None:
