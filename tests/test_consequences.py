@@ -39,7 +39,7 @@ def test_the_tunings_are_the_printed_ones_for_the_package():
 
 def test_what_consequences_read_drops_only_what_they_do_not_read():
     assert what_consequences_read(Setting(normalization=of_eb)) == Setting()
-    assert what_consequences_read(Setting(radial_in_one_period=True)) == Setting()
+    assert what_consequences_read(Setting(movement_in_one_period=True)) == Setting()
     assert what_consequences_read(Setting(stop=0.2 * FIG18_T_VERT)) == Setting()
     assert what_consequences_read(Setting(stop=0.1)) == Setting(stop=0.1)
     assert what_consequences_read(Setting(rise=0.1)) == Setting(rise=0.1)

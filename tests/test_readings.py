@@ -145,3 +145,16 @@ def test_every_reading_builds_a_setting_and_the_keys_are_unique():
         setting, _ = r.build(P)
         assert isinstance(setting, Setting) and r.kind in kinds
         assert replace(setting) == setting
+
+
+def test_a_movement_in_one_period_halves_r_s_moves_and_leaves_s_alone():
+    """The registry's moves per stop: S has one (unchanged), R's C B_i C two (each T_vert / 2)."""
+    from rr4rr_pin.paper.readings import task
+    from rr4rr_pin.tasks.spec import TaskSpec
+
+    one = Setting(movement_in_one_period=True)
+    np.testing.assert_array_equal(task(one, "S", 0.2, 0.5).theta, task(Setting(), "S", 0.2, 0.5).theta)
+    expected = TaskSpec("R", 0.25, 0.1, name="R").sample(P, 1e-3)
+    got = task(one, "R", 0.2, 0.5)
+    np.testing.assert_array_equal(got.t, expected.t)
+    np.testing.assert_array_equal(got.theta, expected.theta)

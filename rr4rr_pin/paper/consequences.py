@@ -123,8 +123,8 @@ def consequences(setting: Setting) -> dict[str, Any]:
 def what_consequences_read(setting: Setting) -> Setting:
     """``setting`` without what :func:`consequences` does not read.
 
-    That is Fig. 19's normalization, R's timing, and stops of 0.2 s (0.2 T_vert at Fig. 18's
-    T_vert = 1 s).
+    That is Fig. 19's normalization, the timing of a movement between stops (S, the only task
+    they run, has one move per stop) and stops of 0.2 s (0.2 T_vert at Fig. 18's T_vert = 1 s).
     """
     stop = None if setting.stop == 0.2 * FIG18_T_VERT else setting.stop
-    return replace(setting, normalization=of_wb, radial_in_one_period=False, stop=stop)
+    return replace(setting, normalization=of_wb, movement_in_one_period=False, stop=stop)

@@ -36,6 +36,7 @@ from ..balancing.registry import make_device
 from ..robot.closed_form import constants, torques
 from ..robot.params import RobotParams
 from ..tasks.indexes import ice_integral
+from ..tasks.registry import task_kind
 from ..tasks.spec import TaskSpec
 from ..tasks.trajectories import RISE, Trajectory
 from .alternatives import (
@@ -65,8 +66,9 @@ class Setting:
         size: the half side of S, the radius of R [m]; ``None``: the task frame's.
         centre: the centre C [m]; ``None``: the task frame's.
         stop: the stops [s] instead of ``stop_ratio T_vert`` (where the scenario has stops).
-        radial_in_one_period: R's movement C B_i C lasts ``T_vert`` (each move ``T_vert / 2``), not
-            ``2 T_vert``.
+        movement_in_one_period: each movement between two stops lasts ``T_vert``: a move lasts
+            ``T_vert`` over the kind's moves per stop (the task registry's: one for S, two for R's
+            C B_i C, which then lasts ``T_vert``, not ``2 T_vert``).
         sine_theta3: ``theta3(t)`` follows the move's cosine law itself (not ``z(t)``).
         elbow: the IK branch (Eq. 2).
         tuning_payload: the payload the springs are tuned with [kg]; ``None``: the task's.
@@ -84,7 +86,7 @@ class Setting:
     size: float | None = None
     centre: tuple[float, float, float] | None = None
     stop: float | None = None
-    radial_in_one_period: bool = False
+    movement_in_one_period: bool = False
     sine_theta3: bool = False
     elbow: int = 1
     tuning_payload: float | None = None
@@ -144,10 +146,12 @@ QUOTED_T_VERT = 0.4
 def task(setting: Setting, trajectory: str, stop_ratio: float, T_vert: float) -> Trajectory:
     """The sampled scenario (a map's task: ``trajectory`` at ``T_vert`` [s], stops) under ``setting``."""
     stop = 0.0 if stop_ratio == 0 else (stop_ratio * T_vert if setting.stop is None else setting.stop)
-    move = T_vert / 2 if setting.radial_in_one_period and trajectory == "R" else T_vert
     spec = TaskSpec(
-        trajectory, move, stop, rise=setting.rise, centre=setting.centre, size=setting.size, name=trajectory
+        trajectory, T_vert, stop, rise=setting.rise, centre=setting.centre, size=setting.size, name=trajectory
     )
+    if setting.movement_in_one_period:
+        kind = task_kind(trajectory)
+        spec = replace(spec, T_vert=T_vert * kind.stops_of(spec) / kind.moves_of(spec))
     tr = spec.sample(setting.params, setting.dt, elbow=setting.elbow)
     return sine_theta3(tr, setting.rise) if setting.sine_theta3 else tr
 
@@ -432,7 +436,13 @@ _PLAIN: tuple[tuple[str, str, str, dict[str, object], bool], ...] = (
     ("positive_work", "positive mechanical work instead of ICE", "index", {"ice": positive_work}, False),
     ("of_eb", "percentage of EB instead of WB", "normalization", {"normalization": of_eb}, False),
     ("stop_0.2s", "T_stop = 0.2 s instead of 0.2 T_vert", "task", {"stop": 0.2}, False),
-    ("radial_one_period", "R: each C B_i C within one T_vert", "task", {"radial_in_one_period": True}, False),
+    (
+        "radial_one_period",
+        "R: each C B_i C within one T_vert",
+        "task",
+        {"movement_in_one_period": True},
+        False,
+    ),
     ("size_0.1", "square and star of half side / radius 0.1 m", "task", {"size": 0.1}, False),
     ("centre_0.6", "centre C at x = 0.6 m", "task", {"centre": (0.6, 0.0, 0.3)}, False),
     ("sine_theta3", "a sinusoidal theta3(t) law", "task", {"sine_theta3": True}, False),
