@@ -38,13 +38,24 @@ from .balancing.natural_motion import (
     period_vs_payload,
     static_equilibrium,
 )
-from .chain import ClosedChain, ForceElement, JointCouple, LoopConstraint, LoopDescription, PointToPointSpring
+from .chain import (
+    ChainMotion,
+    ClosedChain,
+    ForceElement,
+    JointCouple,
+    JointSpring,
+    LoopConstraint,
+    LoopDescription,
+    PointToPointSpring,
+)
 from .design import (
+    ElementDesign,
     SpringDesign,
     TaskMix,
     TaskSpec,
     design_spring,
     load_mix,
+    optimize_element,
     optimize_ls,
     optimize_ts,
     order_spring,

@@ -16,6 +16,7 @@ QUESTIONS = {
     "view_the_robot": "text/html",
     "size_the_motors": "image/png",
     "optimize_a_spring": "image/png",
+    "design_a_chain_spring": "image/png",
 }
 
 

@@ -7,20 +7,26 @@
 * :mod:`~rr4rr_pin.chain.closed_chain`: :class:`ClosedChain`, passive-joint solve,
   constrained inverse and forward dynamics, energy;
 * :mod:`~rr4rr_pin.chain.dynamics`: :class:`ChainDynamics`, the forward dynamics and
-  energy with the force elements bound once (an integrator's right-hand side).
+  energy with the force elements bound once (an integrator's right-hand side);
+* :mod:`~rr4rr_pin.chain.motion`: :class:`ChainMotion`, a motion of the actuated joints
+  (samples, waypoints with a motion law, or a CSV file);
+* :mod:`~rr4rr_pin.chain.indexes`: ICE (Eq. 48) and the peak torques over several actuators.
 """
 
 from .closed_chain import ClosedChain
 from .closure import LoopClosure
 from .dynamics import ChainDynamics
-from .forces import ForceElement, JointCouple, PointToPointSpring, joint_spring
+from .forces import ForceElement, JointCouple, JointSpring, PointToPointSpring, joint_spring
 from .loops import LoopConstraint, LoopDescription
+from .motion import ChainMotion
 
 __all__ = [
     "ChainDynamics",
+    "ChainMotion",
     "ClosedChain",
     "ForceElement",
     "JointCouple",
+    "JointSpring",
     "LoopClosure",
     "LoopConstraint",
     "LoopDescription",

@@ -367,10 +367,41 @@ class _PerCall(BoundElement):
         return self.element.potential(self.model, self.data, q)
 
 
-def joint_spring(joint: str, stiffness: float, rest: float = 0.0) -> JointCouple:
+#: Largest rest angle of a joint spring [rad]: eight turns either way.
+MAX_REST = 16 * np.pi
+
+
+@dataclass(frozen=True)
+class JointSpring(JointCouple):
+    """A linear torsional spring ``M = k (q_j - q_0)`` on a 1-DoF revolute joint.
+
+    A :class:`JointCouple` whose moment and energy are those of a spring of
+    stiffness ``k`` and rest angle ``q_0``, kept as numbers (so a designer can
+    return the optimal spring as one of its own class, and a file can hold it).
+
+    Attributes:
+        joint: the joint's name.
+        stiffness: ``k`` [N m/rad], > 0.
+        rest: ``q_0`` [rad], the joint angle at which the spring is unloaded.
+    """
+
+    moment: Callable[[np.ndarray], np.ndarray] = field(init=False, compare=False, repr=False)
+    energy: Callable[[np.ndarray], np.ndarray] = field(init=False, compare=False, repr=False)
+    stiffness: float = 1.0
+    rest: float = 0.0
+
+    def __post_init__(self) -> None:
+        real(self.stiffness, "stiffness", 0.0, MAX_STIFFNESS, low_open=True, unit="N m/rad")
+        real(self.rest, "rest", -MAX_REST, MAX_REST, unit="rad")
+        k, q0 = float(self.stiffness), float(self.rest)
+        object.__setattr__(self, "moment", lambda t: k * (t - q0))
+        object.__setattr__(self, "energy", lambda t: 0.5 * k * (t - q0) ** 2)
+        super().__post_init__()
+
+
+def joint_spring(joint: str, stiffness: float, rest: float = 0.0) -> JointSpring:
     """A linear torsional spring ``M = k (q_j - q_0)`` on a revolute joint [N m/rad, rad]."""
-    k, q0 = float(stiffness), float(rest)
-    return JointCouple(joint, lambda t: k * (t - q0), lambda t: 0.5 * k * (t - q0) ** 2)
+    return JointSpring(joint, stiffness=float(stiffness), rest=float(rest))
 
 
 def total_wrenches(

@@ -7,9 +7,12 @@
   its attachment within packaging bounds;
 * :mod:`~rr4rr_pin.design.materials`, :mod:`~rr4rr_pin.design.coil`, :mod:`~rr4rr_pin.design.sizing`,
   :mod:`~rr4rr_pin.design.order`: a helical spring to order (Shigley's data and formulas);
+* :mod:`~rr4rr_pin.design.element_terms`, :mod:`~rr4rr_pin.design.elements`: the springs of any
+  closed chain (a URDF plus its loops), designed for a mix of motions (:func:`optimize_element`).
 """
 
 from .api import design_spring, load_bounds
+from .elements import ElementDesign, optimize_element
 from .linear import optimize_ls
 from .materials import MATERIALS, Material
 from .mix import TaskDynamics, TaskMix, TaskSpec, load_mix
@@ -25,6 +28,7 @@ __all__ = [
     "design_spring",
     "load_bounds",
     "CoilSpring",
+    "ElementDesign",
     "Material",
     "Requirements",
     "Sizing",
@@ -41,6 +45,7 @@ __all__ = [
     "TaskSpec",
     "load_mix",
     "objective",
+    "optimize_element",
     "optimize_ls",
     "optimize_ts",
 ]
