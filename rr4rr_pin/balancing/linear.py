@@ -15,6 +15,7 @@ from the body frame of L4). The spring pulls S4 towards S2 when in tension.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import ClassVar
 
@@ -24,6 +25,7 @@ from numpy.typing import ArrayLike
 from ..chain.forces import ForceElement, PointToPointSpring
 from ..checks import expects, real
 from ..errors import ParameterError
+from ..robot.closed_form import constants
 from ..robot.params import RobotParams
 from ..robot.urdf import S2_FRAME, S4_FRAME
 from .base import Balancing, as_angles, check_finite, gravity_moment, stiffness_for_period
@@ -124,6 +126,28 @@ class Attachment:
 PAPER_ATTACHMENT = Attachment()
 
 
+class _Tuning:
+    """Eqs. (46)-(47) at one attachment and robot: ``k_ts,eq -> (k_ls, l_und)``, written once.
+
+    The factors that do not depend on the period are computed once, each as the whole expression
+    computes it (the same bits): :meth:`LinearSpring.tuned` and :meth:`LinearSpring.tuner` call it.
+    """
+
+    def __init__(self, params: RobotParams, attachment: Attachment):
+        moment = gravity_moment(params)
+        lo, b, c = attachment.l_o, attachment.B, attachment.C
+        self.inertia = constants(params).I_eq
+        self.lo, self.c = lo, c
+        self.scale = 4 * lo**2 / c**2
+        self.shift = moment / c * (b + c**2 / (2 * lo**2))
+        self.lift = 2 * moment * lo
+
+    def __call__(self, k_eq: float) -> tuple[float, float]:
+        """``(k_ls [N/m], l_und [m])`` for the equivalent torsional stiffness ``k_eq`` [N m/rad]."""
+        k_ls = self.scale * (k_eq + self.shift)
+        return k_ls, self.lo - self.lift / (self.c * k_ls)
+
+
 @dataclass(frozen=True)
 class LinearSpring(Balancing):
     """LS: coil spring between S2 on L2 and S4 on L4, Eqs. (25)-(26).
@@ -172,17 +196,46 @@ class LinearSpring(Balancing):
         Raises:
             ParameterError: ``T_n <= 0``, or no spring with ``l_und >= 0`` gives this period.
         """
-        k_eq = stiffness_for_period(params, T_n)
-        moment = gravity_moment(params)
-        lo, b, c = attachment.l_o, attachment.B, attachment.C
-        k_ls = 4 * lo**2 / c**2 * (k_eq + moment / c * (b + c**2 / (2 * lo**2)))
-        l_und = lo - 2 * moment * lo / (c * k_ls)
+        k_ls, l_und = _Tuning(params, attachment)(stiffness_for_period(params, T_n))
         if not (k_ls > 0 and l_und >= 0):
             raise ParameterError(
                 f"no linear spring at these attachment points gives T_n = {T_n!r} s: "
                 f"it would need k_ls = {k_ls:.6g} N/m and l_und = {l_und:.6g} m"
             )
         return cls(k_ls, l_und, attachment)
+
+    @classmethod
+    @expects(params=RobotParams, attachment=Attachment)
+    def tuner(
+        cls, params: RobotParams, attachment: Attachment = PAPER_ATTACHMENT
+    ) -> Callable[[float], np.ndarray | None]:
+        """``T_n -> tuned(params, T_n, attachment).moment_coefficients(params)`` (2, 1), without the device.
+
+        A root search's many periods: the arithmetic of :meth:`tuned` (the same bits), its checks
+        and :meth:`check_fits` reduced to comparisons (the spring's lengths over the J3 range are
+        the attachment's, computed once). ``None`` for a period that a check might refuse (the
+        caller tunes that one the full way, for its reason).
+        """
+        tuning = _Tuning(params, attachment)
+        try:
+            attachment.check_fits(params)
+        except ParameterError:
+            return lambda T_n: None
+        d = attachment.length(np.linspace(*params.theta3_range, RANGE_SAMPLES))
+        longest = float(d.max()) if d.min() > 0.0 else -math.inf
+
+        def coefficients(T_n: float) -> np.ndarray | None:
+            if not (isinstance(T_n, float) and 0.0 < T_n < math.inf):
+                return None
+            k_eq = tuning.inertia * (2.0 * math.pi / T_n) ** 2  # stiffness_for_period's
+            if not 0.0 < k_eq < math.inf:
+                return None
+            k_ls, l_und = tuning(k_eq)
+            if not (0.0 < k_ls <= MAX_K_LS and 0.0 <= l_und <= MAX_L_UND and l_und < longest):
+                return None
+            return np.array([[k_ls], [k_ls * l_und]])  # moment_coefficients'
+
+        return coefficients
 
     @classmethod
     @expects(params=RobotParams, attachment=Attachment)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..checks import lookup
 from ..errors import ParameterError
@@ -21,6 +21,9 @@ from .exact import ExactBalancing
 from .linear import LinearSpring
 from .torsional import TorsionalSpring
 from .without import WithoutBalancing
+
+if TYPE_CHECKING:
+    import numpy as np
 
 
 @dataclass(frozen=True)
@@ -39,6 +42,10 @@ class DeviceEntry:
         parameters: the device's own numbers (its class's fields), with their units: what a
             ``[spring]`` table gives instead of a natural period.
         attached: whether the device takes an attachment (LS: the points S2, S4 of Fig. 4).
+        tuner: for a tuned device, ``(params, **options) -> (T_n -> coefficients (m, 1) or None)``:
+            ``make(params, T_n, **options).moment_coefficients(params)`` without making the device
+            (the same bits), ``None`` where the full tuning is needed (a root search's many periods,
+            :meth:`~rr4rr_pin.tasks.dynamics.BaseDynamics.index_of_period`); optional.
     """
 
     label: str
@@ -49,6 +56,7 @@ class DeviceEntry:
     factory: Callable[..., Balancing]
     parameters: tuple[tuple[str, str], ...] = ()
     attached: bool = False
+    tuner: Callable[..., Callable[[float], np.ndarray | None]] | None = None
 
     def make(self, params: RobotParams, T_n: float | None = None, **options: Any) -> Balancing:
         """The device for a robot, tuned to ``T_n`` [s] when it is a tuned device.
@@ -78,6 +86,7 @@ DEVICES: dict[str, DeviceEntry] = {
             "tab:red",
             TorsionalSpring.tuned,
             (("k_ts", "N m/rad"), ("theta3n", "rad")),
+            tuner=TorsionalSpring.tuner,
         ),
         DeviceEntry(
             "LS",
@@ -88,6 +97,7 @@ DEVICES: dict[str, DeviceEntry] = {
             LinearSpring.tuned,
             (("k_ls", "N/m"), ("l_und", "m")),
             attached=True,
+            tuner=LinearSpring.tuner,
         ),
     )
 }

@@ -11,6 +11,8 @@ the joints of the four-bar add up to one equivalent stiffness).
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -19,6 +21,7 @@ from numpy.typing import ArrayLike
 
 from ..chain.forces import ForceElement, joint_spring
 from ..checks import expects, real
+from ..robot.closed_form import constants
 from ..robot.params import RobotParams
 from .base import Balancing, as_angles, gravity_moment, stiffness_for_period
 
@@ -63,6 +66,30 @@ class TorsionalSpring(Balancing):
         """A spring of stiffness ``k_ts`` [N m/rad] preloaded to balance at ``theta3 = 0`` (Eq. 34)."""
         k = real(k_ts, "k_ts", 0.0, MAX_K_TS, low_open=True, unit="N m/rad")
         return cls(k, -gravity_moment(params) / k)
+
+    @classmethod
+    @expects(params=RobotParams)
+    def tuner(cls, params: RobotParams) -> Callable[[float], np.ndarray | None]:
+        """``T_n -> tuned(params, T_n).moment_coefficients(params)`` as a column (2, 1), without the device.
+
+        A root search's many periods: the arithmetic of :meth:`tuned` (the same bits), none of its
+        objects or checks. ``None`` for a period that a check of :meth:`tuned` might refuse (the caller
+        tunes that one the full way, for its reason).
+        """
+        inertia, moment = constants(params).I_eq, gravity_moment(params)
+
+        def coefficients(T_n: float) -> np.ndarray | None:
+            if not (isinstance(T_n, float) and 0.0 < T_n < math.inf):
+                return None
+            k = inertia * (2.0 * math.pi / T_n) ** 2  # stiffness_for_period's
+            if not 0.0 < k <= MAX_K_TS:
+                return None
+            theta3n = -moment / k  # balanced's
+            if not abs(theta3n) <= MAX_THETA3N:
+                return None
+            return np.array([[k], [-k * theta3n]])  # moment_coefficients'
+
+        return coefficients
 
     @property
     def name(self) -> str:

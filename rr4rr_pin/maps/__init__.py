@@ -2,17 +2,8 @@
 
 from ..tasks.dynamics import BaseDynamics, DeviceColumns
 from .cell import base_dynamics, scenario, task_trajectory, thresholds
-from .sweep import (
-    DEFAULT_GRID,
-    INDEXES,
-    STOP_RATIOS,
-    grid_from_step,
-    infeasible_summary,
-    load,
-    robot_params,
-    save,
-    sweep,
-)
+from .grid import DEFAULT_GRID, INDEXES, STOP_RATIOS, grid_from_step
+from .sweep import infeasible_summary, load, robot_params, save, sweep
 
 __all__ = [
     "DEFAULT_GRID",

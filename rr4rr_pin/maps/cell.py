@@ -13,19 +13,22 @@ function.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import Any, Literal
+import math
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
 from ..errors import ParameterError
 from ..robot.closed_form import torques
-from ..robot.model import Robot
 from ..robot.params import RobotParams
 from ..tasks.dynamics import BaseDynamics
 from ..tasks.registry import NAMED, task_kind
 from ..tasks.spec import TaskSpec
 from ..tasks.trajectories import Trajectory
+
+if TYPE_CHECKING:
+    from ..robot.model import Robot
 
 #: The trajectories of a map: the registry's named kinds (S, R).
 TRAJECTORIES = NAMED
@@ -81,7 +84,9 @@ def thresholds(
 
     Roots are bracketed by sign changes of ``index_spring - index_EB`` between
     neighbouring feasible points of the grid ``T_n`` and refined to
-    :data:`THRESHOLD_XTOL` on the continuous function.
+    :data:`THRESHOLD_XTOL` on the continuous function (:func:`brent`, which starts from the
+    grid's values at the ends of the bracket; each period inside is one
+    :meth:`~rr4rr_pin.tasks.dynamics.BaseDynamics.index_of_period`).
 
     Args:
         base: the dynamics of the task.
@@ -91,21 +96,100 @@ def thresholds(
         grid_values: the spring's index on ``T_n``, if already computed.
     """
     eb = float(base.indexes("EB", [1.0], [index])[index][0])
-
-    def gap(tn: float, task: BaseDynamics) -> float:
-        return float(task.indexes(spring, [tn], [index])[index][0]) - eb
-
     values = (base.indexes(spring, T_n, [index])[index] if grid_values is None else grid_values) - eb
     roots = []
     finite, sign = np.isfinite(values), np.sign(values)
     brackets = finite[:-1] & finite[1:] & ~(sign[:-1] * sign[1:] > 0)  # a sign change or a zero
+    if brackets.any():
+        at = base.index_of_period(spring, index)
+
+        def gap(tn: float) -> float:
+            return at(tn) - eb
+
     for i in np.flatnonzero(brackets):
         if values[i] == 0.0:
             roots.append(float(T_n[i]))
         elif values[i + 1] != 0.0:
-            from scipy.optimize import brentq  # on first use: ~0.6 s to import
-
-            # the task as an argument, not in gap's closure: scipy wraps gap in a reference cycle, which
-            # would keep every cell's dynamics alive until the next garbage collection
-            roots.append(float(brentq(gap, T_n[i], T_n[i + 1], args=(base,), xtol=THRESHOLD_XTOL)))
+            ends = (float(T_n[i]), float(T_n[i + 1]))
+            roots.append(brent(gap, *ends, float(values[i]), float(values[i + 1]), THRESHOLD_XTOL))
     return sorted(set(roots))
+
+
+#: Brent's relative tolerance (scipy's ``brentq`` default: 4 machine epsilons) and most iterations.
+BRENT_RTOL = 4 * float(np.finfo(float).eps)
+BRENT_ITERATIONS = 100
+
+
+def brent(
+    f: Callable[[float], float],
+    a: float,
+    b: float,
+    fa: float,
+    fb: float,
+    xtol: float,
+    rtol: float = BRENT_RTOL,
+    iterations: int = BRENT_ITERATIONS,
+) -> float:
+    """A root of ``f`` in ``[a, b]`` by Brent's method, from ``fa = f(a)``, ``fb = f(b)`` of opposite signs.
+
+    The steps of scipy's ``brentq`` (inverse quadratic or linear interpolation, bisection when
+    they would not shrink the bracket fast enough), so the same root to the same tolerance, here
+    from the two end values the caller holds (the map's grid): two evaluations fewer a root, and
+    no scipy.optimize to import (~0.2 s). ``tests/test_map_speed.py`` holds it to ``brentq``.
+
+    Args:
+        f: the function [any unit] of the abscissa [s].
+        a: one end [s].
+        b: the other end [s].
+        fa: ``f(a)``.
+        fb: ``f(b)``.
+        xtol: the absolute tolerance on the root [s].
+        rtol: the relative tolerance on the root [-].
+        iterations: the most evaluations of ``f``.
+
+    Raises:
+        ParameterError: ``fa`` and ``fb`` of the same sign, a NaN value, or no convergence.
+    """
+    if fa * fb > 0 or fa != fa or fb != fb:
+        raise ParameterError(f"brent: f(a) = {fa!r} and f(b) = {fb!r} must be numbers of opposite signs")
+    if fa == 0:
+        return a
+    if fb == 0:
+        return b
+    prev, cur, fprev, fcur = a, b, fa, fb
+    block = fblock = 0.0  # the other end of the bracket, [cur, block]
+    step = last = 0.0  # this step and the one before
+    for _ in range(iterations):
+        if fprev != 0 and fcur != 0 and math.copysign(1.0, fprev) != math.copysign(1.0, fcur):
+            block, fblock = prev, fprev
+            step = last = cur - prev
+        if abs(fblock) < abs(fcur):  # cur: the end nearer the root
+            prev, cur, block = cur, block, cur
+            fprev, fcur, fblock = fcur, fblock, fcur
+        delta = (xtol + rtol * abs(cur)) / 2
+        half = (block - cur) / 2
+        if fcur == 0 or abs(half) < delta:
+            return cur
+        if abs(last) > delta and abs(fcur) < abs(fprev):
+            if prev == block:  # the secant
+                trial = -fcur * (cur - prev) / (fcur - fprev)
+            else:  # inverse quadratic interpolation
+                slope_prev = (fprev - fcur) / (prev - cur)
+                slope_block = (fblock - fcur) / (block - cur)
+                trial = (
+                    -fcur
+                    * (fblock * slope_block - fprev * slope_prev)
+                    / (slope_block * slope_prev * (fblock - fprev))
+                )
+            if 2 * abs(trial) < min(abs(last), 3 * abs(half) - delta):
+                last, step = step, trial
+            else:
+                last = step = half
+        else:
+            last = step = half
+        prev, fprev = cur, fcur
+        cur += step if abs(step) > delta else (delta if half > 0 else -delta)
+        fcur = f(cur)
+        if fcur != fcur:
+            raise ParameterError(f"brent: f({cur!r}) is NaN, the search cannot go on")
+    raise ParameterError(f"brent: no root to {xtol:g} within {iterations} evaluations in [{a!r}, {b!r}]")

@@ -32,36 +32,29 @@ from collections.abc import Mapping, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
-import xarray as xr
 from threadpoolctl import threadpool_limits
 
 from ..balancing.registry import LABELS, SPRINGS
-from ..checks import expects, real
+from ..checks import expects, instance
 from ..checks import path as file_path
 from ..errors import ParameterError
 from ..jit import preferred
 from ..robot.model import shared_robot
 from ..robot.params import RobotParams
-from ..tasks.registry import check_named
 from ..workers import dispatch
 from .cell import METHODS, TRAJECTORIES, BaseDynamics, Method, base_dynamics, scenario, thresholds
+from .grid import DEFAULT_GRID, INDEXES, MAX_CELLS, STOP_RATIOS, check_map_step, check_scenarios
+from .grid import MAX_GRID_POINTS as MAX_GRID_POINTS  # the grid's names, here as before
+from .grid import MAX_PERIOD as MAX_PERIOD
+from .grid import MAX_STOP_RATIO as MAX_STOP_RATIO
+from .grid import grid_from_step as grid_from_step
+from .grid import map_grid as map_grid
 
-#: The default grid of T_n and T_vert [s] (Figs. 14-17): 0.4 to 2.2 s by 0.05 s.
-DEFAULT_GRID = np.round(np.arange(0.4, 2.2 + 1e-9, 0.05), 10)
-STOP_RATIOS = (0.0, 0.2)
-#: The indexes of the paper's maps (names of :data:`rr4rr_pin.tasks.METRICS`).
-INDEXES = ("ICE", "tau3_max")
-#: Most map cells (T_n x T_vert x trajectories x stop ratios) unless the caller raises ``max_cells``.
-MAX_CELLS = 200_000
-#: Most points of a grid made by :func:`grid_from_step`.
-MAX_GRID_POINTS = 10_000
-#: Largest period of a map's grid [s].
-MAX_PERIOD = 100.0
-#: Largest stop of a map scenario, as a fraction of T_vert [-].
-MAX_STOP_RATIO = 10.0
+if TYPE_CHECKING:
+    import xarray as xr
 
 
 def _task(
@@ -212,7 +205,8 @@ def sweep(
         metric(name)
     opts = {k: dict(v) for k, v in (options or {}).items()}
     jobs = [(tr, float(sr), float(t)) for tr in trajectories for sr in stop_ratios for t in tv]
-    jobs.sort(key=lambda j: -scenario(*j).duration)  # the longest tasks first
+    jobs.sort(key=lambda j: -scenario(*j).duration)  # the longest tasks first, to the pool's workers
+    jobs.insert(0, jobs.pop())  # but the shortest here, before they fork: it loads the kernels they share
 
     calls = [(p, *job, tn, dt, method, labels, names, opts) for job in jobs]
     with threadpool_limits(1, user_api="blas"):  # the cells that run here (a worker's BLAS is already so)
@@ -222,48 +216,6 @@ def sweep(
     ok, why = feasibility(p, tn, labels, opts)
     axes = _Grid(list(trajectories), [float(s) for s in stop_ratios], tv, tn, labels, names)
     return _assemble(results, axes, ok, why, p, dt, method, __version__)
-
-
-def check_scenarios(
-    trajectories: Sequence[str], stop_ratios: Sequence[float], names: Mapping[str, str] | None = None
-) -> None:
-    """Refuse unknown or repeated trajectories and stop ratios that are not finite, >= 0 and distinct.
-
-    Args:
-        trajectories: kinds of the task registry's :data:`~rr4rr_pin.tasks.registry.NAMED`.
-        stop_ratios: stops as fractions of ``T_vert`` [-].
-        names: what to call the two arguments in a message (the command line's options).
-
-    Raises:
-        ParameterError: naming the argument and the value.
-    """
-    n = {k: dict(names or {}).get(k, k) for k in ("trajectories", "stop_ratios")}
-    try:
-        check_named(trajectories)
-    except ParameterError as err:
-        raise ParameterError(f"{n['trajectories']}: {err}") from None
-    if isinstance(stop_ratios, str) or not len(stop_ratios):
-        raise ParameterError(f"{n['stop_ratios']} must hold at least one ratio")
-    for sr in stop_ratios:
-        real(sr, f"{n['stop_ratios']}: a stop ratio", 0.0, MAX_STOP_RATIO)
-    if len(set(stop_ratios)) != len(stop_ratios):
-        raise ParameterError(f"{n['stop_ratios']}: stop ratios must be distinct, got {list(stop_ratios)}")
-
-
-def check_map_step(
-    trajectories: Sequence[str], stop_ratios: Sequence[float], T_vert: np.ndarray, dt: float
-) -> None:
-    """Refuse, before any cell runs, a step that does not resolve the fastest move or gives too many samples.
-
-    Raises:
-        ParameterError: see :func:`rr4rr_pin.tasks.trajectories.check_step`.
-    """
-    from ..tasks.trajectories import check_step
-
-    fastest, slowest = float(np.min(T_vert)), float(np.max(T_vert))
-    for tr in trajectories:  # the step and the count depend on the periods only, not on the geometry
-        check_step(scenario(tr, 0.0, fastest).moves(), dt)
-        check_step(scenario(tr, max(stop_ratios), slowest).moves(), dt)
 
 
 @dataclass(frozen=True)
@@ -313,6 +265,8 @@ def _assemble(
     }
     main = ("trajectory", "stop_ratio", "balancing", "index", "T_vert", "T_n")
     side = ("trajectory", "stop_ratio", "spring", "index", "T_vert")
+    import xarray as xr
+
     from ..tasks.metrics import metric
 
     units = "; ".join(f"{n}: {metric(n).unit}" for n in grid.indexes)
@@ -361,22 +315,31 @@ def infeasible_summary(ds: xr.Dataset) -> list[tuple[str, int, str]]:
     return out
 
 
-@expects(ds=xr.Dataset)
+def _dataset(ds: Any, where: str) -> xr.Dataset:
+    """``ds`` if it is an ``xarray.Dataset`` (imported here, on first use); else an ``ArgumentError``."""
+    import xarray as xr
+
+    return instance(ds, xr.Dataset, "ds", where)  # type: ignore[no-any-return]
+
+
 def save(ds: xr.Dataset, path: str | Path) -> Path:
     """Write a sweep to NetCDF (``.nc``) [path]; readable by any NetCDF tool."""
+    _dataset(ds, "save")
     path = Path(path)
     ds.to_netcdf(path, engine="scipy")
     return path
 
 
-@expects(ds=xr.Dataset)
 def encode(ds: xr.Dataset) -> bytes:
     """The bytes :func:`save` writes (NetCDF 3): a worker encodes its map, the caller writes them."""
+    _dataset(ds, "encode")
     return bytes(ds.to_netcdf(engine="scipy"))
 
 
 def load(path: str | Path) -> xr.Dataset:
     """Read a sweep written by :func:`save`."""
+    import xarray as xr
+
     p = file_path(path, "map file")
     if not p.is_file():
         raise ParameterError(f"map file not found: {p}")
@@ -392,67 +355,6 @@ def load(path: str | Path) -> xr.Dataset:
 def robot_params(ds: xr.Dataset) -> RobotParams:
     """The robot parameters a sweep was computed with."""
     return RobotParams.from_dict(json.loads(ds.attrs["robot_params"]))
-
-
-def grid_from_step(
-    step: float, low: float = 0.4, high: float = 2.2, max_points: int = MAX_GRID_POINTS
-) -> np.ndarray:
-    """A grid ``low, low + step, ..., high`` [s] (the ends included), at most ``max_points`` long.
-
-    Raises:
-        ParameterError: a step, low or high that is not finite and > 0, ``low >= high``,
-            or more than ``max_points`` points.
-    """
-    for name, value in (("step", step), ("low", low), ("high", high)):
-        real(value, name, 0.0, MAX_PERIOD, low_open=True, unit="s")
-    if low >= high:
-        raise ParameterError(f"low must be below high, got low = {low!r} s, high = {high!r} s")
-    count = (high - low) / step + 1
-    if count > max_points:
-        raise ParameterError(
-            f"step = {step!r} s from {low!r} to {high!r} s gives {count:.3g} points, "
-            f"above max_points = {max_points}"
-        )
-    n = max(int(round((high - low) / step)), 1)
-    return np.round(np.linspace(low, high, n + 1), 12)
-
-
-def map_grid(
-    step: float,
-    low: float,
-    high: float,
-    scenarios: int = 1,
-    max_cells: int = MAX_CELLS,
-    names: Mapping[str, str] | None = None,
-) -> np.ndarray:
-    """The grid of a square map (T_n = T_vert axes) from a step, its size checked before any work.
-
-    Args:
-        step: the grid step [s].
-        low: the smallest period [s].
-        high: the largest period [s].
-        scenarios: trajectories x stop ratios of the map.
-        max_cells: the most cells, ``points^2 * scenarios``.
-        names: what to call the arguments in a message (the command line's options).
-
-    Raises:
-        ParameterError: ``low >= high``, or more points than :data:`MAX_GRID_POINTS` or cells than
-            ``max_cells`` (the message gives both counts).
-    """
-    n = {k: dict(names or {}).get(k, k) for k in ("step", "low", "high", "max_cells")}
-    for key, value in (("step", step), ("low", low), ("high", high)):
-        real(value, n[key], 0.0, MAX_PERIOD, low_open=True, unit="s")
-    if low >= high:
-        raise ParameterError(f"{n['low']} {low:g} must be below {n['high']} {high:g}")
-    points = (high - low) / step + 1
-    cells = points**2 * scenarios
-    if points > MAX_GRID_POINTS or cells > max_cells:
-        raise ParameterError(
-            f"{n['step']} {step:g} from {n['low']} {low:g} to {n['high']} {high:g} gives {points:.3g} "
-            f"periods per axis, {cells:.3g} map cells, above {n['max_cells']} {max_cells}"
-            + (f" (and above {MAX_GRID_POINTS} points per axis)" if points > MAX_GRID_POINTS else "")
-        )
-    return grid_from_step(step, low, high)
 
 
 def resonance_rows(ds: xr.Dataset, T_vert: float) -> list[tuple[str, float, str, str, float | None]]:

@@ -22,7 +22,7 @@ of constant payload (:class:`TaskDynamics`).
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Any
@@ -80,7 +80,10 @@ class BaseDynamics:
     options: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
     _bases: dict[str, np.ndarray] = field(default_factory=dict, init=False, repr=False, compare=False)
     _prepared: dict[str, Any] = field(default_factory=dict, init=False, repr=False, compare=False)
-    _grids: dict[str, tuple[dict[float | None, int], Tunings]] = field(
+    _grids: dict[str, tuple[tuple[float | None, ...], Tunings]] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
+    _feasible: dict[str, tuple[tuple[Balancing | None, ...], np.ndarray]] = field(
         default_factory=dict, init=False, repr=False, compare=False
     )
 
@@ -101,11 +104,14 @@ class BaseDynamics:
         """
         e = entry(label)
         options = dict(self.options.get(label, {}))
-        grid = tuple(float(x) for x in np.atleast_1d(np.asarray(T_n, dtype=float))) if e.tuned else (None,)
+        grid = tuple(np.atleast_1d(np.asarray(T_n, dtype=float)).tolist()) if e.tuned else (None,)
         if e.tuned and len(grid) == 1:
             known = self._grids.get(label)
-            j = None if known is None else known[0].get(grid[0])
-            if known is None or j is None:
+            try:
+                j = -1 if known is None else known[0].index(grid[0])
+            except ValueError:
+                j = -1
+            if known is None or j < 0:
                 return _tune_grid(label, self.params, grid, options)
             devices, reasons, coefficients = known[1]
             if devices[j] is None or coefficients is None:  # as _tune_grid: no coefficients without a device
@@ -119,7 +125,7 @@ class BaseDynamics:
         else:
             found = _tuned_grid(key, grid)
         if e.tuned:
-            self._grids[label] = ({tn: j for j, tn in enumerate(grid)}, found)
+            self._grids[label] = (grid, found)
         return found
 
     def moments(
@@ -132,13 +138,30 @@ class BaseDynamics:
             (m, K) (NaN columns where infeasible), the reasons ('' where
             feasible) and the devices (``None`` where infeasible).
         """
+        basis, coefficients, reasons, devices = self._moments(label, T_n)
+        return basis, coefficients, list(reasons), list(devices)
+
+    def _moments(
+        self, label: str, T_n: Sequence[float] | np.ndarray
+    ) -> tuple[np.ndarray | None, np.ndarray, tuple[str, ...], tuple[Balancing | None, ...]]:
+        """:meth:`moments` with the memo's own tuples (no copies: a map asks for them per cell)."""
         devices, reasons, coefficients = self._tunings(label, T_n)
-        found = [d for d in devices if d is not None]
         if coefficients is None:
-            return None, np.full((0, len(devices)), np.nan), list(reasons), list(devices)
+            return None, np.full((0, len(devices)), np.nan), reasons, devices
         if label not in self._bases:  # every tuning of a device shares its basis (its options fix it)
-            self._bases[label] = found[0].moment_basis(self.params, self.theta3)
-        return self._bases[label], coefficients, list(reasons), list(devices)
+            first = next(d for d in devices if d is not None)
+            self._bases[label] = first.moment_basis(self.params, self.theta3)
+        return self._bases[label], coefficients, reasons, devices
+
+    def _ok(self, label: str, devices: tuple[Balancing | None, ...]) -> np.ndarray:
+        """Which ``devices`` exist, (K,) bool; kept for the last grid of ``label`` (the memo's tuple)."""
+        known = self._feasible.get(label)
+        if known is not None and known[0] is devices:
+            return known[1]
+        ok = np.array([d is not None for d in devices])
+        ok.setflags(write=False)
+        self._feasible[label] = (devices, ok)
+        return ok
 
     def columns(self, label: str, T_n: Sequence[float] | np.ndarray) -> DeviceColumns:
         """Elastic moments of device ``label`` at each ``T_n`` [s]; one column for an untuned device."""
@@ -159,8 +182,9 @@ class BaseDynamics:
         Metrics with an ``evaluate_moments`` kernel (ICE, tau3,max) never
         write out the (N, K) crank torques; others get them written out.
         """
-        basis, coefficients, _, devices = self.moments(label, T_n)
-        ok = np.array([d is not None for d in devices])
+        basis, coefficients, _, devices = self._moments(label, T_n)
+        ok = self._ok(label, devices)
+        every = bool(ok.all())
         out = {}
         tau3 = None
         for name in metrics:
@@ -170,13 +194,48 @@ class BaseDynamics:
                 if m.evaluate_moments is not None and m.prepare is not None:
                     if name not in self._prepared:  # once per task: Brent's many calls reuse it
                         self._prepared[name] = m.prepare(self.t, self.tau, self.theta_d)
-                    values[ok] = m.evaluate_moments(self._prepared[name], basis, coefficients[:, ok])
+                    chosen = coefficients if every else coefficients[:, ok]
+                    values[ok] = m.evaluate_moments(self._prepared[name], basis, chosen)
                 else:
                     if tau3 is None:
                         tau3 = self.tau[:, 2:3] + self.columns(label, T_n).moment[:, ok]
                     values[ok] = m.evaluate(self.t, self.tau, self.theta_d, tau3)
             out[name] = values
         return out
+
+    def index_of_period(self, label: str, name: str) -> Callable[[float], float]:
+        """``T_n -> self.indexes(label, [T_n], [name])[name][0]``, the same float, for many single periods.
+
+        A root search's function (:func:`rr4rr_pin.maps.cell.thresholds`): a tuned device with a
+        :attr:`~rr4rr_pin.balancing.registry.DeviceEntry.tuner` gets its coefficients in closed form,
+        without making and checking a device for each period, and the metric's kernel reads the
+        task's basis and state directly; a period the tuner leaves (``None``), a device or a metric
+        without the parts, takes :meth:`indexes` itself.
+
+        Args:
+            label: a device's label.
+            name: a metric's name.
+        """
+        e, m = entry(label), metric(name)
+
+        def reference(T_n: float) -> float:
+            return float(self.indexes(label, [T_n], [name])[name][0])
+
+        if not e.tuned or e.tuner is None or m.evaluate_moments is None or m.prepare is None:
+            return reference
+        tune = e.tuner(self.params, **dict(self.options.get(label, {})))
+        evaluate, prepare = m.evaluate_moments, m.prepare
+
+        def value(T_n: float) -> float:
+            coefficients = tune(T_n)
+            basis = self._bases.get(label)
+            if coefficients is None or basis is None:
+                return reference(T_n)  # the basis is made with the first device
+            if name not in self._prepared:
+                self._prepared[name] = prepare(self.t, self.tau, self.theta_d)
+            return float(evaluate(self._prepared[name], basis, coefficients)[0])
+
+        return value
 
 
 def _tune(

@@ -21,7 +21,7 @@ HELP = "a (T_n, T_vert) design map of ICE and tau3,max, to NetCDF"
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """The options of ``map``."""
     from ...maps.cell import METHODS, TRAJECTORIES
-    from ...maps.sweep import MAX_CELLS, MAX_PERIOD, MAX_STOP_RATIO
+    from ...maps.grid import MAX_CELLS, MAX_PERIOD, MAX_STOP_RATIO
     from ...tasks.mix import MAX_DT, MIN_DT
 
     add_files(p)
@@ -83,7 +83,8 @@ def run(args: argparse.Namespace) -> int:
     """Sweep the design's robot over the grid and write the map (once its summary is printed)."""
     from ...errors import ParameterError
     from ...files import check_inputs, staged
-    from ...maps.sweep import check_map_step, check_scenarios, map_grid, save, sweep
+    from ...maps.grid import check_map_step, check_scenarios, map_grid
+    from ...maps.sweep import save, sweep
     from ..options import option_names
 
     check_inputs(args.out, "--out", args.params, args.design)
