@@ -154,7 +154,7 @@ def test_a_design_returns_an_element_of_its_class_that_beats_the_given_one(chain
 
     assert ice_per_actuator(motion, tau).sum() == pytest.approx(d.value, rel=1e-12)
     assert d.to_dict()["units"]["value"] == "N^2 m^2 s"
-    assert d.to_dict()["units"]["parameters.element 0.stiffness"] == "N/m"
+    assert d.to_dict()["units"]["element 0.stiffness"] == "N/m"
 
 
 def test_two_elements_designed_together_cannot_be_improved_one_at_a_time(chain, motion):

@@ -144,8 +144,8 @@ def check_framing(rgb):
     assert grey[: ys.min() - 10].sum() < 20, "grid lines above the robot"
 
 
-def test_browser_draws_the_robot(html_file, tmp_path):
-    """Headless Chromium renders the static page; the robot's colours are on the screenshot."""
+def rendered(page, tmp_path):
+    """Headless Chromium's screenshot of a static page, as RGB in [0, 1] (H, W, 3)."""
     shot = tmp_path / "shot.png"
     run = subprocess.run(
         [
@@ -153,14 +153,19 @@ def test_browser_draws_the_robot(html_file, tmp_path):
             *CHROMIUM_FLAGS,
             f"--user-data-dir={tmp_path / 'profile'}",
             f"--screenshot={shot}",
-            html_file.as_uri(),
+            page.as_uri(),
         ],
         capture_output=True,
         text=True,
         timeout=180,
     )
     assert shot.exists(), run.stderr[-2000:]
-    rgb = mpimg.imread(shot)[..., :3]
+    return mpimg.imread(shot)[..., :3]
+
+
+def test_browser_draws_the_robot(html_file, tmp_path):
+    """Headless Chromium renders the static page; the robot's colours are on the screenshot."""
+    rgb = rendered(html_file, tmp_path)
     check_framing(rgb)
     # the playback controls are open: meshcat's dark panel fills the top right (measured 39 %)
     h, w = rgb.shape[:2]
@@ -256,3 +261,34 @@ def test_browser_shows_the_report_figures_at_full_width(tmp_path):
     width = magenta.sum(axis=1).max() / rgb.shape[1]
     # measured 92 % (the 1100 px column); the old 560 px cap would give 47 %
     assert width > 0.8, f"the figure spans {width:.0%} of a 1200 px window"
+
+
+def test_a_chain_and_its_springs_are_drawn_from_its_urdf(tmp_path):
+    """The five-bar of the examples with two springs: the cylinders span the springs' ends over a motion,
+    and headless Chromium shows the links and the (red) springs on the page."""
+    from rr4rr_pin.app.viz import SPRING_NODE, ChainViewer
+    from rr4rr_pin.chain import ChainMotion, PointToPointSpring
+    from rr4rr_pin.chain.examples import five_bar
+
+    chain = five_bar()
+    springs = [
+        PointToPointSpring("spring_ground_1", "spring_distal_1", 50.0, 0.1),
+        PointToPointSpring("spring_ground_2", "spring_distal_2", 50.0, 0.1),
+    ]
+    viewer = ChainViewer(chain, elements=springs, serve=False)
+    assert viewer.spring_nodes == [SPRING_NODE, f"{SPRING_NODE}_1"]
+    motion = ChainMotion.from_waypoints([[-0.4, 0.3], [0.4, -0.3]], [0.0, 1.0], dt=1e-2)
+    q = chain.tree_state(motion.theta[50])[0]
+    for (node, transform), spring in zip(viewer._extras(q), springs, strict=True):
+        a, b = spring.endpoints(chain.model, chain.data, q)
+        ends = transform @ np.array([[0, -0.5, 0, 1], [0, 0.5, 0, 1]]).T
+        assert np.allclose(ends[:3, 0], a[0], atol=1e-12) and np.allclose(ends[:3, 1], b[0], atol=1e-12), node
+    animation = viewer.animate_motion(motion.t, motion.theta, play=False)
+    assert recorded_frames(animation) == {tuple(range(31))}  # 1 s at 30 fps, both ends
+    page = tmp_path / "chain.html"
+    page.write_text(viewer.static_html(), encoding="utf-8")
+    rgb = rendered(page, tmp_path)
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    red = (r > 0.55) & (g < 0.3) & (b < 0.3)
+    assert red.sum() > 30, f"only {red.sum()} red pixels: the springs are not drawn"
+    assert rgb.std() > 0.05

@@ -21,6 +21,7 @@ import contextlib
 import io
 import math
 import subprocess
+from collections.abc import Sequence
 from pathlib import Path
 from types import SimpleNamespace
 from typing import Any
@@ -30,8 +31,10 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from ..balancing import Balancing, LinearSpring
-from ..chain.forces import PointToPointSpring
+from ..chain.closed_chain import ClosedChain
+from ..chain.forces import ForceElement, PointToPointSpring
 from ..checks import expects
+from ..errors import ParameterError
 from ..files import write_text
 from ..robot.model import Robot
 from ..tasks.trajectories import Trajectory
@@ -115,12 +118,15 @@ def _served_window() -> tuple[Any, subprocess.Popen[bytes]]:
     return window, proc
 
 
-class RobotViewer:
-    """A meshcat viewer of a robot.
+class ChainViewer:
+    """A meshcat viewer of any closed chain (its URDF's visuals) and its point-to-point springs.
 
     Args:
-        robot: the robot to draw; ``None`` is the paper's.
-        spring: a linear spring to draw between S2 and S4 (other devices draw nothing).
+        chain: the chain (:class:`~rr4rr_pin.chain.ClosedChain`; from ``from_files``, or with ``urdf``).
+        urdf: the URDF's text or path (default the chain's ``urdf_path``); meshes are looked for in
+            its folder.
+        elements: force elements; each :class:`~rr4rr_pin.chain.PointToPointSpring` is drawn as a
+            cylinder between its ends (others draw nothing).
         zmq_url: an existing meshcat server; ``None`` starts one (``serve``) or none.
         serve: start a server on loopback; ``False`` builds the scene in this process only
             (for :meth:`static_html`; nothing listens).
@@ -128,15 +134,18 @@ class RobotViewer:
 
     def __init__(
         self,
-        robot: Robot | None = None,
-        spring: Balancing | None = None,
+        chain: ClosedChain,
+        urdf: str | Path | None = None,
+        elements: Sequence[ForceElement] = (),
         zmq_url: str | None = None,
         serve: bool = True,
     ):
-        self.robot = robot if robot is not None else Robot()
-        self.spring = spring if isinstance(spring, LinearSpring) else None
-        visual = pin.buildGeomFromUrdfString(self.robot.model, self.robot.urdf, pin.GeometryType.VISUAL)
-        self.viz = MeshcatVisualizer(self.robot.model, visual, visual)
+        self.chain = chain
+        self.springs = [e for e in elements if isinstance(e, PointToPointSpring)]
+        for spring in self.springs:
+            spring.check(chain.model)
+        visual = _visuals(chain, urdf)
+        self.viz = MeshcatVisualizer(chain.model, visual, visual)
         self._server: subprocess.Popen[bytes] | None = None
         if zmq_url is not None:
             with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its URL; self.url tells it
@@ -149,12 +158,18 @@ class RobotViewer:
             self.viewer = meshcat.Visualizer(window=_OfflineWindow())
         self.viz.initViewer(viewer=self.viewer)
         self.viz.loadViewerModel(rootNodeName=ROOT)
-        if self.spring is not None:
-            material = mg.MeshLambertMaterial(color=SPRING_COLOR)
-            self.viewer[SPRING_NODE].set_object(mg.Cylinder(1.0, SPRING_RADIUS), material)
+        material = mg.MeshLambertMaterial(color=SPRING_COLOR)
+        for node in self.spring_nodes:
+            self.viewer[node].set_object(mg.Cylinder(1.0, SPRING_RADIUS), material)
         self.viewer["/Grid"].set_property("visible", False)  # meshcat's 20 m grid: ours is under the robot
-        self.display(np.zeros(4))
-        self.frame(self._robot_points(np.zeros((1, 4))))
+        rest = self.chain.actuated_coordinates(self.chain.reference)
+        self.display(rest)
+        self.frame(self._points(np.atleast_2d(rest)))
+
+    @property
+    def spring_nodes(self) -> list[str]:
+        """The meshcat node of each spring drawn (the first is :data:`SPRING_NODE`)."""
+        return [SPRING_NODE if i == 0 else f"{SPRING_NODE}_{i}" for i in range(len(self.springs))]
 
     def frame(self, points: ArrayLike) -> None:
         """Put the camera on ``points`` (N, 3) [m] and a floor grid under them.
@@ -179,12 +194,12 @@ class RobotViewer:
         material = mg.LineBasicMaterial(color=GRID_COLOR, linewidth=1)
         self.viewer[GRID_NODE].set_object(mg.LineSegments(mg.PointsGeometry(pts), material))
 
-    def _robot_points(self, theta: np.ndarray) -> np.ndarray:
-        """Joint and frame origins of the robot at configurations ``theta`` (K, 4), and the base [m]."""
-        model, data = self.robot.model, self.robot.data
+    def _points(self, theta: np.ndarray) -> np.ndarray:
+        """Joint and frame origins of the chain at actuated coordinates ``theta`` (K, na), the origin [m]."""
+        model, data = self.chain.model, self.chain.data
         points = [np.zeros(3)]
         for row in np.atleast_2d(theta):
-            q = self.robot.tree_state(row)[0]
+            q = self.chain.tree_state(row)[0]
             pin.forwardKinematics(model, data, q)
             pin.updateFramePlacements(model, data)
             points += [f.translation.copy() for f in data.oMf]
@@ -209,44 +224,50 @@ class RobotViewer:
         return str(self.viewer.url())
 
     def display(self, theta: ArrayLike) -> None:
-        """Show the robot at actuated angles ``theta`` [rad], (4,)."""
-        q = self.robot.tree_state(np.asarray(theta, dtype=float))[0]
+        """Show the chain at actuated coordinates ``theta`` [rad or m], (na,)."""
+        q = self.chain.tree_state(np.asarray(theta, dtype=float))[0]
         self.viz.display(q)
         for node, transform in self._extras(q):
             self.viewer[node].set_transform(transform)
 
     def draw_path(self, points: ArrayLike) -> None:
-        """Draw a polyline through end-effector points (N, 3) [m]."""
+        """Draw a polyline through points (N, 3) [m]."""
         pts = np.asarray(points, dtype=float)[:, :3].T.astype(np.float32)
         self.viewer[PATH_NODE].set_object(
             mg.Line(mg.PointsGeometry(pts), mg.LineBasicMaterial(color=PATH_COLOR, linewidth=2))
         )
 
-    def animate(
-        self, trajectory: Trajectory, fps: float = 30.0, play: bool = True
+    def animate_motion(
+        self,
+        t: ArrayLike,
+        theta: ArrayLike,
+        fps: float = 30.0,
+        play: bool = True,
+        points: ArrayLike | None = None,
     ) -> meshcat.animation.Animation:
-        """Record the task as a meshcat animation at real speed (``fps`` frames per second, at most).
+        """Record a motion, times ``t`` (N,) [s] and actuated coordinates ``theta`` (N, na), at real speed.
 
-        The animation has at most :data:`MAX_FRAMES` frames, whatever the task's
-        duration: a task longer than ``(MAX_FRAMES - 1) / fps`` seconds is recorded
-        at the lower rate ``(MAX_FRAMES - 1) / duration`` frames per second. It
-        still plays at real speed (meshcat interpolates between frames), with
-        less detail per second of task, and the time to build the animation (and
-        its page) stays bounded. The camera frames the robot over the whole task.
-        Meshcat's controls (Open Controls > Animations: play, pause, reset, time,
-        speed) play it back.
+        At most :data:`MAX_FRAMES` frames, whatever the duration: a motion longer than
+        ``(MAX_FRAMES - 1) / fps`` seconds is recorded at the lower rate ``(MAX_FRAMES - 1) / duration``
+        frames per second (meshcat interpolates between frames, so it still plays at real speed). The
+        camera frames the chain over the whole motion (and ``points`` (M, 3) [m], if given). Meshcat's
+        controls (Open Controls > Animations: play, pause, reset, time, speed) play it back.
         """
-        self.draw_path(trajectory.x)
-        every = max(len(trajectory.t) // 12, 1)
-        self.frame(np.vstack((self._robot_points(trajectory.theta[::every]), trajectory.x[:, :3])))
-        duration = trajectory.duration
+        times_in = np.asarray(t, dtype=float)
+        th = np.asarray(theta, dtype=float).reshape(len(times_in), -1)
+        every = max(len(times_in) // 12, 1)
+        framed = self._points(th[::every])
+        if points is not None:
+            framed = np.vstack((framed, np.asarray(points, dtype=float)[:, :3]))
+        self.frame(framed)
+        duration = float(times_in[-1] - times_in[0])
         rate = min(fps, (MAX_FRAMES - 1) / duration) if duration > 0.0 else fps
         anim = meshcat.animation.Animation(default_framerate=rate)
-        times = np.arange(0.0, duration + 1e-12, 1.0 / rate)[:MAX_FRAMES]
-        rows = np.minimum(np.searchsorted(trajectory.t, times), len(trajectory.t) - 1)
-        model, data = self.robot.model, self.viz.data
+        times = times_in[0] + np.arange(0.0, duration + 1e-12, 1.0 / rate)[:MAX_FRAMES]
+        rows = np.minimum(np.searchsorted(times_in, times), len(times_in) - 1)
+        model, data = self.chain.model, self.viz.data
         for frame_index, row in enumerate(rows):
-            q = self.robot.tree_state(trajectory.theta[row])[0]
+            q = self.chain.tree_state(th[row])[0]
             pin.forwardKinematics(model, data, q)
             pin.updateGeometryPlacements(model, data, self.viz.visual_model, self.viz.visual_data)
             with anim.at_frame(self.viewer, frame_index) as frame:
@@ -280,12 +301,66 @@ class RobotViewer:
             proc.stdout.close()
 
     def _extras(self, q: np.ndarray) -> list[tuple[str, np.ndarray]]:
-        if self.spring is None:
-            return []
-        (element,) = self.robot.balancing_elements(self.spring)
-        assert isinstance(element, PointToPointSpring)
-        a, b = element.endpoints(self.robot.model, self.robot.data, q)
-        return [(SPRING_NODE, _segment_transform(a[0], b[0]))]
+        out = []
+        for node, spring in zip(self.spring_nodes, self.springs, strict=True):
+            a, b = spring.endpoints(self.chain.model, self.chain.data, q)
+            out.append((node, _segment_transform(a[0], b[0])))
+        return out
+
+
+def _visuals(chain: ClosedChain, urdf: str | Path | None) -> Any:
+    """The chain's visual geometry from its URDF (text or path; meshes found beside the file)."""
+    source = urdf if urdf is not None else chain.urdf_path
+    if source is None:
+        raise ParameterError(
+            "the viewer needs the chain's URDF: load it with ClosedChain.from_files, or give urdf="
+        )
+    if isinstance(source, Path) or (isinstance(source, str) and "<robot" not in source):
+        path = Path(source)
+        if not path.is_file():
+            raise ParameterError(f"URDF not found: {path}")
+        return pin.buildGeomFromUrdf(
+            chain.model, str(path), pin.GeometryType.VISUAL, package_dirs=[str(path.parent)]
+        )
+    return pin.buildGeomFromUrdfString(chain.model, source, pin.GeometryType.VISUAL)
+
+
+class RobotViewer(ChainViewer):
+    """A meshcat viewer of the RR-4R-R: a :class:`ChainViewer` of its URDF and its linear spring.
+
+    Args:
+        robot: the robot to draw; ``None`` is the paper's.
+        spring: a linear spring to draw between S2 and S4 (other devices draw nothing).
+        zmq_url: an existing meshcat server; ``None`` starts one (``serve``) or none.
+        serve: start a server on loopback; ``False`` builds the scene in this process only
+            (for :meth:`static_html`; nothing listens).
+    """
+
+    def __init__(
+        self,
+        robot: Robot | None = None,
+        spring: Balancing | None = None,
+        zmq_url: str | None = None,
+        serve: bool = True,
+    ):
+        self.robot = robot if robot is not None else Robot()
+        self.spring = spring if isinstance(spring, LinearSpring) else None
+        elements = self.robot.balancing_elements(self.spring) if self.spring is not None else []
+        super().__init__(self.robot, self.robot.urdf, elements, zmq_url, serve)
+
+    def _robot_points(self, theta: np.ndarray) -> np.ndarray:
+        """Joint and frame origins of the robot at configurations ``theta`` (K, 4), and the base [m]."""
+        return self._points(theta)
+
+    def animate(
+        self, trajectory: Trajectory, fps: float = 30.0, play: bool = True
+    ) -> meshcat.animation.Animation:
+        """Record the task as a meshcat animation at real speed (:meth:`ChainViewer.animate_motion`).
+
+        The end effector's path is drawn and framed with the robot.
+        """
+        self.draw_path(trajectory.x)
+        return self.animate_motion(trajectory.t, trajectory.theta, fps, play, points=trajectory.x)
 
 
 def camera_framing(points: ArrayLike) -> tuple[np.ndarray, np.ndarray]:

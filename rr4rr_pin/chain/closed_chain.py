@@ -190,6 +190,7 @@ class ClosedChain:
         self._fd: ConstrainedDynamics | None = None
         self._dynamics: list[ChainDynamics] = []  # the last few, by the identity of their elements
         self._tree: BatchedTree | None = None  # batched placements, built at the first dynamics
+        self.urdf_path: Path | None = None  # the URDF read by from_files (the viewer draws its visuals)
         self.reference = self._reference(reference)
         self.affine_map = self._cached_affine_map(affine_samples) if affine_samples else None
 
@@ -224,7 +225,9 @@ class ClosedChain:
             raise ParameterError(f"{loops} names no urdf and none was given")
         if not Path(path).is_file():
             raise ParameterError(f"URDF not found: {path}")
-        return cls(pin.buildModelFromUrdf(str(path)), description, gravity, reference=reference)
+        chain = cls(pin.buildModelFromUrdf(str(path)), description, gravity, reference=reference)
+        chain.urdf_path = Path(path)
+        return chain
 
     @property
     def n_actuated(self) -> int:

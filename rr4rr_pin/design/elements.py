@@ -364,17 +364,21 @@ class ElementDesign:
         }
 
     def units(self) -> dict[str, str]:
-        """The unit of every number of :meth:`to_dict`."""
+        """The unit of every number of :meth:`to_dict`, by key (as ``rr4rr_pin.units.units_of`` reads it)."""
         return {
             "value": self.unit,
             "vs_without_pct": "%",
             "references": self.unit,
-            "metrics.ICE": "N^2 m^2 s",
-            "metrics.tau_max": "N m",
-            "certificate.grid_best": self.unit,
-            "certificate.grid_gap": "-",
+            "ICE": "N^2 m^2 s",
+            "tau_max": "N m",
+            "grid_best": self.unit,
+            "grid_gap": "-",
+            "grid_points": "-",
+            "starts": "-",
+            "start_values": self.unit,
+            "evaluations": "-",
             "seconds": "s",
-            **{f"parameters.{k}": u for k, u in self.parameter_units.items()},
+            **self.parameter_units,
         }
 
 

@@ -9,10 +9,11 @@ trip); :mod:`~rr4rr_pin.drives.summary` gives a cycle's results as JSON-ready da
 """
 
 from .catalogue import Catalogue, combine, example_catalogue, load_catalogue, select_motor
+from .chain import chain_cycle
 from .drive import Drive
 from .driver import MODES, Driver
 from .drivetrain import Drivetrain, example_drivetrain, load_drivetrain, with_drives
-from .energy import CycleEnergy, DriveCycle, drive_cycle
+from .energy import CycleEnergy, DriveCycle, axes_cycle, drive_cycle
 from .friction import Friction
 from .metrics import copper_metric, register_drive_metrics, supply_metric
 from .motor import Motor
@@ -38,7 +39,9 @@ __all__ = [
     "LineYear",
     "Motor",
     "MotorChoice",
+    "axes_cycle",
     "axis_check",
+    "chain_cycle",
     "combine",
     "copper_metric",
     "cycle_summary",

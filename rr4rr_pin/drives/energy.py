@@ -28,21 +28,24 @@ not returned (brake resistor and regeneration losses).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..checks import array
-from ..errors import ShapeError
+from ..checks import array, shown
+from ..errors import ParameterError, ShapeError
 from ..samples import as_samples, same_shape
+from .drive import Drive
+from .driver import Driver
 from .drivetrain import Drivetrain
 from .integrals import negative_part, positive_part, trapezoid
 
 
 @dataclass(frozen=True)
 class CycleEnergy:
-    """The energies of a cycle [J]; per-axis arrays have shape (4,) for J1..J4.
+    """The energies of a cycle [J]; per-axis arrays have shape (na,): (4,) for J1..J4 of the RR-4R-R.
 
     Attributes:
         electrical: net electrical energy at each motor's terminals, ``int P_e``.
@@ -86,7 +89,7 @@ class CycleEnergy:
 
 @dataclass(frozen=True)
 class DriveCycle:
-    """A cycle through the drives: time series (N, 4) and the energies.
+    """A cycle through the drives: time series (N, na) ((N, 4) for the RR-4R-R) and the energies.
 
     Attributes:
         t: sample times [s], (N,).
@@ -127,7 +130,7 @@ class DriveCycle:
 def drive_cycle(
     t: ArrayLike, theta_d: ArrayLike, theta_dd: ArrayLike, tau: ArrayLike, drivetrain: Drivetrain
 ) -> DriveCycle:
-    """Motor torques, electrical powers and energies of a sampled cycle (module docstring).
+    """Motor torques, electrical powers and energies of a sampled cycle of J1..J4 (module docstring).
 
     Args:
         t: sample times [s], (N,), non-decreasing (an instant may repeat: a jump).
@@ -138,14 +141,39 @@ def drive_cycle(
         drivetrain: the drives and the driver.
 
     """
-    qd, _ = as_samples(theta_d, "theta_d")
+    return axes_cycle(t, theta_d, theta_dd, tau, drivetrain.drives, drivetrain.driver)
+
+
+def axes_cycle(
+    t: ArrayLike,
+    theta_d: ArrayLike,
+    theta_dd: ArrayLike,
+    tau: ArrayLike,
+    drives: Sequence[Drive],
+    driver: Driver,
+) -> DriveCycle:
+    """:func:`drive_cycle` for any number of axes, one drive each (a closed chain's actuators).
+
+    Args:
+        t: sample times [s], (N,).
+        theta_d: joint speeds [rad/s or m/s], (N, na).
+        theta_dd: joint accelerations, (N, na).
+        tau: joint torques [N m or N], (N, na), with the rotors' reflected inertia (armature) in.
+        drives: one :class:`~rr4rr_pin.drives.Drive` per axis, in the columns' order.
+        driver: the driver (regeneration, a shared DC bus or not).
+    """
+    if not all(isinstance(d, Drive) for d in drives) or not drives:
+        raise ParameterError(f"drives must be Drive objects, one per axis, got {shown(drives)}")
+    if not isinstance(driver, Driver):
+        raise ParameterError(f"driver must be a Driver, got {shown(driver)}")
+    width = len(drives)
+    qd, _ = as_samples(theta_d, "theta_d", width)
     qdd = same_shape(theta_dd, "theta_dd", qd)
     tj = same_shape(tau, "tau", qd)
     time = array(t, "t", "s")
     if time.shape != (len(qd),):
         raise ShapeError(f"t must have one time per sample, shape ({len(qd)},), got {time.shape}")
-    cols = range(4)
-    drives = drivetrain.drives
+    cols = range(width)
     tau_m = np.column_stack([drives[i].motor_torque(tj[:, i], qd[:, i], qdd[:, i]) for i in cols])
     load = np.column_stack([drives[i].load_torque(tj[:, i], qd[:, i], qdd[:, i]) for i in cols])
     fric = np.column_stack([drives[i].friction.torque(qd[:, i]) for i in cols])
@@ -160,7 +188,6 @@ def drive_cycle(
     p_gear = (tau_m - rotor_torque) * omega - load * qd
     p_e = tau_m * omega + p_copper
     braking = negative_part(time, p_e)
-    driver = drivetrain.driver
     if driver.mode == "dc_bus":
         bus = p_e.sum(axis=1)
         drawn, returned = float(positive_part(time, bus)), float(negative_part(time, bus))

@@ -13,12 +13,16 @@ from ..options import add_files, add_limit, option_names
 from ..output import emit
 
 NAME = "design"
-HELP = "the task-optimal spring (TS or LS and its attachment) for a task mix; --save writes the design file"
+HELP = (
+    "the task-optimal spring (TS or LS and its attachment) for a task mix, or the springs of any closed "
+    "chain (--chain / --elements); --save writes the design file"
+)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """The options of ``design``."""
     from ...design.api import DESIGNERS
+    from ...design.elements import OBJECTIVES
     from ...design.materials import MATERIALS
     from ...tasks.metrics import METRICS
     from ...tasks.mix import MAX_MIX_SAMPLES, MAX_TASKS
@@ -29,14 +33,29 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--spring",
         type=str.lower,
         choices=[k.lower() for k in DESIGNERS],
-        default="ts",
         help="torsional or linear (default ts; either case)",
     )
     p.add_argument(
         "--objective",
-        default="ice",
         help=f"one of {', '.join(sorted(METRICS))}, or a weighted sum such as 0.7*ice+0.3*tau3_max "
-        "(default ice)",
+        f"(default ice); of a chain: one of {', '.join(OBJECTIVES)}",
+    )
+    p.add_argument(
+        "--chain",
+        type=Path,
+        help="design the springs of any closed chain: its loop sidecar (.loop.toml, naming the URDF)",
+    )
+    p.add_argument(
+        "--motion",
+        type=Path,
+        action="append",
+        help="a motion of the chain's actuated joints, a CSV of t, j, j_d, j_dd per joint (repeatable)",
+    )
+    p.add_argument(
+        "--elements",
+        type=Path,
+        help="a chain design file: [[element]] tables with their [element.free] boxes (and optionally "
+        "chain, [[motion]], objective), e.g. from rr4rr design --chain ... --save",
     )
     p.add_argument("--bounds", type=Path, help="design bounds, a TOML or YAML file with [ts] / [ls] tables")
     p.add_argument(
@@ -67,6 +86,10 @@ def run(args: argparse.Namespace) -> int:
     from ...tasks.mix import load_mix
     from ..options import load_files
 
+    if args.chain is not None or args.elements is not None or args.motion:
+        return _run_chain(args)
+    args.spring = args.spring or "ts"
+    args.objective = args.objective or "ice"
     target = check_inputs(args.save, "--save", args.params, args.design, args.tasks, args.bounds)
     design = load_files(args)
     if args.tasks is not None:
@@ -103,6 +126,75 @@ def run(args: argparse.Namespace) -> int:
             lines.append(f"wrote {args.save} (rr4rr simulate/energy/view --design {args.save})")
         emit(args, data, lines, result.units())
     return 0
+
+
+def _run_chain(args: argparse.Namespace) -> int:
+    """``--chain`` / ``--elements`` / ``--motion``: the springs of a closed chain; print; write the file."""
+    from ...design.chain_design import ChainDesign, chain_design_of
+    from ...errors import ParameterError
+    from ...files import check_inputs, staged
+
+    rr4rr_only = {
+        "--params": args.params,
+        "--design": args.design,
+        "--tasks": args.tasks,
+        "--bounds": args.bounds,
+        "--spring": args.spring,
+    }
+    given = [name for name, value in rr4rr_only.items() if value is not None]
+    if given:
+        raise ParameterError(
+            f"{', '.join(given)} design the RR-4R-R's spring: a chain's design takes --chain, "
+            "--motion and --elements"
+        )
+    target = check_inputs(args.save, "--save", args.chain, args.elements, *(args.motion or []))
+    spec: ChainDesign = chain_design_of(args.elements, args.chain, args.motion, args.objective)
+    result = spec.design()
+    data = result.to_dict()
+    lines = chain_lines(result, spec)
+    with nullcontext() if args.save is None else staged(args.save, "--save") as tmp:
+        if tmp is not None:
+            spec.with_elements(result.elements).relocated(Path(args.save).resolve().parent).save(tmp)
+            data["saved"] = str(target)
+            lines.append(
+                f"wrote {args.save} (the optimum, its boxes kept: rr4rr design --elements {args.save})"
+            )
+        emit(args, data, lines, result.units())
+    return 0
+
+
+def chain_lines(result: Any, spec: Any) -> list[str]:
+    """The text of a chain design: the elements with units, the objective and its references, the check."""
+    from ...design.elements import OBJECTIVES
+
+    unit = result.unit
+    ref = result.references
+    lines = [
+        f"optimal elements of {spec.chain} for {len(spec.motions)} motion(s), objective {result.objective} "
+        f"({OBJECTIVES[result.objective][1]}):",
+        f"  {result.objective} = {result.value:.6g} {unit}, {result.vs_without_pct:+.1f} % vs without them "
+        f"({ref['without']:.6g} {unit}; as given {ref['given']:.6g} {unit})",
+    ]
+    for name, value in result.parameters.items():
+        u = result.parameter_units[name]
+        shown = (
+            "(" + ", ".join(f"{v:.6g}" for v in value) + ")" if isinstance(value, list) else f"{value:.6g}"
+        )
+        lines.append(f"  {name:28s} = {shown} {u}")
+    per = ", ".join(
+        f"{a} {v:.6g} N^2 m^2 s" for a, v in zip(result.actuated, result.metrics["ICE"], strict=True)
+    )
+    peak = ", ".join(
+        f"{a} {v:.6g} N m" for a, v in zip(result.actuated, result.metrics["tau_max"], strict=True)
+    )
+    lines += [
+        f"  per actuator: ICE {per}; peak {peak}",
+        f"  active bounds: {', '.join(result.active) or 'none'}",
+        f"  check: {result.certificate['method']}, best {result.certificate['grid_best']:.6g} {unit} on "
+        f"{result.certificate['grid_points']} points (relative gap {result.certificate['grid_gap']:+.2e}: "
+        ">= 0, nothing better found)",
+    ]
+    return lines
 
 
 def _lines(result: Any, mix: Any) -> list[str]:

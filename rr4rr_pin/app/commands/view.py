@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import time
 from pathlib import Path
+from typing import Any
 
 from ..options import add_device, add_files, add_task, design_of, device_kind, number, option_names
 
@@ -22,6 +23,22 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default="0",
         help="which task of a design file: its number (from 0) or its name (default the first)",
     )
+    p.add_argument(
+        "--chain",
+        type=Path,
+        help="draw any closed chain instead: its loop sidecar (.loop.toml, naming the URDF)",
+    )
+    p.add_argument(
+        "--motion",
+        type=Path,
+        action="append",
+        help="a chain's motion to animate, a CSV of t, j, j_d, j_dd per joint",
+    )
+    p.add_argument(
+        "--elements",
+        type=Path,
+        help="a chain design file (from rr4rr design --chain ... --save): its chain, springs, first motion",
+    )
     p.add_argument("--html", type=Path, help="write a self-contained HTML animation instead of serving")
     p.add_argument(
         "--seconds", type=number("--seconds", 0.0, 1e7, True, "s"), help="serve for this long, then stop"
@@ -36,6 +53,8 @@ def run(args: argparse.Namespace) -> int:
     from ..output import print_now
     from ..viz import RobotViewer, write_html
 
+    if args.chain is not None or args.elements is not None or args.motion:
+        return _view_chain(args)
     check_inputs(args.html, "--html", args.params, args.design, args.waypoints)
     design = design_of(args)
     params, mix = design.params(), design.mix
@@ -51,8 +70,60 @@ def run(args: argparse.Namespace) -> int:
             print_now(f"wrote {args.html}")
         return 0
     viewer = RobotViewer(robot, spring)  # served on 127.0.0.1 only
+    return _serve(viewer, args, lambda: viewer.animate(tr))
+
+
+def _view_chain(args: argparse.Namespace) -> int:
+    """``--chain`` / ``--elements`` / ``--motion``: a closed chain, its springs and a motion."""
+    from ...chain.closed_chain import ClosedChain
+    from ...chain.motion import ChainMotion
+    from ...design.chain_design import ChainDesign, chain_design_of
+    from ...errors import ParameterError
+    from ...files import check_inputs, staged
+    from ..output import print_now
+    from ..viz import ChainViewer
+
+    rr4rr_only = {"--params": args.params, "--design": args.design, "--waypoints": args.waypoints}
+    given = [name for name, value in rr4rr_only.items() if value is not None]
+    if given:
+        raise ParameterError(
+            f"{', '.join(given)} describe the RR-4R-R: a chain is drawn from --chain/--elements"
+        )
+    check_inputs(args.html, "--html", args.chain, args.elements, *(args.motion or []))
+    elements: tuple = ()
+    if args.elements is not None:
+        spec: ChainDesign = chain_design_of(args.elements, args.chain, args.motion)
+        chain = spec.load_chain()
+        motion = spec.load_motions(chain)[0]
+        elements = spec.elements
+    elif args.chain is not None:
+        chain = ClosedChain.from_files(loops=args.chain)
+        motion = None
+        if args.motion:
+            motion = ChainMotion.from_csv(args.motion[0], list(chain.description.actuated))
+            motion.check(chain.n_actuated, f"chain {args.chain}")
+    else:
+        raise ParameterError("--motion needs --chain FILE.loop.toml (or --elements FILE)")
+
+    def play() -> None:
+        if motion is not None:
+            viewer.animate_motion(motion.t, motion.theta)
+
+    if args.html is not None:
+        with staged(args.html, "--html") as tmp:
+            viewer = ChainViewer(chain, elements=elements, serve=False)
+            play()
+            tmp.write_text(viewer.static_html(), encoding="utf-8")
+            print_now(f"wrote {args.html}")
+        return 0
+    viewer = ChainViewer(chain, elements=elements)  # served on 127.0.0.1 only
+    return _serve(viewer, args, play)
+
+
+def _serve(viewer: Any, args: argparse.Namespace, play: Any) -> int:
+    """Animate, print the viewer's address and serve until Ctrl-C (or ``--seconds``)."""
     try:
-        viewer.animate(tr)
+        play()
         print(f"meshcat viewer: {viewer.url} (Ctrl-C to stop)", flush=True)
         print("  playback: Open Controls > Animations (play, pause, reset, time, timeScale)", flush=True)
         deadline = None if args.seconds is None else time.monotonic() + args.seconds
