@@ -84,9 +84,9 @@ def test_the_cli_equals_the_api_and_its_saved_optimum_is_the_next_input(files, c
     ("extra", "message"),
     [
         ([], "holds no \\[\\[motion\\]\\]: give --motion FILE.csv"),
-        (["--tasks", "x.toml"], "--tasks design the RR-4R-R's spring"),
+        (["--tasks", "x.toml"], "--tasks: options of the RR-4R-R's design"),
         (["--motion", "{csv}", "--objective", "energy"], "objective must be one of \\['ice', 'tau_max'\\]"),
-        (["--motion", "{csv}", "--spring", "ls"], "--spring design the RR-4R-R's spring"),
+        (["--motion", "{csv}", "--spring", "ls"], "--spring: options of the RR-4R-R's design"),
     ],
 )
 def test_cli_errors_are_one_line_with_status_2(files, capsys, extra, message):

@@ -55,7 +55,9 @@ def test_a_csv_file_round_trips_exactly(tmp_path):
     [
         ("t,crank,crank_d\n0,0,0\n", r"missing columns \['crank_dd'\]"),
         ("t,crank,crank_d,crank_dd\n0,0,0,0\n1,x,0,0\n", r"row 3, column 'crank': 'x' is not a number"),
-        ("t,crank,crank_d,crank_dd\n1,0,0,0\n0,0,0,0\n", r"t must not decrease"),
+        ("t,crank,crank_d,crank_dd\n0,0,0,0\n1,0,0,0\n0.5,0,0,0\n", r"row 4, column 't': 0.5 s is before"),
+        ("t,crank,crank_d,crank_dd\n0,0,0,0\n1,nan,0,0\n", r"row 3, column 'crank': 'nan' is not a finite"),
+        ("t,crank,crank_d,crank_dd\n", r"at least 2 samples \(rows after the header\), got 0"),
         ("", "empty motion file"),
     ],
 )

@@ -11,6 +11,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from scipy.optimize import differential_evolution
@@ -185,7 +187,12 @@ def test_two_elements_designed_together_cannot_be_improved_one_at_a_time(chain, 
             ParameterError,
             "stiffness: the lower bound must be > 0 N/m, got 0.0",
         ),
-        (SPRING, {"free_length": (-0.1, 0.2)}, ParameterError, "free_length: the lower bound must be >= 0 m"),
+        (
+            SPRING,
+            {"free_length": (-0.1, 0.2)},
+            ParameterError,
+            r"element 0 free_length\[0\] must be a finite number in \[0, 100\] m, got -0.1",
+        ),
         (SPRING, {"offset_a": ((0, 0, 0), (1, 1))}, ParameterError, "offset_a must be two finite 3-vectors"),
         (SPRING, {"offset_a": ((0.1, 0, 0), (0.0, 0, 0))}, ParameterError, "low 0.1 > high 0.0 m on axis x"),
         (
@@ -214,7 +221,9 @@ def test_bad_calls_are_refused(chain, motion):
         optimize_element(chain, two, SPRING, {})
     with pytest.raises(ParameterError, match="free must give one mapping per element"):
         optimize_element(chain, motion, [SPRING, SPRING], [{}])
-    with pytest.raises(ParameterError, match="both ends ride on the same body"):
+    with pytest.raises(
+        ParameterError, match="element 0: both ends ride on the ground: the spring does no work"
+    ):
         optimize_element(chain, motion, PointToPointSpring("spring_ground", "base", 1.0, 0.1), {})
 
 
@@ -388,3 +397,61 @@ def test_the_five_bars_two_springs_reach_the_brute_force_optimum_of_an_independe
     ]
     tau = lag.torques(*args, springs=lag_springs)
     assert ice_integral(motion.t, tau, motion.theta_d).sum() == pytest.approx(design.value, rel=1e-9)
+
+
+CHAINS = Path(__file__).resolve().parent / "chains"  # a user's own linkage: an inline slider-crank
+
+
+def test_a_joint_spring_on_a_prismatic_joint_is_refused_before_the_design():
+    chain = ClosedChain.from_files(loops=CHAINS / "slider_crank.loop.toml")
+    motion = ChainMotion.from_waypoints([[-0.8], [1.2], [-0.8]], [0, 0.8, 1.6], dt=5e-3)
+    with pytest.raises(ParameterError, match="element 0: couple joint 'slide' .* is not revolute"):
+        optimize_element(chain, motion, joint_spring("slide", 1.0, 0.0), {"stiffness": (0.01, 100.0)})
+    with pytest.raises(ParameterError, match="element 0: spring end frame_a 'anchr_top'"):
+        optimize_element(chain, motion, PointToPointSpring("anchr_top", "spring_slider", 1.0, 0.1), {})
+
+
+def test_a_prismatic_actuator_reports_newtons_and_the_largest_peak_of_the_motions():
+    """A slider-driven slider-crank: ICE in N^2 s, peaks in N; two motions: the mean and the largest peak."""
+    chain = ClosedChain.from_files(loops=CHAINS / "slider_driven.loop.toml")
+    slow = ChainMotion.from_waypoints([[0.0], [0.05], [0.0]], [0, 1.0, 2.0], dt=5e-3, weight=3.0)
+    fast = ChainMotion.from_waypoints([[0.0], [0.05], [0.0]], [0, 0.3, 0.6], dt=2e-3)
+    spring = PointToPointSpring("anchor_top", "spring_slider", 100.0, 0.3)
+    d = optimize_element(
+        chain,
+        [slow, fast],
+        spring,
+        {"stiffness": (10.0, 1000.0), "free_length": (0.0, 0.6)},
+        objective="TAU_MAX",
+    )
+    units = d.to_dict()["units"]
+    assert d.unit == units["value"] == "N" and units["ICE"] == "N^2 s" and units["tau_peak"] == "N"
+    peaks = []
+    for m in (slow, fast):
+        tau = ClosedChain.inverse_dynamics(chain, m.theta, m.theta_d, m.theta_dd, elements=[d.element])
+        peaks.append(float(np.abs(tau).max()))
+    assert d.metrics["tau_peak"][0] == pytest.approx(max(peaks), rel=1e-12)
+    assert d.metrics["tau_max"][0] == pytest.approx(0.75 * peaks[0] + 0.25 * peaks[1], rel=1e-12)
+    assert d.value == pytest.approx(d.metrics["tau_max"][0], rel=1e-12)
+    assert any("mean of the motions' peaks" in n for n in d.notes)
+    assert d.to_dict()["elements"] == [
+        {"class": "PointToPointSpring", "frame_a": "anchor_top", "frame_b": "spring_slider"}
+    ]
+
+
+def test_a_fixed_stiffness_box_and_a_forced_useless_spring_are_said_so(chain, motion):
+    fixed = optimize_element(chain, motion, SPRING, {"stiffness": (50.0, 50.0), "free_length": (0.0, 0.3)})
+    assert fixed.element.stiffness == 50.0
+    worse = optimize_element(chain, motion, SPRING, {"stiffness": (1500.0, 2000.0)})
+    assert worse.value > worse.references["without"]
+    assert any("against no element" in n for n in worse.notes)
+
+
+def test_the_certificate_of_a_joint_spring_is_its_convexity_bound_and_a_log_grid(chain, motion):
+    d = optimize_element(
+        chain, motion, joint_spring("crank", 1.0, 0.0), {"stiffness": (0.01, 100.0), "rest": (-3, 3)}
+    )
+    cert = d.certificate
+    assert cert["bound"] <= d.value and cert["bound_gap"] < 1e-4  # tight: the optimum of a convex problem
+    assert cert["grid_gap"] >= 0.0 and cert["grid_gap"] < 0.5  # the log-spaced grid comes near it
+    assert d.active == () or all(a.startswith("element 0.") for a in d.active)

@@ -127,9 +127,13 @@ class ChainMotion:
             raise ShapeError("t must be finite")
         if np.any(np.diff(t) < 0):
             i = int(np.flatnonzero(np.diff(t) < 0)[0])
-            raise ParameterError(f"t must not decrease: t[{i + 1}] = {t[i + 1]!r} s < t[{i}] = {t[i]!r} s")
+            raise ParameterError(
+                f"t must not decrease: t[{i + 1}] = {float(t[i + 1])!r} s < t[{i}] = {float(t[i])!r} s"
+            )
         if t[-1] <= t[0]:
-            raise ParameterError(f"t must span a positive duration, got {t[0]!r} to {t[-1]!r} s")
+            raise ParameterError(
+                f"t must span a positive duration, got {float(t[0])!r} to {float(t[-1])!r} s"
+            )
         t.setflags(write=False)
         object.__setattr__(self, "t", t)
         theta = _samples(self.theta, "theta", len(t), None)
@@ -240,14 +244,28 @@ class ChainMotion:
         if missing:
             raise ParameterError(f"{file}: missing columns {missing}; the header has {header}")
         columns = {w: header.index(w) for w in wanted}
-        data = np.empty((len(rows) - 1, len(wanted)))
-        for r, row in enumerate(rows[1:], start=2):
+        numbered = [(r, row) for r, row in enumerate(rows[1:], start=2) if any(c.strip() for c in row)]
+        if len(numbered) < 2:
+            raise ParameterError(
+                f"{file}: a motion needs at least 2 samples (rows after the header), got {len(numbered)}"
+            )
+        data = np.empty((len(numbered), len(wanted)))
+        for i, (r, row) in enumerate(numbered):  # r: the row of the file (the header is row 1)
             for c, w in enumerate(wanted):
                 cell = row[columns[w]].strip() if columns[w] < len(row) else ""
                 try:
-                    data[r - 2, c] = float(cell)
+                    data[i, c] = float(cell)
                 except ValueError:
                     raise ParameterError(f"{file}, row {r}, column {w!r}: {cell!r} is not a number") from None
+                if not math.isfinite(data[i, c]):
+                    raise ParameterError(f"{file}, row {r}, column {w!r}: {cell!r} is not a finite number")
+        back = np.flatnonzero(np.diff(data[:, 0]) < 0)
+        if len(back):
+            i = int(back[0]) + 1
+            raise ParameterError(
+                f"{file}, row {numbered[i][0]}, column 't': {float(data[i, 0])!r} s is before the sample "
+                f"above ({float(data[i - 1, 0])!r} s)"
+            )
         na = len(actuated)
         pick = np.arange(na) * 3 + 1
         return cls(

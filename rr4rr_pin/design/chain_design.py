@@ -37,6 +37,7 @@ A joint spring is ``type = "joint"`` with ``joint``, ``stiffness`` [N m/rad] and
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -62,6 +63,8 @@ MOTION_KEYS = {
     "file": ("file", "weight", "name"),
     "waypoints": ("waypoints", "times", "law", "dt", "weight", "name"),
 }
+#: A saved file names its inputs relative to its folder if they are at most this many folders up.
+RELATIVE_UP = 2
 #: The top-level keys of a chain design file.
 KEYS = ("chain", "objective", "actuators", "motion", "element")
 
@@ -162,6 +165,8 @@ class ChainDesign:
     folder: Path = field(default=Path("."), compare=False)
 
     def __post_init__(self) -> None:
+        if isinstance(self.objective, str):
+            object.__setattr__(self, "objective", self.objective.lower())
         if self.objective not in OBJECTIVES:
             raise ParameterError(f"objective must be one of {list(OBJECTIVES)}, got {shown(self.objective)}")
         if len(self.elements) != len(self.free):
@@ -182,9 +187,9 @@ class ChainDesign:
             )
         motions = []
         for i, m in enumerate(values.get("motion", [])):
-            m = table(m, f"{where} motion {i}")
+            m = table(m, f"{where} motion {i}", sorted({k for keys in MOTION_KEYS.values() for k in keys}))
             kind = "file" if "file" in m else "waypoints"
-            motions.append(table(m, f"{where} motion {i}", MOTION_KEYS[kind]))
+            motions.append(table(m, f"{where} motion {i} (a {kind} motion)", MOTION_KEYS[kind]))
         pairs = [
             element_from_dict(e, f"{where} element {i}") for i, e in enumerate(values.get("element", []))
         ]
@@ -237,10 +242,11 @@ class ChainDesign:
         def moved(path: str) -> str:
             p = Path(path)
             target = p if p.is_absolute() else (self.folder / p).resolve()
-            try:  # relative to the new folder when below it, else absolute
-                return str(target.relative_to(folder))
-            except ValueError:
-                return str(target)
+            relative = Path(os.path.relpath(target, folder))
+            # relative when near the new folder (a file moved with its inputs keeps working), else absolute
+            return (
+                str(relative) if relative.parts[: RELATIVE_UP + 1].count("..") <= RELATIVE_UP else str(target)
+            )
 
         motions = tuple({**m, "file": moved(m["file"])} if "file" in m else dict(m) for m in self.motions)
         return replace(self, chain=Path(moved(str(self.chain))), motions=motions, folder=folder)

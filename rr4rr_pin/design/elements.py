@@ -48,9 +48,9 @@ from typing import Any
 import numpy as np
 
 from ..chain.closed_chain import ClosedChain
-from ..chain.forces import ForceElement, JointSpring, PointToPointSpring
+from ..chain.forces import MAX_LENGTH, MAX_REST, MAX_STIFFNESS, ForceElement, JointSpring, PointToPointSpring
 from ..chain.motion import ChainMotion
-from ..checks import expects, pair
+from ..checks import expects, pair, real
 from ..errors import ParameterError
 from ..tasks.kernels import crank_columns
 from .element_terms import (
@@ -197,16 +197,39 @@ class Slot:
         """The element of coefficients ``c = (k, k p_0)`` and attachment variables ``z`` (within ``box``)."""
         k_name, p_name = PARAMETERS[self.kind][0]
         (k_lo, k_hi), (p_lo, p_hi) = box if box is not None else self.linear_box()
-        k = float(np.clip(c[0], k_lo, k_hi))
-        p = float(np.clip(c[1] / k, p_lo, p_hi)) + 0.0  # no -0.0
+        k = _snap(float(c[0]), k_lo, k_hi)
+        p = _snap(float(c[1]) / k, p_lo, p_hi)
         values: dict[str, Any] = {k_name: k, p_name: p}
         for name, off in self.offsets(z).items():
             values[name] = tuple(float(x) for x in off)
         return replace(self.element, **values)  # type: ignore[type-var]
 
 
-def _pair(value: Any, name: str, unit: str) -> tuple[float, float]:
-    low, high = pair(value, name, -1e10, 1e10, unit=unit)
+def _snap(value: float, low: float, high: float) -> float:
+    """``value`` clipped to [low, high], and put on a bound it is within 1e-9 of the span of (no 4e-17)."""
+    tol = 1e-9 * max(high - low, abs(low), abs(high), 1e-300)
+    value = min(max(value, low), high)
+    if value - low <= tol:
+        return low + 0.0  # not -0.0
+    if high - value <= tol:
+        return high + 0.0
+    return value
+
+
+#: The range of each linear parameter's box: stiffness > 0, lengths >= 0, a rest angle of any sign.
+RANGES = {"stiffness": (0.0, MAX_STIFFNESS), "free_length": (0.0, MAX_LENGTH), "rest": (-MAX_REST, MAX_REST)}
+
+
+def _pair(value: Any, name: str, unit: str, valid: tuple[float, float]) -> tuple[float, float]:
+    """A ``(low, high)`` box in ``valid`` with low <= high (equal: the parameter is fixed there)."""
+    if isinstance(value, (list, tuple)) and len(value) == 2:
+        try:
+            if float(value[0]) == float(value[1]):
+                v = real(value[0], f"{name}[0]", *valid, unit=unit)
+                return float(v), float(v)
+        except (TypeError, ValueError):
+            pass
+    low, high = pair(value, name, *valid, unit=unit)
     return float(low), float(high)
 
 
@@ -219,7 +242,12 @@ def slot(chain: ClosedChain, element: ForceElement, free: Mapping[str, Any], lab
             not > 0, a free length below 0, or names not in the chain.
     """
     kind = _kind(element)
-    element.check(chain.model)
+    try:
+        element.check(chain.model)
+        if kind is JointSpring:
+            element.bind(chain.model)  # a revolute joint (a joint spring's moment is about an axis)
+    except ParameterError as err:
+        raise ParameterError(f"{label}: {err}") from None
     linear, attachment = PARAMETERS[kind]
     known = (*linear, *attachment)
     if not isinstance(free, Mapping):
@@ -233,7 +261,7 @@ def slot(chain: ClosedChain, element: ForceElement, free: Mapping[str, Any], lab
     units = UNITS[kind]
     for name in linear:
         if name in free:
-            checked[name] = _pair(free[name], f"{label} {name}", units[name])
+            checked[name] = _pair(free[name], f"{label} {name}", units[name], RANGES[name])
     if "stiffness" in checked and checked["stiffness"][0] <= 0:
         raise ParameterError(
             f"{label} stiffness: the lower bound must be > 0 {units['stiffness']}, "
@@ -284,7 +312,8 @@ def slot(chain: ClosedChain, element: ForceElement, free: Mapping[str, Any], lab
         b = spring_anchor(chain, element.frame_b, f"{label} frame_b")  # type: ignore[attr-defined]
         anchors, joints, coordinates = (a, b), (a[0], b[0]), (0, 0)
         if a[0] == b[0]:
-            raise ParameterError(f"{label}: both ends ride on the same body (joint {a[0]}): it does no work")
+            body = "the ground" if a[0] == 0 else f"the body of joint {chain.model.names[a[0]]!r}"
+            raise ParameterError(f"{label}: both ends ride on {body}: the spring does no work")
     return Slot(
         element,
         checked,
@@ -312,12 +341,20 @@ class ElementDesign:
         references: ``{"without": the objective without the designed elements, "given": with them as
             given}`` on the same motions and actuators.
         parameters: ``{"element i.parameter": value}`` [units of :meth:`units`].
-        metrics: per actuator at the optimum, the mix means: ``ICE`` (na,) and ``tau_max`` (na,).
-        active: the bounds active at the optimum.
-        certificate: ``{"method", "grid_best", "grid_gap", "grid_points", "starts", "start_values"}``.
+        metrics: per actuator at the optimum (na,) each: ``ICE`` and ``tau_max`` (the means over the
+            motions, weighted by their shares: what the objective reads) and ``tau_peak`` (the largest
+            peak over the motions: what a drive must deliver).
+        active: the bounds active at the optimum (a force constraint's, too).
+        certificate: ``{"method", "bound", "bound_gap", "grid_best", "grid_gap", "grid_points",
+            "starts", "start_values"}``: ``bound`` is a lower bound of the inner minimum at the optimal
+            attachment (the objective's tangent plane over the boxes; the linear program's optimum
+            for the peak), ``grid_best`` the best point of the grid.
         evaluations: objective evaluations (one per candidate on every motion).
         seconds: wall time of the design [s].
         actuated: the chain's actuated joint names (the order of the per-actuator metrics).
+        actuator_units: ``"N m"`` (revolute) or ``"N"`` (prismatic) of each actuator.
+        parameter_units: the unit of each entry of ``parameters``.
+        notes: what the numbers alone do not say (an optimum worse than no element).
     """
 
     elements: tuple[ForceElement, ...]
@@ -332,7 +369,9 @@ class ElementDesign:
     evaluations: int
     seconds: float
     actuated: tuple[str, ...]
+    actuator_units: tuple[str, ...] = ()
     parameter_units: dict[str, str] = field(default_factory=dict)
+    notes: tuple[str, ...] = ()
 
     @property
     def element(self) -> ForceElement:
@@ -353,11 +392,13 @@ class ElementDesign:
             "value": self.value,
             "vs_without_pct": self.vs_without_pct,
             "references": dict(self.references),
+            "elements": [describe(e) for e in self.elements],
             "parameters": dict(self.parameters),
             "metrics": {k: list(v) for k, v in self.metrics.items()},
             "actuated": list(self.actuated),
             "active": list(self.active),
             "certificate": dict(self.certificate),
+            "notes": list(self.notes),
             "evaluations": self.evaluations,
             "seconds": self.seconds,
             "units": self.units(),
@@ -369,8 +410,11 @@ class ElementDesign:
             "value": self.unit,
             "vs_without_pct": "%",
             "references": self.unit,
-            "ICE": "N^2 m^2 s",
-            "tau_max": "N m",
+            "ICE": units_of_actuators(self.actuator_units, "ICE"),
+            "tau_max": units_of_actuators(self.actuator_units, "tau_max"),
+            "tau_peak": units_of_actuators(self.actuator_units, "tau_max"),
+            "bound": self.unit,
+            "bound_gap": "-",
             "grid_best": self.unit,
             "grid_gap": "-",
             "grid_points": "-",
@@ -380,6 +424,36 @@ class ElementDesign:
             "seconds": "s",
             **self.parameter_units,
         }
+
+
+def units_of_actuators(units: Sequence[str], index: str) -> str:
+    """The unit of an index over actuators of ``units`` (``"N m"`` or ``"N"`` each): ICE or a peak."""
+    kinds = sorted(set(units)) or ["N m"]
+    of = {"ICE": {"N m": "N^2 m^2 s", "N": "N^2 s"}, "tau_max": {"N m": "N m", "N": "N"}}[index]
+    if len(kinds) == 1:
+        return of[kinds[0]]
+    return f"{of['N m']} (revolute actuators), {of['N']} (prismatic actuators)"
+
+
+def actuator_units(chain: ClosedChain) -> tuple[str, ...]:
+    """``"N m"`` for a revolute actuated joint, ``"N"`` for a prismatic one, in the chain's order."""
+    out = []
+    for name in chain.description.actuated:
+        j = chain.model.getJointId(name)
+        out.append(
+            "N"
+            if "Prismatic" in chain.model.joints[j].shortname()
+            or "JointModelP" in chain.model.joints[j].shortname()
+            else "N m"
+        )
+    return tuple(out)
+
+
+def describe(element: ForceElement) -> dict[str, str]:
+    """What an element is, without its designed numbers: its class and where it acts."""
+    if isinstance(element, PointToPointSpring):
+        return {"class": "PointToPointSpring", "frame_a": element.frame_a, "frame_b": element.frame_b}
+    return {"class": type(element).__name__, "joint": str(getattr(element, "joint", ""))}
 
 
 Box = tuple[tuple[float, float], tuple[float, float]]
@@ -734,6 +808,7 @@ def optimize_element(
             :func:`slot`), or motions that do not fit the chain.
     """
     start_time = time.perf_counter()
+    objective = objective.lower() if isinstance(objective, str) else objective
     if objective not in OBJECTIVES:
         raise ParameterError(f"objective must be one of {list(OBJECTIVES)}, got {objective!r}")
     mix = [motions] if isinstance(motions, ChainMotion) else list(motions)
@@ -757,12 +832,10 @@ def optimize_element(
     references = _references(problem, slots)
     z, value, c, certificate = _search(problem, slots, starts, grid_points)
     if not math.isfinite(value):
-        raise ParameterError(
-            "no feasible design: at every attachment tried some element's boxes are empty "
-            "(a tension spring's free length must be below its shortest length over the motions)"
-        )
+        raise ParameterError(_infeasible(problem, slots))
     parts = problem.parts(z)
     inner = problem.at(z)
+    certificate = {**certificate, **_bound(problem, inner, c, value)}
     best = tuple(
         s.made(c[2 * i : 2 * i + 2], p, box)
         for i, (s, p, box) in enumerate(zip(slots, parts, inner.boxes, strict=True))
@@ -772,24 +845,83 @@ def optimize_element(
     value = float(problem.values(final, c_made)[0])
     ice, peak = problem.per_actuator(final, c_made)
     parameters, units = _parameters(best)
+    kinds = actuator_units(chain)
+    counted_units = [kinds[a] for a in counted]
+    unit = units_of_actuators(counted_units, "ICE" if objective == "ice" else "tau_max")
+    notes = []
+    if value > references["without"] * (1 + 1e-12):
+        notes.append(
+            f"the optimum is {100 * (value / references['without'] - 1):+.1f} % against no element: the "
+            "boxes force elements that cannot help (lower a stiffness bound, or widen the boxes)"
+        )
+    if len(mix) > 1:
+        notes.append(
+            "tau_max is the mean of the motions' peaks (what the objective reads); tau_peak the largest"
+        )
     return ElementDesign(
         elements=best,
         objective=objective,
-        unit=OBJECTIVES[objective][0],
+        unit=unit,
         value=value,
         references=references,
         parameters=parameters,
         metrics={
             "ICE": (problem.shares @ ice[:, :, 0]).tolist(),
             "tau_max": (problem.shares @ peak[:, :, 0]).tolist(),
+            "tau_peak": peak[:, :, 0].max(axis=0).tolist(),
         },
-        active=_active(slots, best, parts),
+        active=_active(slots, best, parts) + _force_active(slots, best, inner),
         certificate=certificate,
         evaluations=problem.evaluations,
         seconds=time.perf_counter() - start_time,
         actuated=names,
+        actuator_units=kinds,
         parameter_units=units,
+        notes=tuple(notes),
     )
+
+
+def _bound(problem: _Problem, inner: Inner, c: np.ndarray, value: float) -> dict[str, float]:
+    """The lower bound of the inner minimum at the optimal attachment, and its gap to the value."""
+    if problem.goal == "tau_max":  # the linear program's optimum: exact
+        return {"bound": value, "bound_gap": 0.0}
+    low = problem.bound(inner, c / problem.scale)
+    return {"bound": low, "bound_gap": (value - low) / abs(value) if value else 0.0}
+
+
+def _infeasible(problem: _Problem, slots: Sequence[Slot]) -> str:
+    """Why no attachment tried was feasible: each force-constrained element's lengths and box."""
+    inner = problem.at(np.clip(_given(slots), problem.low, problem.high))
+    reasons = []
+    for s, part, (_, (p_lo, p_hi)) in zip(slots, problem.parts(_given(slots)), inner.boxes, strict=True):
+        if s.force == "any" or p_lo <= p_hi:
+            continue
+        lengths = np.concatenate([s.length(t, np.clip(part, s.low, s.high)) for t in problem.terms])
+        (_, _), (box_lo, box_hi) = s.linear_box()
+        reasons.append(
+            f"{s.label} ({s.force}): free_length box [{box_lo:.6g}, {box_hi:.6g}] m, its length over the "
+            f"motions {lengths.min():.6g} to {lengths.max():.6g} m at the given attachment"
+        )
+    detail = "; ".join(reasons) or "some element's boxes are empty"
+    return (
+        f"no feasible design at any attachment tried: {detail} (a tension spring's free length must be "
+        "at most its shortest length, a compression spring's at least its longest)"
+    )
+
+
+def _force_active(slots: Sequence[Slot], best: Sequence[ForceElement], inner: Inner) -> tuple[str, ...]:
+    """A force constraint (never slack, never in tension) that holds the free length at the optimum."""
+    out = []
+    for i, (s, e, ((_, _), (p_lo, p_hi))) in enumerate(zip(slots, best, inner.boxes, strict=True)):
+        if s.force == "any":
+            continue
+        (_, _), (box_lo, box_hi) = s.linear_box()
+        length = float(e.free_length)  # type: ignore[attr-defined]
+        if s.force == "tension" and p_hi < box_hi and length >= p_hi - ACTIVE_TOL * max(abs(p_hi), 1e-9):
+            out.append(f"element {i} never slack: free_length <= its shortest length {p_hi:.6g} m")
+        if s.force == "compression" and p_lo > box_lo and length <= p_lo + ACTIVE_TOL * max(abs(p_lo), 1e-9):
+            out.append(f"element {i} never in tension: free_length >= its longest length {p_lo:.6g} m")
+    return tuple(out)
 
 
 def _coefficients(element: ForceElement) -> np.ndarray:
@@ -914,7 +1046,8 @@ def _linear_grid(problem: _Problem, inner: Inner) -> tuple[float, int]:
     if len(problem.slots) != 1 or not inner.feasible:
         return math.nan, 0
     (k_lo, k_hi), (p_lo, p_hi) = inner.boxes[0]
-    ks = np.linspace(k_lo, k_hi, LINEAR_GRID[0] if k_hi > k_lo else 1)
+    spaced = np.geomspace if k_hi >= 10 * k_lo else np.linspace  # a box over decades: even in log k
+    ks = spaced(k_lo, k_hi, LINEAR_GRID[0] if k_hi > k_lo else 1)
     ps = np.linspace(p_lo, p_hi, LINEAR_GRID[1] if p_hi > p_lo else 1)
     kk, pp = np.meshgrid(ks, ps, indexing="ij")
     cand = np.vstack((kk.ravel(), kk.ravel() * pp.ravel()))

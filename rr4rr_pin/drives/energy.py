@@ -141,6 +141,8 @@ def drive_cycle(
         drivetrain: the drives and the driver.
 
     """
+    if not isinstance(drivetrain, Drivetrain):
+        raise ParameterError(f"drivetrain must be a Drivetrain, got {shown(drivetrain)}")
     return axes_cycle(t, theta_d, theta_dd, tau, drivetrain.drives, drivetrain.driver)
 
 
@@ -162,7 +164,7 @@ def axes_cycle(
         drives: one :class:`~rr4rr_pin.drives.Drive` per axis, in the columns' order.
         driver: the driver (regeneration, a shared DC bus or not).
     """
-    if not all(isinstance(d, Drive) for d in drives) or not drives:
+    if not isinstance(drives, (list, tuple)) or not drives or not all(isinstance(d, Drive) for d in drives):
         raise ParameterError(f"drives must be Drive objects, one per axis, got {shown(drives)}")
     if not isinstance(driver, Driver):
         raise ParameterError(f"driver must be a Driver, got {shown(driver)}")

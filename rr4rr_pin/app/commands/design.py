@@ -144,9 +144,12 @@ def _run_chain(args: argparse.Namespace) -> int:
     given = [name for name, value in rr4rr_only.items() if value is not None]
     if given:
         raise ParameterError(
-            f"{', '.join(given)} design the RR-4R-R's spring: a chain's design takes --chain, "
-            "--motion and --elements"
+            f"{', '.join(given)}: options of the RR-4R-R's design; a chain's design takes --chain, --motion "
+            "and --elements"
         )
+    if args.elements is None:
+        given_chain = " and ".join(n for n, v in (("--chain", args.chain), ("--motion", args.motion)) if v)
+        raise ParameterError(f"{given_chain}: a chain's design needs --elements FILE, its [[element]] tables")
     target = check_inputs(args.save, "--save", args.chain, args.elements, *(args.motion or []))
     spec: ChainDesign = chain_design_of(args.elements, args.chain, args.motion, args.objective)
     result = spec.design()
@@ -165,34 +168,39 @@ def _run_chain(args: argparse.Namespace) -> int:
 
 def chain_lines(result: Any, spec: Any) -> list[str]:
     """The text of a chain design: the elements with units, the objective and its references, the check."""
-    from ...design.elements import OBJECTIVES
+    from ...design.elements import OBJECTIVES, describe, units_of_actuators
 
-    unit = result.unit
-    ref = result.references
+    unit, ref, cert = result.unit, result.references, result.certificate
     lines = [
         f"optimal elements of {spec.chain} for {len(spec.motions)} motion(s), objective {result.objective} "
         f"({OBJECTIVES[result.objective][1]}):",
         f"  {result.objective} = {result.value:.6g} {unit}, {result.vs_without_pct:+.1f} % vs without them "
         f"({ref['without']:.6g} {unit}; as given {ref['given']:.6g} {unit})",
     ]
+    for i, element in enumerate(result.elements):
+        where = ", ".join(f"{k} {v}" for k, v in describe(element).items())
+        lines.append(f"  element {i}: {where}")
     for name, value in result.parameters.items():
         u = result.parameter_units[name]
         shown = (
             "(" + ", ".join(f"{v:.6g}" for v in value) + ")" if isinstance(value, list) else f"{value:.6g}"
         )
-        lines.append(f"  {name:28s} = {shown} {u}")
-    per = ", ".join(
-        f"{a} {v:.6g} N^2 m^2 s" for a, v in zip(result.actuated, result.metrics["ICE"], strict=True)
-    )
-    peak = ", ".join(
-        f"{a} {v:.6g} N m" for a, v in zip(result.actuated, result.metrics["tau_max"], strict=True)
-    )
+        lines.append(f"    {name:28s} = {shown} {u}")
+    for a, name in enumerate(result.actuated):
+        one = [result.actuator_units[a]]
+        largest = ""
+        if len(spec.motions) > 1:
+            largest = f" (the mean of the motions'; the largest {result.metrics['tau_peak'][a]:.6g} {one[0]})"
+        lines.append(
+            f"  {name}: ICE {result.metrics['ICE'][a]:.6g} {units_of_actuators(one, 'ICE')}, peak "
+            f"{result.metrics['tau_max'][a]:.6g} {one[0]}{largest}"
+        )
     lines += [
-        f"  per actuator: ICE {per}; peak {peak}",
         f"  active bounds: {', '.join(result.active) or 'none'}",
-        f"  check: {result.certificate['method']}, best {result.certificate['grid_best']:.6g} {unit} on "
-        f"{result.certificate['grid_points']} points (relative gap {result.certificate['grid_gap']:+.2e}: "
-        ">= 0, nothing better found)",
+        f"  check: the minimum over the coefficients there is >= its bound {cert['bound']:.6g} {unit} "
+        f"(gap {cert['bound_gap']:.1e}); {cert['method']}: best {cert['grid_best']:.6g} {unit} on "
+        f"{cert['grid_points']} points (relative gap {cert['grid_gap']:+.2e}: >= 0, nothing better found)",
+        *(f"  note: {note}" for note in result.notes),
     ]
     return lines
 
