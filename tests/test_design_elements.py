@@ -24,7 +24,7 @@ from rr4rr_pin.chain.examples import four_bar
 from rr4rr_pin.chain.motion import ChainMotion
 from rr4rr_pin.design import optimize_element, optimize_ts
 from rr4rr_pin.design.element_terms import motion_terms
-from rr4rr_pin.design.elements import PRUNE_MARGIN, _Problem, slot
+from rr4rr_pin.design.elements import _Problem, slot
 from rr4rr_pin.design.mix import as_mix
 from rr4rr_pin.design.torsional import TSBounds
 from rr4rr_pin.errors import ParameterError, ShapeError
@@ -327,8 +327,8 @@ def test_the_convexity_bound_is_below_the_inner_minimum(chain, motion):
         k, l0 = rng.uniform(*BOX["stiffness"]), rng.uniform(*BOX["free_length"])
         y = np.array([k, k * l0]) / problem.scale
         assert problem.bound(inner, y) <= value * (1 + 1e-12)
-    # tight at the optimum, to the precision of its central-difference gradient times the box (PRUNE_MARGIN)
-    assert problem.bound(inner, c / problem.scale) >= value * (1 - PRUNE_MARGIN)
+    # tight at the optimum: its gradient is exact, the gap what the inner solve leaves
+    assert problem.bound(inner, c / problem.scale) >= value * (1 - 1e-8)
 
 
 def test_the_five_bars_two_springs_reach_the_brute_force_optimum_of_an_independent_model():

@@ -54,3 +54,42 @@ def test_the_qp_meets_the_kkt_conditions_and_scipy_does_no_better(seed):
 def test_an_infeasible_start_is_refused():
     with pytest.raises(ParameterError, match="infeasible: row 0 exceeds its bound by 1"):
         active_set_qp(np.eye(1), np.zeros(1), np.ones((1, 1)), np.zeros(1), np.ones(1))
+
+
+def test_a_degenerate_start_with_an_equality_pair_and_badly_scaled_rows_converges():
+    """A case of the chain designer (a fixed rest angle: two opposite rows; rows 2000 times H's scale;
+    a stiffness bound active at the start) that cycled before the rows were normalized."""
+    H = np.array(
+        [
+            [2.0, -1.409048440495512, 1.231337689914889, 0.06131810485927821],
+            [-1.409048440495512, 0.9957632375205696, -0.8673368850480224, -0.03792265072737363],
+            [1.231337689914889, -0.8673368850480223, 0.7648370543296686, 0.036274583921832415],
+            [0.06131810485927821, -0.037922650727373636, 0.036274583921832415, 0.026547503449526316],
+        ]
+    )
+    g = np.array([-0.00404210425750935, 0.003365364041109685, -0.002958130802523229, 0.0026611071783801316])
+    A = np.array(
+        [
+            [-2000.0, 0.0, 0.0, 0.0],
+            [2000.0, 0.0, 0.0, 0.0],
+            [0.0, -600.0, 0.0, 0.0],
+            [-600.0, 600.0, 0.0, 0.0],
+            [0.0, 0.0, -20.0, 0.0],
+            [0.0, 0.0, 20.0, 0.0],
+            [0.0, 0.0, 4.0, -4.0],
+            [0.0, 0.0, -4.0, 4.0],
+        ]
+    )
+    b = np.array([-10.0, 2000.0, 0.0, 0.0, -0.01, 20.0, 0.0, 0.0])
+    x0 = np.array([0.0049999999999999906, 0.004150096572386333, 0.0004999999999999341, 0.0005000000000002236])
+    x = active_set_qp(H, g, A, b, x0)
+    assert np.all(A @ x <= b + 1e-9)
+    ref = minimize(
+        lambda y: 0.5 * y @ H @ y + g @ y,
+        x0,
+        jac=lambda y: H @ y + g,
+        method="trust-constr",
+        constraints=[LinearConstraint(A, -np.inf, b)],
+        options={"gtol": 1e-12, "xtol": 1e-14},
+    )
+    assert 0.5 * x @ H @ x + g @ x <= 0.5 * ref.x @ H @ ref.x + g @ ref.x + 1e-15

@@ -51,3 +51,23 @@ def test_ice_refuses_torques_that_are_not_numbers_and_columns_carry_their_nan():
         ice_integral(np.where(t > 0.5, np.inf, t), np.ones((11, 4)), thd)
     columns = ice_integral(t, tau, thd)
     assert np.isnan(columns[1]) and np.allclose(columns[[0, 2, 3]], 1.0, rtol=0, atol=1e-15)
+
+
+def test_the_ice_gradient_is_the_derivative_of_the_same_discrete_rule():
+    """ice_gradient's value is ice_integral's; its gradient equals central differences (the power changes
+    sign on several steps, and an instant appears twice)."""
+    from rr4rr_pin.tasks.indexes import ice_gradient
+
+    rng = np.random.default_rng(3)
+    t = np.sort(np.concatenate([np.linspace(0.0, 1.0, 401), [0.5]]))
+    speed = rng.normal(size=len(t)) * np.cos(5 * t)
+    tau0, dtau = np.sin(7 * t) + 0.2, np.column_stack([np.cos(3 * t), t**2, np.ones_like(t)])
+    c = np.array([0.3, -0.2, 0.1])
+    value, grad = ice_gradient(t, tau0 + dtau @ c, speed, dtau)
+    assert value == pytest.approx(float(ice_integral(t, tau0 + dtau @ c, speed)), rel=1e-13)
+    h = 1e-6
+    for i in range(3):
+        e = np.zeros(3)
+        e[i] = h
+        up, down = (float(ice_integral(t, tau0 + dtau @ (c + s * e), speed)) for s in (1, -1))
+        assert grad[i] == pytest.approx((up - down) / (2 * h), rel=1e-6, abs=1e-9)

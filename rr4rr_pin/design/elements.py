@@ -18,13 +18,13 @@ for the sign of the velocity), so convex in ``c``; the peak torque is convex
 and piecewise linear. So the design is solved in two levels:
 
 1. **inner, exact**: for an attachment, the coefficients minimizing the
-   objective under the linear constraints, a convex problem: ICE by Newton's
-   method on its piecewise quadratic (each sample's gate held, the quadratic
-   minimized exactly by the active-set QP of :mod:`~rr4rr_pin.design.qp`)
-   from the minimum of the integral of tau^2, then SLSQP on the exact ICE,
-   gradients by central differences of all coefficients in one kernel pass
-   (:func:`~rr4rr_pin.tasks.kernels.crank_columns`); the peak by a linear
-   program (HiGHS) on a growing subset of the samples, exactly;
+   objective under the linear constraints, a convex problem: ICE by a
+   projected Newton method (its exact gradient,
+   :func:`~rr4rr_pin.tasks.indexes.ice_gradient`, the Hessian of its
+   piecewise quadratic, each step an exact active-set QP of
+   :mod:`~rr4rr_pin.design.qp`) until the convexity bound certifies the
+   minimum; the peak by a linear program (HiGHS) on a growing subset of the
+   samples, exactly;
 2. **outer**: the free attachment coordinates by a multistart (the given
    element, the box centre, a Halton sequence) refined by a bounded local
    search (:func:`~rr4rr_pin.design.search.local_search`) on the inner
@@ -52,6 +52,7 @@ from ..chain.forces import MAX_LENGTH, MAX_REST, MAX_STIFFNESS, ForceElement, Jo
 from ..chain.motion import ChainMotion
 from ..checks import expects, pair, real
 from ..errors import ParameterError
+from ..tasks.indexes import ice_gradient
 from ..tasks.kernels import crank_columns
 from .element_terms import (
     MotionTerms,
@@ -62,7 +63,7 @@ from .element_terms import (
     spring_basis,
 )
 from .qp import active_set_qp
-from .search import local_search, one_blas_thread, trapezoid_weights
+from .search import combine, local_search, one_blas_thread, trapezoid_weights
 
 #: The objectives of a chain's design: ``name -> (unit, title)``.
 OBJECTIVES = {
@@ -77,21 +78,23 @@ REFINED = 2
 GRID_POINTS = 256
 #: Grid of the certificate over (k, p_0) for a design without attachment variables.
 LINEAR_GRID = (41, 81)
-#: SLSQP's tolerance on the inner objective (normalized by its value at the start) [-], and its steps.
-INNER_FTOL = 1e-12
-POLISH_ITERATIONS = 40
-#: Newton steps on the gated quadratic of ICE at most.
-GATED_ROUNDS = 30
-#: Relative gap between the inner value and its convexity bound under which no polish is run [-].
-GAP_TOL = 1e-11
-#: A certificate's grid point is left unpolished when its bound exceeds the optimum by this much [-]: the
-#: bound's gradient is a central difference, good to about 1e-6 of the value on a box 1000 times the
-#: stiffness (ICE is only piecewise smooth), so points that close are polished.
+#: Newton steps of the inner solve of ICE at most, and halvings of a step's line search: a step that
+#: 1/256 of Newton's does not lower ICE ends the solve (the discrete rule's kinks, where a sample's power
+#: changes sign, leave a bound gap of 1e-8 to 1e-6 there).
+NEWTON_STEPS = 50
+LINE_SEARCH = 8
+#: Relative gap between the inner value and its convexity bound that ends the inner solve [-].
+GAP_TOL = 1e-10
+#: A certificate's grid point is left unsolved when its bound exceeds the optimum by this much [-]: the
+#: bound is a tangent plane of the discrete ICE, convex up to the kinks where a sample's power changes
+#: sign (the gaps they leave are 1e-8 to 1e-6 of the value, measured), so points that close are solved.
 PRUNE_MARGIN = 1e-5
 #: The outer local search's tolerance on the attachment variables, relative to their box [-].
 OUTER_XTOL = 1e-7
 #: Its tolerance on the inner minimum, relative to the best start's [-]: above the inner solve's noise.
 OUTER_FTOL = 1e-10
+#: Nelder-Mead steps of its polish per attachment variable at most (after L-BFGS-B).
+OUTER_POLISH = 60
 #: Samples per actuator and motion the peak-torque program starts from, and adds per round.
 LP_SEED = 32
 #: Rounds of the peak-torque program at most, and its relative tolerance on a sample's excess [-].
@@ -584,13 +587,14 @@ class _Problem:
     def inner(self, z: np.ndarray, target: float | None = None) -> tuple[float, np.ndarray, Inner]:
         """The minimum over the coefficients at attachment ``z``, the coefficients (m,) and the problem.
 
-        ICE: Newton's method on its piecewise quadratic (the gate of each sample fixed at the current
-        coefficients, the quadratic minimized exactly under the constraints by :func:`active_set_qp`)
-        until the gates hold; the convexity bound (:meth:`bound`) then tells how far the exact ICE (the
-        sign-change correction included) may still fall, and SLSQP closes that gap unless it is below
-        :data:`GAP_TOL`, or the bound shows the point cannot beat ``target`` (a certificate's grid). The
-        peak torque: a linear program. An attachment whose boxes are empty (a tension spring that would
-        go slack whatever its free length) is infeasible: ``inf``.
+        ICE: a projected Newton method. From the minimum of the integral of tau^2 (a QP), each step
+        minimizes the model with ICE's exact gradient (:func:`~rr4rr_pin.tasks.indexes.ice_gradient`)
+        and the Hessian of its piecewise quadratic at the current gates, under the constraints, exactly
+        (:func:`active_set_qp`), with a backtracking line search on ICE. It stops when the convexity
+        bound (:meth:`bound`) is within :data:`GAP_TOL` of the value (the minimum, certified), when the
+        bound shows the point cannot beat ``target`` (a certificate's grid), or when no step lowers
+        ICE. The peak torque: a linear program. An attachment whose boxes are empty (a tension spring
+        that would go slack whatever its free length) is infeasible: ``inf``.
         """
         inner = self.at(z)
         if not inner.feasible:
@@ -598,41 +602,46 @@ class _Problem:
         if self.goal == "tau_max":
             value, c = self._linear_program(inner)
             return value, c, inner
-        sc = self.scale
+        sc, bases = self.scale, inner.bases
 
         def solve(G: np.ndarray, h: np.ndarray, start: np.ndarray) -> np.ndarray:
             Gs, hs = G * np.outer(sc, sc), h * sc
             norm = max(float(np.abs(Gs).max()), 1e-300)
             return active_set_qp(2.0 * Gs / norm, 2.0 * hs / norm, inner.A, inner.b, start)
 
-        bases = inner.bases
         y = solve(*self.quadratic(bases), self._feasible(inner))
-        best_y, best = y, float(self.values(bases, sc * y)[0])
-        for _ in range(GATED_ROUNDS):
-            y_next = solve(*self.quadratic(bases, sc * y), y)
-            value = float(self.values(bases, sc * y_next)[0])
-            if value < best:
-                best_y, best = y_next, value
-            if np.allclose(y_next, y, rtol=1e-13, atol=1e-15):
+        f, g = self._value_and_gradient(bases, y)
+        for _ in range(NEWTON_STEPS):
+            low = self.bound(inner, y, (f, g))
+            if f - low <= GAP_TOL * abs(f) or (
+                target is not None and low >= target + PRUNE_MARGIN * abs(target)
+            ):
                 break
-            y = y_next
-        low = self.bound(inner, best_y)
-        if best - low <= GAP_TOL * abs(best) or (
-            target is not None and low >= target + PRUNE_MARGIN * abs(target)
-        ):
-            return best, sc * best_y, inner
-        value, c = self._polish(inner, best_y, best)
-        return value, c, inner
+            G, _ = self.quadratic(bases, sc * y)  # the Hessian / 2 at the current gates
+            Gs = G * np.outer(sc, sc)
+            norm = max(float(np.abs(Gs).max()), 1e-300)
+            # the model f + g.(y' - y) + (y' - y)^T Gs (y' - y): a QP in y'
+            y_new = active_set_qp(2.0 * Gs / norm, (g - 2.0 * Gs @ y) / norm, inner.A, inner.b, y)
+            step, accepted = y_new - y, False
+            for _ in range(LINE_SEARCH):
+                trial = y + step
+                f_new, g_new = self._value_and_gradient(bases, trial)
+                if f_new < f:
+                    y, f, g, accepted = trial, f_new, g_new, True
+                    break
+                step = 0.5 * step
+            if not accepted:
+                break
+        return float(self.values(bases, sc * y)[0]), sc * y, inner
 
-    def bound(self, inner: Inner, y: np.ndarray) -> float:
+    def bound(self, inner: Inner, y: np.ndarray, at: tuple[float, np.ndarray] | None = None) -> float:
         """A lower bound of the inner minimum from ``y``: ``f(y) + min over the boxes of grad f . (y' - y)``.
 
         ICE is convex in the coefficients, so it lies above its tangent plane; the minimum of a linear
         function over the boxes (each a quadrilateral in (k, k p_0)) is at one of their corners. The
-        gradient: central differences of all coefficients in one kernel pass (good to about 1e-6 of the
-        value: the bound is a bound to that precision, see :data:`PRUNE_MARGIN`).
+        gradient: exact (:func:`~rr4rr_pin.tasks.indexes.ice_gradient`).
         """
-        f, grad = self._value_and_gradient(inner.bases, y)
+        f, grad = self._value_and_gradient(inner.bases, y) if at is None else at
         low = f
         for i, ((k_lo, k_hi), (p_lo, p_hi)) in enumerate(inner.boxes):
             corners = np.array([[k, k * p] for k in (k_lo, k_hi) for p in (p_lo, p_hi)])
@@ -641,48 +650,20 @@ class _Problem:
         return low
 
     def _value_and_gradient(self, bases: Sequence[np.ndarray], y: np.ndarray) -> tuple[float, np.ndarray]:
-        """The objective at scaled coefficients ``y`` and its gradient in ``y`` (central differences)."""
-        step = 1e-6 * np.maximum(np.abs(y), 1e-3)
-        eye = np.eye(len(y))
-        cand = np.column_stack(
-            [y]
-            + [y + h * e for h, e in zip(step, eye, strict=True)]
-            + [y - h * e for h, e in zip(step, eye, strict=True)]
-        )
-        v = self.values(bases, self.scale[:, None] * cand)
-        n = len(y)
-        return float(v[0]), (v[1 : n + 1] - v[n + 1 :]) / (2 * step)
+        """ICE at scaled coefficients ``y`` and its exact gradient in ``y``.
 
-    def _polish(self, inner: Inner, y0: np.ndarray, f0: float) -> tuple[float, np.ndarray]:
-        """SLSQP on the exact ICE from ``y0`` (scaled coefficients): what the gated quadratic leaves."""
-        from scipy.optimize import minimize
-
-        A, b, sc = inner.A, inner.b, self.scale
-        cons = [{"type": "ineq", "fun": lambda y: b - A @ y, "jac": lambda y: -A}]
-        cache: dict[bytes, tuple[float, np.ndarray]] = {}
-        norm = abs(f0) or 1.0
-
-        def both(y: np.ndarray) -> tuple[float, np.ndarray]:
-            key = y.tobytes()
-            if key not in cache:
-                f, g = self._value_and_gradient(inner.bases, y)
-                cache.clear()
-                cache[key] = (f / norm, g / norm)
-            return cache[key]
-
-        res = minimize(
-            lambda y: both(y)[0],
-            y0,
-            jac=lambda y: both(y)[1],
-            constraints=cons,
-            method="SLSQP",
-            options={"ftol": INNER_FTOL, "maxiter": POLISH_ITERATIONS},
-        )
-        if np.all(A @ res.x <= b + 1e-9 * np.abs(b).max(initial=1.0)):
-            value = float(self.values(inner.bases, sc * res.x)[0])
-            if value < f0:
-                return value, sc * res.x
-        return f0, sc * y0
+        The gradient is :func:`~rr4rr_pin.tasks.indexes.ice_gradient`'s: the derivative of the same
+        discrete rule.
+        """
+        c = self.scale * y
+        total, grad = 0.0, np.zeros(self.m)
+        for share, t, b in zip(self.shares, self.terms, bases, strict=True):
+            for a in self.actuators:
+                ba = b[:, a, :]
+                value, g = ice_gradient(t.t, t.tau[:, a] + combine(ba, c)[:, 0], t.theta_d[:, a], ba)
+                total += share * value
+                grad += share * g
+        return total, grad * self.scale
 
     def _feasible(self, inner: Inner) -> np.ndarray:
         """A scaled point inside every box: the middle of (k, p_0)."""
@@ -886,7 +867,7 @@ def _bound(problem: _Problem, inner: Inner, c: np.ndarray, value: float) -> dict
     if problem.goal == "tau_max":  # the linear program's optimum: exact
         return {"bound": value, "bound_gap": 0.0}
     low = problem.bound(inner, c / problem.scale)
-    return {"bound": low, "bound_gap": (value - low) / abs(value) if value else 0.0}
+    return {"bound": float(low), "bound_gap": float((value - low) / abs(value)) if value else 0.0}
 
 
 def _infeasible(problem: _Problem, slots: Sequence[Slot]) -> str:
@@ -987,7 +968,7 @@ def _search(
     for start_value, i in tried[:REFINED]:
         if not math.isfinite(start_value):
             continue
-        z, value, _ = local_search(f, candidates[i], low, high, OUTER_XTOL, OUTER_FTOL)
+        z, value, _ = local_search(f, candidates[i], low, high, OUTER_XTOL, OUTER_FTOL, OUTER_POLISH * dim)
         results.append((value * norm, z))
     if not results:
         return candidates[0], math.inf, np.full(problem.m, np.nan), {}
@@ -1001,7 +982,7 @@ def _search(
     best = int(np.argmin(grid_values))
     grid_best = float(grid_values[best])
     if grid_best < value:
-        z2, value2, _ = local_search(f, mesh[best], low, high, OUTER_XTOL, OUTER_FTOL)
+        z2, value2, _ = local_search(f, mesh[best], low, high, OUTER_XTOL, OUTER_FTOL, OUTER_POLISH * dim)
         value2 *= norm
         if value2 < value:
             z, value = z2, value2

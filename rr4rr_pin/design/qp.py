@@ -22,6 +22,8 @@ from ..errors import ParameterError
 
 #: Most active-set iterations (each adds or drops one constraint).
 MAX_ITERATIONS = 200
+#: A step that would lower the objective by less than this part of its scale is no step [-] (rounding).
+STEP_TOL = 1e-14
 
 
 def active_set_qp(
@@ -41,7 +43,9 @@ def active_set_qp(
         ParameterError: ``x0`` infeasible, or no convergence in :data:`MAX_ITERATIONS` steps.
     """
     x = np.array(x0, dtype=float)
-    scale = max(1.0, float(np.abs(b).max(initial=0.0)), float(np.abs(A).max(initial=0.0)))
+    norms = np.linalg.norm(A, axis=1).clip(min=1e-300)
+    A, b = A / norms[:, None], b / norms  # unit rows: the same set, a better conditioned KKT system
+    scale = max(1.0, float(np.abs(b).max(initial=0.0)))
     slack = b - A @ x
     if np.any(slack < -tol * scale):
         i = int(np.argmin(slack))
@@ -56,11 +60,14 @@ def active_set_qp(
         ray = _descent_ray(H, grad, A[active], tol * hscale)
         if ray is not None:  # the model is linear and decreasing along a ray: walk to the first bound
             p = ray
-        elif np.linalg.norm(p) <= tol * max(1.0, float(np.linalg.norm(x))):
-            if not active or lam.min() >= -tol * hscale:
-                return x
-            active.pop(int(np.argmin(lam)))  # a constraint that holds the point back: drop it
-            continue
+        else:
+            gain = -(grad @ p + 0.5 * p @ H @ p)  # what the step would lower the objective by
+            level = abs(0.5 * x @ H @ x + g @ x) + float(np.abs(grad) @ np.abs(x)) + 1e-300
+            if np.linalg.norm(p) <= tol * max(1.0, float(np.linalg.norm(x))) or gain <= STEP_TOL * level:
+                if not active or lam.min() >= -tol * hscale:
+                    return x
+                active.pop(int(np.argmin(lam)))  # a constraint that holds the point back: drop it
+                continue
         ap = A @ p
         alpha, block = (np.inf if ray is not None else 1.0), None
         rising = ap > tol * np.abs(A).max(axis=1).clip(min=1e-300) * np.linalg.norm(p)
@@ -74,7 +81,13 @@ def active_set_qp(
             raise ParameterError("the QP is unbounded: the objective decreases without end along a ray")
         x = x + alpha * p
         if block is not None:
-            active = _independent(A, [*active, block])
+            grown = _independent(A, [*active, block])
+            if len(grown) == len(active) and alpha == 0.0:  # blocked by a row the active ones imply
+                if not active or lam.min() >= -tol * hscale:
+                    return x
+                active.pop(int(np.argmin(lam)))
+                continue
+            active = grown
     raise ParameterError(f"the QP did not converge in {MAX_ITERATIONS} active-set steps")
 
 

@@ -97,13 +97,15 @@ def local_search(
     high: np.ndarray,
     xtol: float = 1e-9,
     ftol: float = 1e-12,
+    polish_iterations: int = 2000,
 ) -> tuple[np.ndarray, float, int]:
     """Minimize ``f`` over the box [low, high] from ``x0``: L-BFGS-B, then a Nelder-Mead polish.
 
     The variables are scaled to [0, 1] (the box), so the tolerances are relative to the box.
     L-BFGS-B (finite-difference gradients) is quick on the smooth ICE; Nelder-Mead copes with
     non-smooth objectives such as a peak torque; ``ftol`` is Nelder-Mead's absolute tolerance on ``f``
-    (an ``f`` that is itself the result of a solve needs one above its noise). Returns
+    (an ``f`` that is itself the result of a solve needs one above its noise), ``polish_iterations``
+    its most steps. Returns
     ``(x, f(x), evaluations)``.
     """
     span = high - low
@@ -121,7 +123,12 @@ def local_search(
         np.clip(a.x, 0.0, 1.0),
         method="Nelder-Mead",
         bounds=unit,
-        options={"xatol": xtol, "fatol": ftol, "maxiter": 2000, "initial_simplex": _simplex(a.x, 0.02)},
+        options={
+            "xatol": xtol,
+            "fatol": ftol,
+            "maxiter": polish_iterations,
+            "initial_simplex": _simplex(a.x, 0.02),
+        },
     )
     z = b.x if b.fun <= a.fun else a.x
     z = np.clip(z, 0.0, 1.0)

@@ -69,6 +69,71 @@ def ice_integral(t: ArrayLike, tau: ArrayLike, theta_d: ArrayLike) -> np.ndarray
     return total
 
 
+def ice_gradient(
+    t: np.ndarray, tau: np.ndarray, theta_d: np.ndarray, dtau: np.ndarray
+) -> tuple[float, np.ndarray]:
+    r"""One column's :func:`ice_integral` and its exact gradient in parameters ``p`` of the torque.
+
+    With :math:`\partial\tau_n/\partial p = D_n` (``dtau`` (N, m)), the derivative of the same
+    discrete rule: trapezoids of :math:`\sigma\tau^2` (:math:`2 w_n \sigma_n \tau_n D_n`) and, on the
+    steps where the power changes sign, the derivative of the interpolated part (the crossing
+    fraction :math:`f = P_0/(P_0 - P_1)` moves with the torques). Exact where no power is exactly
+    zero at a sample (the rule is piecewise smooth); ``tests/test_indexes.py`` holds it equal to
+    central differences.
+
+    Args:
+        t: sample times [s], (N,).
+        tau: torques [N m], (N,).
+        theta_d: velocities [rad/s], (N,).
+        dtau: the torques' derivatives in the parameters, (N, m).
+
+    Returns:
+        ``(ICE [N^2 m^2 s], gradient (m,))``.
+    """
+    time, torque, speed = (np.asarray(x, dtype=float) for x in (t, tau, theta_d))
+    d = np.asarray(dtau, dtype=float)
+    power = torque * speed
+    sigma = power >= 0.0
+    step = np.diff(time)
+    weight = np.zeros(len(time))
+    weight[:-1] += 0.5 * step
+    weight[1:] += 0.5 * step
+    counted = np.where(sigma, torque, 0.0)
+    value = float(np.einsum("n,n,n->", weight, counted, torque))
+    grad = 2.0 * np.einsum("n,n,nm->m", weight, counted, d)
+    switch = np.flatnonzero(sigma[:-1] ^ sigma[1:])
+    if switch.size:
+        j, k = switch, switch + 1
+        h, p0, p1, t0, t1 = step[j], power[j], power[k], torque[j], torque[k]
+        d0, d1 = d[j], d[k]
+        frac = p0 / (p0 - p1)
+        tc = t0 + frac * (t1 - t0)
+        dp0, dp1 = speed[j, None] * d0, speed[k, None] * d1
+        dfrac = (p0[:, None] * dp1 - p1[:, None] * dp0) / ((p0 - p1) ** 2)[:, None]
+        dtc = d0 + dfrac * (t1 - t0)[:, None] + frac[:, None] * (d1 - d0)
+        first = sigma[j]  # the power is >= 0 at the step's start: the part before the crossing counts
+        exact = np.where(first, 0.5 * h * frac * (t0**2 + tc**2), 0.5 * h * (1 - frac) * (tc**2 + t1**2))
+        dexact = np.where(
+            first[:, None],
+            0.5
+            * h[:, None]
+            * (dfrac * (t0**2 + tc**2)[:, None] + frac[:, None] * 2 * (t0[:, None] * d0 + tc[:, None] * dtc)),
+            0.5
+            * h[:, None]
+            * (
+                -dfrac * (tc**2 + t1**2)[:, None]
+                + (1 - frac)[:, None] * 2 * (tc[:, None] * dtc + t1[:, None] * d1)
+            ),
+        )
+        naive = 0.5 * h * (np.where(sigma[j], t0**2, 0.0) + np.where(sigma[k], t1**2, 0.0))
+        dnaive = h[:, None] * (
+            np.where(sigma[j], t0, 0.0)[:, None] * d0 + np.where(sigma[k], t1, 0.0)[:, None] * d1
+        )
+        value += float((exact - naive).sum())
+        grad += (dexact - dnaive).sum(axis=0)
+    return value, grad
+
+
 def ice(t: ArrayLike, tau: ArrayLike, theta_d: ArrayLike) -> float:
     """Integral Control Effort of Eq. (48) [N^2 m^2 s]: the sum over actuators of :func:`ice_integral`.
 
