@@ -455,3 +455,32 @@ def test_the_certificate_of_a_joint_spring_is_its_convexity_bound_and_a_log_grid
     assert cert["bound"] <= d.value and cert["bound_gap"] < 1e-4  # tight: the optimum of a convex problem
     assert cert["grid_gap"] >= 0.0 and cert["grid_gap"] < 0.5  # the log-spaced grid comes near it
     assert d.active == () or all(a.startswith("element 0.") for a in d.active)
+
+
+def test_the_envelope_gradient_of_the_inner_minimum_is_its_derivative():
+    """d/dz of the inner minimum (the attachment search's gradient) against central differences of it."""
+    from rr4rr_pin.chain.examples import five_bar
+
+    chain = five_bar()
+    motion = ChainMotion.from_waypoints(
+        [[-0.4, 0.3], [0.4, -0.3], [0.4, -0.3], [-0.4, 0.3]], [0, 0.8, 1.0, 1.8], dt=2e-3
+    )
+    springs = [
+        PointToPointSpring("spring_ground_1", "spring_distal_1", 50.0, 0.1),
+        PointToPointSpring("spring_ground_2", "spring_distal_2", 50.0, 0.1),
+    ]
+    box = {"stiffness": (1.0, 500.0), "free_length": (0.0, 0.3), "offset_a": ((-0.1, 0, -0.1), (0.1, 0, 0.1))}
+    slots = [slot(chain, s, box, f"element {i}") for i, s in enumerate(springs)]
+    problem = _Problem(
+        [motion_terms(chain, motion, {j for s in slots for j in s.joints})], slots, "ice", np.arange(2)
+    )
+    assert problem.smooth
+    z = np.array([0.03, -0.02, -0.05, 0.04])
+    _, c, _ = problem.inner(z)
+    grad = problem.outer_gradient(z, c)
+    h = 1e-5
+    for i in range(4):
+        e = np.zeros(4)
+        e[i] = h
+        fd = (problem.inner(z + e)[0] - problem.inner(z - e)[0]) / (2 * h)
+        assert grad[i] == pytest.approx(fd, rel=1e-5, abs=1e-9)

@@ -95,6 +95,10 @@ OUTER_XTOL = 1e-7
 OUTER_FTOL = 1e-10
 #: Nelder-Mead steps of its polish per attachment variable at most (after L-BFGS-B).
 OUTER_POLISH = 60
+#: L-BFGS-B steps of the outer search on the envelope gradient at most, and the step of the basis's
+#: central differences in the attachment, relative to its box [-].
+OUTER_ITERATIONS = 200
+OUTER_STEP = 1e-6
 #: Samples per actuator and motion the peak-torque program starts from, and adds per round.
 LP_SEED = 32
 #: Rounds of the peak-torque program at most, and its relative tolerance on a sample's excess [-].
@@ -634,6 +638,37 @@ class _Problem:
                 break
         return float(self.values(bases, sc * y)[0]), sc * y, inner
 
+    @property
+    def smooth(self) -> bool:
+        """Whether the inner minimum has an envelope gradient in the attachment (:meth:`outer_gradient`)."""
+        return self.goal == "ice" and all(s.force == "any" for s in self.slots)
+
+    def outer_gradient(self, z: np.ndarray, c: np.ndarray) -> np.ndarray | None:
+        r"""The gradient of the inner minimum in the attachment variables, by the envelope theorem.
+
+        At the inner optimum ``c*`` (its constraints not depending on ``z``: no force constraint),
+        :math:`d/dz \min_c ICE(\tau_0 + B(z) c) = \partial ICE/\partial z` at ``c*``: ICE's exact
+        derivative (:func:`~rr4rr_pin.tasks.indexes.ice_gradient`) along ``(dB/dz) c*``, with ``dB/dz``
+        by central differences of the basis (smooth in ``z``; no solve). ``None`` where it does not
+        apply (the peak, or a force constraint, whose rows move with ``z``).
+        """
+        if not self.smooth or not len(z):
+            return None
+        steps = OUTER_STEP * np.maximum(self.high - self.low, 1e-3)
+        slopes = []
+        for i, h in enumerate(steps):
+            e = np.zeros(len(z))
+            e[i] = h
+            up, down = self.bases(z + e), self.bases(z - e)
+            slopes.append([(u - d) / (2.0 * h) for u, d in zip(up, down, strict=True)])
+        grad = np.zeros(len(z))
+        for k, (share, t, b) in enumerate(zip(self.shares, self.terms, self.bases(z), strict=True)):
+            for a in self.actuators:
+                dtau = np.column_stack([combine(slope[k][:, a, :], c)[:, 0] for slope in slopes])
+                tau = t.tau[:, a] + combine(b[:, a, :], c)[:, 0]
+                grad += share * ice_gradient(t.t, tau, t.theta_d[:, a], dtau)[1]
+        return grad
+
     def bound(self, inner: Inner, y: np.ndarray, at: tuple[float, np.ndarray] | None = None) -> float:
         """A lower bound of the inner minimum from ``y``: ``f(y) + min over the boxes of grad f . (y' - y)``.
 
@@ -964,12 +999,41 @@ def _search(
         value = problem.inner(np.asarray(z, dtype=float))[0]
         return value / norm if math.isfinite(value) else INFEASIBLE
 
+    def descend(z0: np.ndarray) -> tuple[np.ndarray, float]:
+        """A local search from ``z0``: L-BFGS-B on the envelope gradient, else :func:`local_search`."""
+        if not problem.smooth:
+            z, value, _ = local_search(f, z0, low, high, OUTER_XTOL, OUTER_FTOL, OUTER_POLISH * dim)
+            return z, value * norm
+        from scipy.optimize import minimize
+
+        span = high - low
+
+        def fg(u: np.ndarray) -> tuple[float, np.ndarray]:
+            z = low + span * np.clip(u, 0.0, 1.0)
+            value, c, _ = problem.inner(z)
+            if not math.isfinite(value):
+                return INFEASIBLE, np.zeros(dim)
+            grad = problem.outer_gradient(z, c)
+            return value / norm, (np.zeros(dim) if grad is None else grad * span / norm)
+
+        u0 = np.clip((z0 - low) / span, 0.0, 1.0)
+        res = minimize(
+            fg,
+            u0,
+            jac=True,
+            method="L-BFGS-B",
+            bounds=[(0.0, 1.0)] * dim,
+            options={"ftol": 1e-14, "gtol": 1e-10, "maxiter": OUTER_ITERATIONS},
+        )
+        z = low + span * np.clip(res.x, 0.0, 1.0)
+        return z, problem.inner(z)[0]
+
     results = []
     for start_value, i in tried[:REFINED]:
         if not math.isfinite(start_value):
             continue
-        z, value, _ = local_search(f, candidates[i], low, high, OUTER_XTOL, OUTER_FTOL, OUTER_POLISH * dim)
-        results.append((value * norm, z))
+        z, value = descend(candidates[i])
+        results.append((value, z))
     if not results:
         return candidates[0], math.inf, np.full(problem.m, np.nan), {}
     results.sort(key=lambda r: r[0])
@@ -982,8 +1046,7 @@ def _search(
     best = int(np.argmin(grid_values))
     grid_best = float(grid_values[best])
     if grid_best < value:
-        z2, value2, _ = local_search(f, mesh[best], low, high, OUTER_XTOL, OUTER_FTOL, OUTER_POLISH * dim)
-        value2 *= norm
+        z2, value2 = descend(mesh[best])
         if value2 < value:
             z, value = z2, value2
     value, c, _ = problem.inner(z)
