@@ -17,6 +17,7 @@ from . import (
     tasks,
     workers,
 )
+from .app.chain_viewer import ChainViewer
 from .app.viz import RobotViewer, write_html
 from .balancing import (
     DEVICES,

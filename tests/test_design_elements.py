@@ -476,8 +476,8 @@ def test_the_envelope_gradient_of_the_inner_minimum_is_its_derivative():
     )
     assert problem.smooth
     z = np.array([0.03, -0.02, -0.05, 0.04])
-    _, c, _ = problem.inner(z)
-    grad = problem.outer_gradient(z, c)
+    _, c, inner = problem.inner(z)
+    grad = problem.outer_gradient(z, c, inner.bases)
     h = 1e-5
     for i in range(4):
         e = np.zeros(4)

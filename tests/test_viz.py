@@ -14,16 +14,17 @@ import numpy as np
 import pytest
 
 from rr4rr_pin import LinearSpring, sample, square_task
-from rr4rr_pin.app.viz import (
+from rr4rr_pin.app.chain_viewer import (
     FILL,
     FOV_DEG,
     MAX_FRAMES,
     OPEN_CONTROLS_JS,
-    RobotViewer,
+    SPRING_NODE,
+    ChainViewer,
     _segment_transform,
     camera_framing,
-    write_html,
 )
+from rr4rr_pin.app.viz import RobotViewer, write_html
 
 CHROMIUM_FLAGS = [
     "--headless",
@@ -266,7 +267,6 @@ def test_browser_shows_the_report_figures_at_full_width(tmp_path):
 def test_a_chain_and_its_springs_are_drawn_from_its_urdf(tmp_path):
     """The five-bar of the examples with two springs: the cylinders span the springs' ends over a motion,
     and headless Chromium shows the links and the (red) springs on the page."""
-    from rr4rr_pin.app.viz import SPRING_NODE, ChainViewer
     from rr4rr_pin.chain import ChainMotion, PointToPointSpring
     from rr4rr_pin.chain.examples import five_bar
 

@@ -182,21 +182,24 @@ class Slot:
             out[name][axis] = value
         return out
 
-    def basis(self, terms: MotionTerms, z: np.ndarray, own: bool = False) -> np.ndarray:
-        """The element's basis on a motion (N, na, 2) at attachment variables ``z`` (``own``: see offsets)."""
+    def along(self, terms: MotionTerms, z: np.ndarray, own: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """The element's basis (N, na, 2) and length [m] (a joint spring: its angle [rad], (N,)) on a motion.
+
+        At attachment variables ``z``; ``own``: see :meth:`offsets`.
+        """
         if self.kind is JointSpring:
-            return joint_basis(terms, *self.coordinates)[0]
+            return joint_basis(terms, *self.coordinates)
         off = self.offsets(z, own)
         (ja, ra, pa), (jb, rb, pb) = self.anchors
-        return spring_basis(terms, ja, ra @ off["offset_a"] + pa, jb, rb @ off["offset_b"] + pb)[0]
+        return spring_basis(terms, ja, ra @ off["offset_a"] + pa, jb, rb @ off["offset_b"] + pb)
+
+    def basis(self, terms: MotionTerms, z: np.ndarray, own: bool = False) -> np.ndarray:
+        """The element's basis on a motion (N, na, 2) at attachment variables ``z`` (:meth:`along`)."""
+        return self.along(terms, z, own)[0]
 
     def length(self, terms: MotionTerms, z: np.ndarray) -> np.ndarray:
-        """The spring's length [m] (or the joint's angle [rad]) over a motion, (N,)."""
-        if self.kind is JointSpring:
-            return joint_basis(terms, *self.coordinates)[1]
-        off = self.offsets(z)
-        (ja, ra, pa), (jb, rb, pb) = self.anchors
-        return spring_basis(terms, ja, ra @ off["offset_a"] + pa, jb, rb @ off["offset_b"] + pb)[1]
+        """The spring's length [m] (or the joint's angle [rad]) over a motion, (N,) (:meth:`along`)."""
+        return self.along(terms, z)[1]
 
     def made(
         self, c: np.ndarray, z: np.ndarray, box: tuple[tuple[float, float], tuple[float, float]] | None = None
@@ -519,10 +522,13 @@ class _Problem:
     def at(self, z: np.ndarray) -> Inner:
         """The inner problem at attachment ``z``: bases, boxes (with the force constraints), constraints."""
         boxes: list[Box] = []
-        for s, part in zip(self.slots, self.parts(z), strict=True):
+        found = [
+            [s.along(t, part) for t in self.terms] for s, part in zip(self.slots, self.parts(z), strict=True)
+        ]
+        for s, per_motion in zip(self.slots, found, strict=True):
             (k_lo, k_hi), (p_lo, p_hi) = s.linear_box()
             if s.force != "any":
-                lengths = [s.length(t, part) for t in self.terms]
+                lengths = [d for _, d in per_motion]
                 if s.force == "tension":
                     p_hi = min(p_hi, min(float(d.min()) for d in lengths))
                 else:
@@ -540,7 +546,10 @@ class _Problem:
                 row[2 * i : 2 * i + 2] = coef
                 rows.append(row * self.scale)
                 rhs.append(bound)
-        return Inner(self.bases(z), boxes, np.array(rows).reshape(-1, self.m), np.array(rhs))
+        bases = [
+            np.concatenate([slot_found[k][0] for slot_found in found], axis=2) for k in range(len(self.terms))
+        ]
+        return Inner(bases, boxes, np.array(rows).reshape(-1, self.m), np.array(rhs))
 
     def per_actuator(self, bases: Sequence[np.ndarray], c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """ICE and peak (motions, na, K) of candidates ``c`` (m, K) (every actuator)."""
@@ -643,14 +652,14 @@ class _Problem:
         """Whether the inner minimum has an envelope gradient in the attachment (:meth:`outer_gradient`)."""
         return self.goal == "ice" and all(s.force == "any" for s in self.slots)
 
-    def outer_gradient(self, z: np.ndarray, c: np.ndarray) -> np.ndarray | None:
+    def outer_gradient(self, z: np.ndarray, c: np.ndarray, bases: Sequence[np.ndarray]) -> np.ndarray | None:
         r"""The gradient of the inner minimum in the attachment variables, by the envelope theorem.
 
         At the inner optimum ``c*`` (its constraints not depending on ``z``: no force constraint),
         :math:`d/dz \min_c ICE(\tau_0 + B(z) c) = \partial ICE/\partial z` at ``c*``: ICE's exact
         derivative (:func:`~rr4rr_pin.tasks.indexes.ice_gradient`) along ``(dB/dz) c*``, with ``dB/dz``
         by central differences of the basis (smooth in ``z``; no solve). ``None`` where it does not
-        apply (the peak, or a force constraint, whose rows move with ``z``).
+        apply (the peak, or a force constraint, whose rows move with ``z``). ``bases``: those at ``z``.
         """
         if not self.smooth or not len(z):
             return None
@@ -662,7 +671,7 @@ class _Problem:
             up, down = self.bases(z + e), self.bases(z - e)
             slopes.append([(u - d) / (2.0 * h) for u, d in zip(up, down, strict=True)])
         grad = np.zeros(len(z))
-        for k, (share, t, b) in enumerate(zip(self.shares, self.terms, self.bases(z), strict=True)):
+        for k, (share, t, b) in enumerate(zip(self.shares, self.terms, bases, strict=True)):
             for a in self.actuators:
                 dtau = np.column_stack([combine(slope[k][:, a, :], c)[:, 0] for slope in slopes])
                 tau = t.tau[:, a] + combine(b[:, a, :], c)[:, 0]
@@ -1010,10 +1019,10 @@ def _search(
 
         def fg(u: np.ndarray) -> tuple[float, np.ndarray]:
             z = low + span * np.clip(u, 0.0, 1.0)
-            value, c, _ = problem.inner(z)
+            value, c, inner = problem.inner(z)
             if not math.isfinite(value):
                 return INFEASIBLE, np.zeros(dim)
-            grad = problem.outer_gradient(z, c)
+            grad = problem.outer_gradient(z, c, inner.bases)
             return value / norm, (np.zeros(dim) if grad is None else grad * span / norm)
 
         u0 = np.clip((z0 - low) / span, 0.0, 1.0)

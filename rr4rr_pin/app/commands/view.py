@@ -80,8 +80,8 @@ def _view_chain(args: argparse.Namespace) -> int:
     from ...design.chain_design import ChainDesign, chain_design_of
     from ...errors import ParameterError
     from ...files import check_inputs, staged
+    from ..chain_viewer import ChainViewer
     from ..output import print_now
-    from ..viz import ChainViewer
 
     rr4rr_only = {"--params": args.params, "--design": args.design, "--waypoints": args.waypoints}
     given = [name for name, value in rr4rr_only.items() if value is not None]
